@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.25)
+project(granpipe VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(GRANPIPE_WERROR "Treat warnings as errors" OFF)
+option(GRANPIPE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(GRANPIPE_NATIVE "Optimise for the build machine (-march=native)" OFF)
+
+# Flags shared by every target of the project.
+add_library(granpipe_flags INTERFACE)
+target_compile_options(granpipe_flags INTERFACE -Wall -Wextra -Wshadow -Wpedantic)
+if(GRANPIPE_WERROR)
+  target_compile_options(granpipe_flags INTERFACE -Werror)
+endif()
+if(GRANPIPE_SANITIZE)
+  target_compile_options(granpipe_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+                                                  -fno-sanitize-recover=undefined)
+  target_link_options(granpipe_flags INTERFACE -fsanitize=address,undefined)
+endif()
+if(GRANPIPE_NATIVE)
+  target_compile_options(granpipe_flags INTERFACE -march=native)
+endif()
+# Bit-for-bit reproducibility: no FMA contraction, so results do not depend on the
+# compiler's choice of fused multiply-adds.
+target_compile_options(granpipe_flags INTERFACE -ffp-contract=off)
+target_compile_definitions(granpipe_flags INTERFACE GRANPIPE_VERSION="${PROJECT_VERSION}")
+
+find_package(PkgConfig REQUIRED)
+find_package(OpenMP REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++)
+pkg_check_modules(FFTW REQUIRED IMPORTED_TARGET fftw3)
+pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+
+# One folder per layer; each defines its own library target (see ARCHITECTURE.md).
+add_subdirectory(src)
+
+enable_testing()
+add_subdirectory(tests)
+add_subdirectory(bench)

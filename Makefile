@@ -1,0 +1,63 @@
+# granpipe: the two commands a new user needs are `make run` and `make test`.
+# Both first install any missing Debian package (apt-get), then build.
+
+BUILD      ?= build
+ASAN_BUILD ?= build-asan
+JOBS       ?= $(shell nproc)
+STEPS      ?=
+CMAKE_FLAGS ?=
+
+# Debian 12 packages the build needs (see README.md, "Dependencies").
+DEB_PACKAGES := g++ cmake make pkg-config libtomlplusplus-dev libcli11-dev libfmt-dev \
+  nlohmann-json3-dev libcairo2-dev libplplot-dev plplot-driver-cairo libfftw3-dev \
+  libgsl-dev libhdf5-dev libgtest-dev libgmock-dev libbenchmark-dev ffmpeg
+
+.PHONY: all deps build run test test-fast asan validate bench format clean
+
+all: build
+
+deps:
+	@missing=""; for p in $(DEB_PACKAGES); do \
+	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
+	done; \
+	if [ -n "$$missing" ]; then \
+	  echo "granpipe: installing missing Debian packages:$$missing"; \
+	  SUDO=""; [ "$$(id -u)" = 0 ] || SUDO=sudo; \
+	  $$SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq $$missing; \
+	fi
+
+$(BUILD)/CMakeCache.txt:
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS)
+
+build: deps $(BUILD)/CMakeCache.txt
+	cmake --build $(BUILD) -j $(JOBS)
+
+# The paper's run (scenario poschel1992, 200,000 steps) into runs/poschel1992-<stamp>.
+run: build
+	./$(BUILD)/granpipe run poschel1992 $(if $(STEPS),--steps $(STEPS),)
+
+# Whole suite: warnings as errors, the release build's tests, then the unit tests again
+# under AddressSanitizer + UndefinedBehaviorSanitizer.
+test: deps
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DGRANPIPE_WERROR=ON $(CMAKE_FLAGS)
+	cmake --build $(BUILD) -j $(JOBS)
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) -LE validate
+	$(MAKE) asan
+
+asan: deps
+	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=Debug -DGRANPIPE_WERROR=ON -DGRANPIPE_SANITIZE=ON $(CMAKE_FLAGS)
+	cmake --build $(ASAN_BUILD) -j $(JOBS)
+	cd $(ASAN_BUILD) && ctest --output-on-failure -j $(JOBS) -L unit
+
+# Long validation runs (minutes to hours); not part of CI.
+validate: build
+	cd $(BUILD) && ctest --output-on-failure -L validate
+
+bench: build
+	./$(BUILD)/granpipe bench
+
+format:
+	find src tests bench -name '*.cpp' -o -name '*.hpp' | xargs clang-format -i
+
+clean:
+	rm -rf $(BUILD) $(ASAN_BUILD)
