@@ -16,6 +16,9 @@ struct ParticleRecord {
     double omega = 0.0;   ///< rad/s, counter-clockwise positive
     double angle = 0.0;   ///< rad, rotation angle since the start (for drawing)
     bool fixed = false;   ///< true for wall grains
+    double density = 0.0; ///< kg/m^3; 0: the scenario's grains.density_kg_m3
+
+    bool operator==(const ParticleRecord&) const = default;
 };
 
 using ParticleTable = std::vector<ParticleRecord>;

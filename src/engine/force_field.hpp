@@ -1,0 +1,24 @@
+// Everything that pushes on the grains in one step: gravity, grain-grain contacts,
+// grain-wall-grain contacts, flat walls. Evaluated from the current (predicted) state.
+#pragma once
+
+#include "neighbor/neighbor_list.hpp"
+#include "physics/contact_law.hpp"
+#include "state/particles.hpp"
+
+namespace granpipe {
+
+struct ForceFieldParams {
+    ContactLaw law;
+    double gravity_x = 9.81;       ///< m/s^2, along the pipe axis (MODEL.md: +x)
+    double gravity_y = 0.0;        ///< m/s^2, across (0 in the pipe; tests use it)
+    bool wall_mass_infinite = true;///< grain-wall m_eff = m_grain (MODEL.md default)
+    bool flat_walls = false;       ///< walls are the lines y = flat_wall_lo, y = flat_wall_hi
+    double flat_wall_lo = 0.0;     ///< m
+    double flat_wall_hi = 0.05;    ///< m
+};
+
+/// Zeroes and fills fx, fy, torque of every owned grain (ghost forces are folded in).
+void compute_forces(Particles& p, const NeighborList& neighbors, const ForceFieldParams& params);
+
+}  // namespace granpipe

@@ -1,0 +1,26 @@
+// Initial grain positions: no overlap, spread homogeneously along the whole pipe
+// (MODEL.md, "Initial state"). Grains are packed lane by lane (lanes across the pipe,
+// neighbouring lanes staggered), then the packing is stretched along x to fill L;
+// stretching never brings two grains closer, so no overlap appears, across the seam
+// included.
+#pragma once
+
+#include <vector>
+
+namespace granpipe {
+
+struct Channel {
+    double length_m;  ///< periodic length L
+    double y_lo_m;    ///< lowest y a grain surface may reach (top of the lower wall)
+    double y_hi_m;    ///< highest y a grain surface may reach
+};
+
+struct Placement {
+    std::vector<double> x, y;
+};
+
+/// Places grains of the given radii. Throws InputError naming how many fit when they
+/// do not fit.
+Placement place_grains(const std::vector<double>& radii, const Channel& channel);
+
+}  // namespace granpipe

@@ -1,0 +1,42 @@
+// Gear predictor-corrector (MODEL.md, "Integration"): 6 values for positions with the
+// coefficients for velocity-dependent forces (3/16, 251/360, 1, 11/18, 1/6, 1/60), 4 for
+// the angle (1/6, 5/6, 1, 1/3). The Nordsieck vector is stored unscaled (x, v, a, x3, x4,
+// x5: plain time derivatives), so observers read velocities directly; the predictor is the
+// Taylor series and the corrector scales each coefficient by k!/dt^k.
+#pragma once
+
+#include <array>
+
+#include "integrate/integrator.hpp"
+
+namespace granpipe {
+
+struct GearCoefficients {
+    std::array<double, 6> position{3.0 / 16.0, 251.0 / 360.0, 1.0, 11.0 / 18.0, 1.0 / 6.0,
+                                   1.0 / 60.0};
+    std::array<double, 4> rotation{1.0 / 6.0, 5.0 / 6.0, 1.0, 1.0 / 3.0};
+    /// The set for forces that depend on positions only (first coefficient 3/20).
+    static GearCoefficients position_only() {
+        GearCoefficients c;
+        c.position[0] = 3.0 / 20.0;
+        return c;
+    }
+};
+
+class GearIntegrator final : public Integrator {
+public:
+    explicit GearIntegrator(double dt_s, GearCoefficients c = {});
+    void predict(Particles& p) const override;
+    void correct(Particles& p) const override;
+    void initialise(Particles& p) const override;
+    const char* name() const override { return "gear"; }
+
+private:
+    double dt_;
+    // Taylor factors dt^k / k! and corrector factors c_k k! dt^(2-k) / 2.
+    double t1_, t2_, t3_, t4_, t5_;
+    std::array<double, 6> cp_;
+    std::array<double, 4> cr_;
+};
+
+}  // namespace granpipe

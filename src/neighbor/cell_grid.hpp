@@ -1,0 +1,38 @@
+// Uniform cell grid over a rectangle, filled by a counting sort: the O(N) spatial index
+// behind the Verlet lists. Not periodic: periodicity comes from ghost particles.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace granpipe {
+
+class CellGrid {
+public:
+    /// Bins points (x[k], y[k]) for k < count into cells at least min_cell wide, covering
+    /// [x_lo, x_hi) x [y_lo, y_hi). Points outside are clamped to the border cells.
+    void build(std::span<const double> x, std::span<const double> y, std::size_t count,
+               double x_lo, double x_hi, double y_lo, double y_hi, double min_cell);
+
+    int nx() const { return nx_; }
+    int ny() const { return ny_; }
+    int cell_x(double x) const;
+    int cell_y(double y) const;
+    /// Indices of the points in cell (cx, cy), in increasing index order.
+    std::span<const std::uint32_t> cell(int cx, int cy) const {
+        const std::size_t c = static_cast<std::size_t>(cx) * ny_ + cy;
+        return {members_.data() + start_[c], members_.data() + start_[c + 1]};
+    }
+
+private:
+    int nx_ = 1, ny_ = 1;
+    double x_lo_ = 0, y_lo_ = 0, inv_wx_ = 1, inv_wy_ = 1;
+    std::vector<std::uint32_t> start_;    // nx*ny + 1 offsets into members_
+    std::vector<std::uint32_t> members_;  // point indices grouped by cell
+    std::vector<std::uint32_t> cell_of_;  // scratch: cell index per point
+    std::vector<std::uint32_t> fill_;     // scratch: next free slot per cell
+};
+
+}  // namespace granpipe
