@@ -1,0 +1,62 @@
+// Complete CSN power-law assessment; see power_law_analysis.hpp.
+#include "analysis/power_law_analysis.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace granpipe::analysis {
+
+PowerLawAnalysis analyze_power_law(std::span<const double> data, const PowerLawAnalysisParams& params) {
+    PowerLawAnalysis a;
+    a.power_law = fit_power_law(data, params.fit);
+    a.goodness_of_fit = power_law_goodness_of_fit(data, a.power_law, params.fit, params.gof);
+
+    const double xmin = a.power_law.xmin;
+    std::vector<double> tail;
+    for (double v : data)
+        if (v >= xmin && std::isfinite(v)) tail.push_back(v);
+    std::sort(tail.begin(), tail.end());
+
+    a.exponential = fit_exponential_tail(tail, xmin);
+    a.lognormal = fit_lognormal_tail(tail, xmin);
+    const double xmax = params.xmax > 0.0 ? std::max(params.xmax, tail.back()) : tail.back();
+    a.truncated = fit_truncated_power_law(tail, xmin, xmax * (1.0 + 1e-12));
+
+    std::vector<double> l_pl(tail.size()), l_exp(tail.size()), l_ln(tail.size()), l_tr(tail.size());
+    for (std::size_t i = 0; i < tail.size(); ++i) {
+        l_pl[i] = power_law_log_pdf(tail[i], a.power_law.alpha, xmin);
+        l_exp[i] = exponential_tail_log_pdf(tail[i], a.exponential, xmin);
+        l_ln[i] = lognormal_tail_log_pdf(tail[i], a.lognormal, xmin);
+        l_tr[i] = truncated_power_law_log_pdf(tail[i], a.truncated.alpha, xmin, a.truncated.xmax);
+    }
+    const double sig = params.vuong_significance;
+    a.vs_exponential = vuong_test(l_pl, l_exp, "power_law", "exponential", sig);
+    a.vs_lognormal = vuong_test(l_pl, l_ln, "power_law", "lognormal", sig);
+    a.truncated_vs_plain = vuong_test(l_tr, l_pl, "truncated_power_law", "power_law", sig);
+
+    if (a.goodness_of_fit.rejected) {
+        a.verdict = "rejected";
+    } else if (a.vs_exponential.favoured == "exponential" || a.vs_lognormal.favoured == "lognormal") {
+        a.verdict = "alternative_favoured";
+    } else if (a.vs_exponential.favoured == "power_law" && a.vs_lognormal.favoured == "power_law") {
+        a.verdict = "power_law_favoured";
+    } else {
+        a.verdict = "plausible_but_not_unique";
+    }
+    return a;
+}
+
+void to_json(nlohmann::json& j, const PowerLawAnalysis& a) {
+    j = nlohmann::json{{"power_law", a.power_law},
+                       {"goodness_of_fit", a.goodness_of_fit},
+                       {"exponential", a.exponential},
+                       {"lognormal", a.lognormal},
+                       {"truncated_power_law", a.truncated},
+                       {"vs_exponential", a.vs_exponential},
+                       {"vs_lognormal", a.vs_lognormal},
+                       {"truncated_vs_plain", a.truncated_vs_plain},
+                       {"verdict", a.verdict}};
+}
+
+}  // namespace granpipe::analysis

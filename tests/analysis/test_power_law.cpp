@@ -1,0 +1,148 @@
+// CSN power-law machinery on synthetic Pareto, exponential, log-normal and truncated
+// power-law samples.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "analysis/log_histogram.hpp"
+#include "analysis/power_law_analysis.hpp"
+#include "core/error.hpp"
+#include "core/random.hpp"
+
+namespace ga = granpipe::analysis;
+
+namespace {
+
+std::vector<double> pareto(std::size_t n, double alpha, double xmin, std::uint64_t seed) {
+    granpipe::Random rng(seed);
+    std::vector<double> x(n);
+    for (double& v : x) v = xmin * std::pow(1.0 - rng.uniform(), -1.0 / (alpha - 1.0));
+    return x;
+}
+
+std::vector<double> exponential(std::size_t n, double rate, std::uint64_t seed) {
+    granpipe::Random rng(seed);
+    std::vector<double> x(n);
+    for (double& v : x) v = 1.0 - std::log(1.0 - rng.uniform()) / rate;
+    return x;
+}
+
+}  // namespace
+
+TEST(PowerLaw, ParetoExponentRecoveredAndNotRejected) {
+    const auto x = pareto(5000, 2.5, 1.0, 11);
+    ga::PowerLawAnalysisParams p;
+    p.gof.n_bootstrap = 100;
+    const auto a = ga::analyze_power_law(x, p);
+    EXPECT_NEAR(a.power_law.alpha, 2.5, 0.1);
+    EXPECT_LT(a.power_law.alpha_error, 0.05);
+    EXPECT_GT(a.goodness_of_fit.p_value, 0.1);
+    EXPECT_FALSE(a.goodness_of_fit.rejected);
+    EXPECT_NE(a.vs_exponential.favoured, "exponential");
+    const nlohmann::json j = a;
+    EXPECT_TRUE(j.contains("goodness_of_fit"));
+}
+
+TEST(PowerLaw, FixedXminMleMatchesClosedForm) {
+    const std::vector<double> x{1.0, 2.0, 4.0, 8.0};
+    ga::PowerLawFitParams p;
+    p.min_tail = 2;
+    p.fixed_xmin = 1.0;
+    const auto f = ga::fit_power_law(x, p);
+    const double s = std::log(2.0) + std::log(4.0) + std::log(8.0);
+    EXPECT_DOUBLE_EQ(f.alpha, 1.0 + 4.0 / s);
+    EXPECT_DOUBLE_EQ(f.alpha_error, (f.alpha - 1.0) / 2.0);
+}
+
+TEST(PowerLaw, ExponentialRejectedAndFavouredByLikelihoodRatio) {
+    const auto x = exponential(5000, 1.0, 12);  // support x >= 1
+    ga::PowerLawAnalysisParams p;
+    p.gof.n_bootstrap = 50;
+    const auto a = ga::analyze_power_law(x, p);
+    EXPECT_LE(a.goodness_of_fit.p_value, 0.1);
+    EXPECT_TRUE(a.goodness_of_fit.rejected);
+    EXPECT_EQ(a.verdict, "rejected");
+    // The KS scan pushes x_min into the far tail (a few hundred points), where the LR test
+    // has little power (CSN sec. 5); on the whole support it decisively favours the
+    // exponential.
+    EXPECT_LE(a.vs_exponential.log_likelihood_ratio, 0.0);
+    p.fit.fixed_xmin = 1.0;
+    p.gof.n_bootstrap = 20;
+    const auto w = ga::analyze_power_law(x, p);
+    EXPECT_LT(w.vs_exponential.log_likelihood_ratio, 0.0);
+    EXPECT_EQ(w.vs_exponential.favoured, "exponential");
+    EXPECT_LT(w.vs_exponential.p_value, 1e-6);
+    EXPECT_TRUE(w.goodness_of_fit.rejected);
+    EXPECT_EQ(w.verdict, "rejected");
+}
+
+TEST(PowerLaw, LogNormalTailFitRecoversParametersAndBeatsPowerLaw) {
+    granpipe::Random rng(13);
+    std::vector<double> x(5000);
+    for (double& v : x) v = std::exp(0.5 + 1.0 * rng.normal());
+    // Untruncated tail (x_min below all data): the MLE is the sample mean/std of ln x.
+    const auto ln = ga::fit_lognormal_tail(x, 1e-6);
+    EXPECT_NEAR(ln.mu, 0.5, 0.05);
+    EXPECT_NEAR(ln.sigma, 1.0, 0.05);
+    // Truncated at x_min = e (ln x >= 1): the truncated MLE still recovers mu, sigma.
+    std::vector<double> tail;
+    for (double v : x)
+        if (v >= std::exp(1.0)) tail.push_back(v);
+    const auto lt = ga::fit_lognormal_tail(tail, std::exp(1.0));
+    EXPECT_TRUE(lt.converged);
+    EXPECT_NEAR(lt.mu, 0.5, 0.3);
+    EXPECT_NEAR(lt.sigma, 1.0, 0.2);
+    // On that tail the log-normal is at least as likely as a power law.
+    ga::PowerLawFitParams fp;
+    fp.fixed_xmin = std::exp(1.0);
+    const auto pl = ga::fit_power_law(x, fp);
+    EXPECT_GE(lt.log_likelihood, pl.log_likelihood);
+}
+
+TEST(PowerLaw, TruncatedPowerLawRecoversExponentAndBeatsPlainOne) {
+    // Truncated power law alpha = 1.5 on [1, 100] by inverse CDF.
+    granpipe::Random rng(14);
+    const double a = 1.5, lo = 1.0, hi = 100.0, s = 1.0 - a;
+    std::vector<double> x(4000);
+    for (double& v : x) {
+        const double u = rng.uniform();
+        v = std::pow(std::pow(lo, s) + u * (std::pow(hi, s) - std::pow(lo, s)), 1.0 / s);
+    }
+    const auto f = ga::fit_truncated_power_law(x, lo, hi);
+    EXPECT_TRUE(f.converged);
+    EXPECT_NEAR(f.alpha, a, 4.0 * f.alpha_error + 0.02);
+    EXPECT_LT(f.ks_distance, 0.03);
+    // alpha < 1 is admissible on a bounded support (uniform data: alpha = 0).
+    std::vector<double> u(4000);
+    for (double& v : u) v = rng.uniform(1.0, 100.0);
+    EXPECT_NEAR(ga::fit_truncated_power_law(u, 1.0, 100.0).alpha, 0.0, 0.1);
+
+    ga::PowerLawAnalysisParams p;
+    p.gof.n_bootstrap = 20;
+    p.fit.fixed_xmin = lo;
+    p.xmax = hi;
+    const auto r = ga::analyze_power_law(x, p);
+    EXPECT_GT(r.truncated.log_likelihood, r.power_law.log_likelihood);
+    EXPECT_EQ(r.truncated_vs_plain.favoured, "truncated_power_law");
+}
+
+TEST(PowerLaw, TooFewPointsThrows) {
+    const std::vector<double> x{1.0, 2.0, 3.0};
+    EXPECT_THROW(ga::fit_power_law(x), granpipe::InputError);
+}
+
+TEST(LogHistogram, DensityIntegratesToOneWithGeometricEdges) {
+    const auto x = pareto(2000, 2.5, 1.0, 15);
+    const auto h = ga::log_histogram(x, 5.0);
+    ASSERT_GE(h.edges.size(), 3u);
+    double integral = 0.0;
+    std::size_t total = 0;
+    for (std::size_t i = 0; i < h.density.size(); ++i) {
+        integral += h.density[i] * (h.edges[i + 1] - h.edges[i]);
+        total += h.counts[i];
+    }
+    EXPECT_NEAR(integral, 1.0, 1e-9);
+    EXPECT_EQ(total, x.size());
+    EXPECT_NEAR(h.edges[2] / h.edges[1], h.edges[1] / h.edges[0], 1e-9);
+}
