@@ -1,0 +1,31 @@
+// Samples of the area fraction along the periodic pipe, one row per sample in time:
+// the input of the space-time diagram (the paper's Fig. 4) and of the density profile.
+// Also the change to the frame co-moving with the centre of mass.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+namespace granpipe::render {
+
+struct DensityField {
+    double pipe_length_m = 0.0;  ///< L, the period of the pipe
+    double bin_width_m = 0.0;    ///< w; bin k covers [k w, (k+1) w), k < L/w
+    std::vector<std::int64_t> step;                 ///< time step of each row, increasing
+    std::vector<std::vector<double>> area_fraction; ///< [row][bin], dimensionless
+    std::vector<double> x_com_m;  ///< centre of mass along x per row (unwrapped or not), m;
+                                  ///< needed only for the co-moving frame
+    double dt_s = 0.0;            ///< time step, s; > 0 adds a time axis in s
+};
+
+/// Throws std::invalid_argument unless rows, steps and (if given) x_com agree in
+/// number, every row has the same number of bins, and L, w are positive.
+void validate(const DensityField& field);
+
+/// The field seen from the centre of mass: row r becomes phi_r(xi + x_com_r) for
+/// xi = x - x_com in [-L/2, L/2), wrapped periodically; bin 0 starts at xi = -L/2.
+/// Shifts are by whole bins (nearest), so the grey levels stay the measured ones.
+/// Requires x_com_m; the result has no x_com_m.
+DensityField to_comoving_frame(const DensityField& field);
+
+}  // namespace granpipe::render

@@ -1,0 +1,62 @@
+// Internal to render/: a PLplot stream drawing through the "extcairo" device into a
+// rectangle of a Canvas, with the project's palette and fonts. PLplot then owns the
+// axes, ticks, labels, legends and colour bars; everything else is plain Cairo.
+#pragma once
+
+#include <memory>
+
+#include <plplot/plstream.h>
+
+#include "render/canvas.hpp"
+#include "render/colour_map.hpp"
+
+namespace granpipe::render::internal {
+
+/// A rectangle on the canvas in points, origin top left.
+struct CanvasBox {
+    double x = 0.0;
+    double y = 0.0;
+    double width = 0.0;
+    double height = 0.0;
+};
+
+/// cmap0 indices set by PlotStream.
+enum PlotColour : int {
+    kBackground = 0,
+    kBlack = 1,
+    kBlue = 2,
+    kRed = 3,
+    kGrey = 4,
+    kGreen = 5,
+    kLightGrey = 6,
+};
+
+class PlotStream {
+public:
+    /// The PLplot page covers `box`; one PLplot length unit is one point, so
+    /// normalised viewport coordinates map onto `box` with y pointing up.
+    /// font_scale multiplies PLplot's default character height.
+    PlotStream(Canvas& canvas, CanvasBox box, double font_scale = 1.0);
+    PlotStream(const PlotStream&) = delete;
+    PlotStream& operator=(const PlotStream&) = delete;
+    ~PlotStream();
+
+    plstream& operator*() { return *stream_; }
+    plstream* operator->() { return stream_.get(); }
+
+    /// Normalised viewport coordinates of a canvas rectangle (for plvpor).
+    struct Viewport {
+        double xmin, xmax, ymin, ymax;
+    };
+    Viewport viewport_of(CanvasBox region) const;
+
+    /// Loads `map` as PLplot's cmap1 (used by plimage and plcolorbar).
+    void use_colour_map(const ColourMap& map);
+
+private:
+    Canvas& canvas_;
+    CanvasBox box_;
+    std::unique_ptr<plstream> stream_;
+};
+
+}  // namespace granpipe::render::internal

@@ -1,0 +1,34 @@
+// A movie of the pipe: one folded snapshot (render_pipe_snapshot) per frame, written
+// as PNG files into a scratch directory and encoded by the ffmpeg program into MP4
+// (H.264 via libx264 when ffmpeg has it, else MPEG-4 part 2).
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <span>
+#include <string>
+
+#include "io/particle_table.hpp"
+#include "render/pipe_snapshot.hpp"
+
+namespace granpipe::render {
+
+struct MovieFrame {
+    ParticleTable particles;
+    std::int64_t step = 0;
+};
+
+struct MovieOptions {
+    double frames_per_second = 10.0;
+    SnapshotOptions snapshot{.strip_length_m = 0.0, .speed = {}, .width_pt = 900.0, .png_pixels_per_point = 1.0};
+    std::string ffmpeg_program = "ffmpeg";  ///< a name looked up in PATH, or a path
+};
+
+/// Encodes `frames` into `mp4_path` (written under a temporary name, then renamed).
+/// The colour scale for vx is fixed over the whole movie (from all frames unless
+/// options.snapshot.speed sets it). Throws std::runtime_error when ffmpeg is not
+/// found or fails (with its exit status), std::invalid_argument for no frames.
+void render_pipe_movie(std::span<const MovieFrame> frames, const PipeGeometry& pipe,
+                       const std::filesystem::path& mp4_path, const MovieOptions& options = {});
+
+}  // namespace granpipe::render

@@ -1,0 +1,53 @@
+// Drawings of the grains in the pipe: the whole periodic pipe folded into stacked
+// strips (it is ~130 diameters long), and an enlargement of a short section like the
+// paper's Fig. 3. Gravity points to the right (+x), y is up. Grains are discs
+// coloured by axial speed vx with a radial line at their rotation angle; wall grains
+// are grey.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <limits>
+
+#include "io/particle_table.hpp"
+
+namespace granpipe::render {
+
+struct PipeGeometry {
+    double length_m = 0.0;    ///< L, the period along x
+    double diameter_m = 0.0;  ///< D, between the centre lines of the wall rows (y = 0, y = D)
+};
+
+/// Colour scale for vx, m/s. NaN bounds are taken from the moving grains.
+struct SpeedScale {
+    double min_m_s = std::numeric_limits<double>::quiet_NaN();
+    double max_m_s = std::numeric_limits<double>::quiet_NaN();
+};
+
+struct SnapshotOptions {
+    double strip_length_m = 0.0;  ///< length of pipe per strip; 0: L/6
+    SpeedScale speed;
+    double width_pt = 900.0;
+    double png_pixels_per_point = 2.0;
+};
+
+struct EnlargementOptions {
+    SpeedScale speed;
+    double width_pt = 800.0;
+    double png_pixels_per_point = 2.0;
+};
+
+/// The colour range a snapshot would use for these grains (moving ones only); a
+/// movie fixes it over all frames.
+SpeedScale speed_scale_of(const ParticleTable& particles, SpeedScale requested = {});
+
+/// The whole pipe at `step`, folded into strips of options.strip_length_m.
+void render_pipe_snapshot(const ParticleTable& particles, std::int64_t step, const PipeGeometry& pipe,
+                          const std::filesystem::path& path, const SnapshotOptions& options = {});
+
+/// The section x_min_m <= x <= x_max_m (periodic images included) at `step`.
+void render_pipe_enlargement(const ParticleTable& particles, std::int64_t step, const PipeGeometry& pipe,
+                             double x_min_m, double x_max_m, const std::filesystem::path& path,
+                             const EnlargementOptions& options = {});
+
+}  // namespace granpipe::render
