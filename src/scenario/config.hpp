@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <string>
 
+#include "scenario/config_sources.hpp"
+
 namespace granpipe {
 
 enum class RadiusDistribution { Monodisperse, Gaussian };
@@ -19,6 +21,8 @@ struct ScenarioInfo {
     std::string description = "Poschel (1992): 600 grains in a rough periodic pipe, L = 666 R, D = 5 R";
     std::uint64_t seed = 1;
     std::int64_t steps = 200000;  ///< planned total number of time steps
+
+    bool operator==(const ScenarioInfo&) const = default;
 };
 
 struct GrainConfig {
@@ -31,6 +35,8 @@ struct GrainConfig {
     double transverse_speed_m_s = 0.01;    ///< v_t: initial v_y uniform in [-v_t, v_t]
     double angular_speed_rad_s = 1.0;      ///< initial omega uniform in [-w, w]
     std::string initial_state;             ///< CSV or LAMMPS data file; empty: generate
+
+    bool operator==(const GrainConfig&) const = default;
 };
 
 struct PipeConfig {
@@ -42,6 +48,8 @@ struct PipeConfig {
     double wall_spacing_max_m = 0.013;     ///< wall grain centre spacing, upper bound (m)
     bool wall_rows_aligned = true;         ///< both rows at the same x positions
     WallMass wall_mass = WallMass::Infinite;
+
+    bool operator==(const PipeConfig&) const = default;
 };
 
 struct ContactConfig {
@@ -50,6 +58,9 @@ struct ContactConfig {
     double gamma_s_per_s = 3e3;            ///< tangential damping rate gamma_S (1/s), times m_eff
     double mu = 0.5;                       ///< Coulomb coefficient
     bool clamp_normal = false;             ///< clamp F_N >= 0 (no attraction at separation)
+    bool contact_point_arm = false;        ///< torque arm r_i - xi/2 instead of r_i (conserves L)
+
+    bool operator==(const ContactConfig&) const = default;
 };
 
 struct IntegrationConfig {
@@ -57,6 +68,8 @@ struct IntegrationConfig {
     double dt_s = 1e-5;                    ///< time step (s)
     double gravity_m_s2 = 9.81;            ///< g, along +x (m/s^2)
     double skin_rel = 0.2;                 ///< Verlet-list skin in units of R
+
+    bool operator==(const IntegrationConfig&) const = default;
 };
 
 struct OutputConfig {
@@ -68,6 +81,8 @@ struct OutputConfig {
     std::string trajectory_format = "vtk"; ///< "vtk", "lammps" or "both"
     bool figures = true;                   ///< draw figures at the end of the run
     std::string figure_format = "png";     ///< "png", "svg" or "pdf"
+
+    bool operator==(const OutputConfig&) const = default;
 };
 
 struct Config {
@@ -77,6 +92,17 @@ struct Config {
     ContactConfig contact;
     IntegrationConfig integration;
     OutputConfig output;
+
+    /// Where each key's value came from (file:line, --set, built-in), for error
+    /// messages of validate(). Not part of the value: operator== ignores it.
+    ConfigSources sources;
+
+    /// Equal when every parameter is equal; `sources` is deliberately not compared.
+    bool operator==(const Config& other) const {
+        return scenario == other.scenario && grains == other.grains && pipe == other.pipe &&
+               contact == other.contact && integration == other.integration &&
+               output == other.output;
+    }
 };
 
 }  // namespace granpipe

@@ -1,0 +1,250 @@
+// validate() and collect_warnings(): every range check of docs/config.md.
+#include "scenario/config_validate.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <filesystem>
+#include <initializer_list>
+#include <numbers>
+#include <string_view>
+
+#include "core/error.hpp"
+#include "scenario/config_fields.hpp"
+
+namespace granpipe {
+namespace {
+
+// Reports a bad value, located at the first of `keys` that has its own origin (a
+// constraint between keys is blamed on the key the user most likely changed).
+class Checker {
+  public:
+    explicit Checker(const Config& config) : config_(config) {}
+
+    [[noreturn]] void fail(std::initializer_list<std::string_view> keys,
+                           const std::string& message) const {
+        const std::string* origin = &config_.sources.base;
+        for (const auto key : keys) {
+            if (config_.sources.keys.contains(key)) {
+                origin = &config_.sources.origin(key);
+                break;
+            }
+        }
+        throw InputError(fmt::format("{}: {}", *origin, message));
+    }
+
+    template <typename T>
+    void require(bool ok, std::string_view key, std::string_view rule, T got) const {
+        if (!ok) fail({key}, fmt::format("'{}' must be {} (got {})", key, rule, got));
+    }
+
+  private:
+    const Config& config_;
+};
+
+bool is_name_char(char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' ||
+           c == '_' || c == '.';
+}
+
+double sphere_mass(double radius, double density) {
+    return 4.0 / 3.0 * std::numbers::pi * radius * radius * radius * density;
+}
+
+// Mean of r^2 over the distribution (m^2), for the area check; the 3-sigma truncation
+// makes the true value slightly smaller, so the check errs on the permissive side.
+double mean_square_radius(const Config& c) {
+    const double r = c.grains.radius_m;
+    if (c.grains.distribution == RadiusDistribution::Monodisperse) return r * r;
+    const double s = c.grains.radius_sigma_rel;
+    return r * r * (1.0 + s * s);
+}
+
+void check_finite(const Checker& check, const Config& c) {
+    visit_fields(c, [&]<typename F>(const FieldInfo& info, F&& field) {
+        if constexpr (std::is_same_v<std::remove_cvref_t<F>, double>) {
+            if (!std::isfinite(field)) {
+                const std::string key = dotted_key(info);
+                check.fail({key}, fmt::format("'{}' must be a finite number (got {})", key, field));
+            }
+        }
+    });
+}
+
+void check_scenario(const Checker& check, const Config& c) {
+    const auto& name = c.scenario.name;
+    bool name_ok = !name.empty() && name != "." && name != "..";
+    for (const char ch : name) name_ok = name_ok && is_name_char(ch);
+    check.require(name_ok, "scenario.name", "a non-empty name of letters, digits, '-', '_', '.'",
+                  fmt::format("\"{}\"", name));
+    check.require(c.scenario.steps >= 0, "scenario.steps", ">= 0", c.scenario.steps);
+}
+
+void check_grains(const Checker& check, const Config& c) {
+    const auto& g = c.grains;
+    check.require(g.count >= 1, "grains.count", ">= 1", g.count);
+    check.require(g.radius_m > 0, "grains.radius_m", "> 0", g.radius_m);
+    check.require(g.radius_sigma_rel >= 0 && g.radius_sigma_rel <= 0.3, "grains.radius_sigma_rel",
+                  "in [0, 0.3]", g.radius_sigma_rel);
+    check.require(g.density_kg_m3 > 0, "grains.density_kg_m3", "> 0", g.density_kg_m3);
+    check.require(g.transverse_speed_m_s >= 0, "grains.transverse_speed_m_s", ">= 0",
+                  g.transverse_speed_m_s);
+    check.require(g.angular_speed_rad_s >= 0, "grains.angular_speed_rad_s", ">= 0",
+                  g.angular_speed_rad_s);
+    if (!g.initial_state.empty()) {
+        std::error_code ec;
+        if (!std::filesystem::is_regular_file(g.initial_state, ec))
+            check.fail({"grains.initial_state"},
+                       fmt::format("'grains.initial_state': no such file '{}'", g.initial_state));
+    }
+}
+
+void check_pipe(const Checker& check, const Config& c) {
+    const auto& p = c.pipe;
+    const bool rough = p.wall == WallKind::Rough;
+    check.require(p.length_m > 0, "pipe.length_m", "> 0", p.length_m);
+    check.require(rough ? p.wall_radius_m > 0 : p.wall_radius_m >= 0, "pipe.wall_radius_m",
+                  rough ? "> 0" : ">= 0", p.wall_radius_m);
+    const double wall = rough ? p.wall_radius_m : 0.0;
+    const double needed = 2.0 * wall + 2.0 * largest_grain_radius(c);
+    if (!(p.width_m > needed)) {
+        check.fail(
+            {"pipe.width_m", "pipe.wall_radius_m", "grains.radius_m", "grains.radius_sigma_rel"},
+            fmt::format("'pipe.width_m' must be > 2 * wall radius + 2 * largest grain "
+                        "radius = {} m so that a grain fits (got {})",
+                        needed, p.width_m));
+    }
+    if (!rough) return;
+    check.require(p.wall_spacing_min_m > 0, "pipe.wall_spacing_min_m", "> 0", p.wall_spacing_min_m);
+    if (!(p.wall_spacing_min_m <= p.wall_spacing_max_m)) {
+        check.fail({"pipe.wall_spacing_max_m", "pipe.wall_spacing_min_m"},
+                   fmt::format("'pipe.wall_spacing_max_m' must be >= 'pipe.wall_spacing_min_m' "
+                               "= {} (got {})",
+                               p.wall_spacing_min_m, p.wall_spacing_max_m));
+    }
+    // A gap wider than 2 (R_wall + r_min) would let the smallest grain slip between
+    // two wall grains out of the pipe.
+    const double max_gap = 2.0 * (p.wall_radius_m + smallest_grain_radius(c));
+    if (!(p.wall_spacing_max_m < max_gap)) {
+        check.fail({"pipe.wall_spacing_max_m", "pipe.wall_radius_m", "grains.radius_m",
+                    "grains.radius_sigma_rel"},
+                   fmt::format("'pipe.wall_spacing_max_m' must be < 2 * (wall radius + smallest "
+                               "grain radius) = {} m so that no grain passes through the wall "
+                               "(got {})",
+                               max_gap, p.wall_spacing_max_m));
+    }
+    // The period must be a sum of spacings in [min, max]: some n with
+    // n min <= L <= n max.
+    const double n_max = std::floor(p.length_m / p.wall_spacing_min_m);
+    const double n_min = std::ceil(p.length_m / p.wall_spacing_max_m);
+    if (n_min > n_max || n_max < 1) {
+        check.fail({"pipe.length_m", "pipe.wall_spacing_min_m", "pipe.wall_spacing_max_m"},
+                   fmt::format("'pipe.length_m' = {} m cannot be divided into wall grain "
+                               "spacings in [{}, {}] m",
+                               p.length_m, p.wall_spacing_min_m, p.wall_spacing_max_m));
+    }
+}
+
+void check_fill(const Checker& check, const Config& c) {
+    const double wall = c.pipe.wall == WallKind::Rough ? c.pipe.wall_radius_m : 0.0;
+    const double free_area = c.pipe.length_m * (c.pipe.width_m - 2.0 * wall);
+    const double grain_area = std::numbers::pi * mean_square_radius(c);
+    const double max_count = std::floor(kMaxAreaFraction * free_area / grain_area);
+    if (c.grains.count > max_count) {
+        check.fail({"grains.count", "pipe.length_m", "pipe.width_m", "grains.radius_m"},
+                   fmt::format("'grains.count' = {}: more grains than fit in the pipe (at most "
+                               "{:.0f} cover {}% of its free area)",
+                               c.grains.count, max_count, 100 * kMaxAreaFraction));
+    }
+}
+
+void check_contact(const Checker& check, const Config& c) {
+    const auto& k = c.contact;
+    check.require(k.k_n > 0, "contact.k_n", "> 0", k.k_n);
+    check.require(k.gamma_n_per_s >= 0, "contact.gamma_n_per_s", ">= 0", k.gamma_n_per_s);
+    check.require(k.gamma_s_per_s >= 0, "contact.gamma_s_per_s", ">= 0", k.gamma_s_per_s);
+    check.require(k.mu >= 0, "contact.mu", ">= 0", k.mu);
+}
+
+void check_integration(const Checker& check, const Config& c) {
+    const auto& i = c.integration;
+    check.require(i.dt_s > 0, "integration.dt_s", "> 0", i.dt_s);
+    check.require(i.skin_rel > 0, "integration.skin_rel", "> 0", i.skin_rel);
+}
+
+template <std::size_t N>
+bool is_choice(const std::string& value, const std::array<std::string_view, N>& choices) {
+    for (const auto& c : choices)
+        if (c == value) return true;
+    return false;
+}
+
+void check_output(const Checker& check, const Config& c) {
+    const auto& o = c.output;
+    check.require(o.energies_every >= 1, "output.energies_every", ">= 1", o.energies_every);
+    check.require(o.density_every >= 1, "output.density_every", ">= 1", o.density_every);
+    check.require(o.density_bin_m > 0 && o.density_bin_m <= c.pipe.length_m, "output.density_bin_m",
+                  fmt::format("in (0, pipe.length_m = {}]", c.pipe.length_m), o.density_bin_m);
+    check.require(o.checkpoint_every >= 0, "output.checkpoint_every", ">= 0", o.checkpoint_every);
+    check.require(o.trajectory_every >= 0, "output.trajectory_every", ">= 0", o.trajectory_every);
+    check.require(is_choice(o.trajectory_format, kTrajectoryFormats), "output.trajectory_format",
+                  "one of \"vtk\", \"lammps\", \"both\"",
+                  fmt::format("\"{}\"", o.trajectory_format));
+    check.require(is_choice(o.figure_format, kFigureFormats), "output.figure_format",
+                  "one of \"png\", \"svg\", \"pdf\"", fmt::format("\"{}\"", o.figure_format));
+}
+
+}  // namespace
+
+double smallest_grain_radius(const Config& c) {
+    if (c.grains.distribution == RadiusDistribution::Monodisperse) return c.grains.radius_m;
+    return c.grains.radius_m * (1.0 - 3.0 * c.grains.radius_sigma_rel);
+}
+
+double largest_grain_radius(const Config& c) {
+    if (c.grains.distribution == RadiusDistribution::Monodisperse) return c.grains.radius_m;
+    return c.grains.radius_m * (1.0 + 3.0 * c.grains.radius_sigma_rel);
+}
+
+void validate(const Config& config) {
+    const Checker check(config);
+    check_finite(check, config);
+    check_scenario(check, config);
+    check_grains(check, config);
+    check_pipe(check, config);
+    check_fill(check, config);
+    check_contact(check, config);
+    check_integration(check, config);
+    check_output(check, config);
+}
+
+double typical_contact_time_s(const Config& c) {
+    const double m = sphere_mass(smallest_grain_radius(c), c.grains.density_kg_m3);
+    const double m_eff = m / 2.0;
+    const double k = c.contact.k_n;
+    return 3.218065 * std::pow(m_eff * m_eff / (k * k * kTypicalImpactSpeed_m_s), 0.2);
+}
+
+std::vector<std::string> collect_warnings(const Config& c) {
+    std::vector<std::string> warnings;
+    const double dt = c.integration.dt_s;
+    const double t_c = typical_contact_time_s(c);
+    if (t_c / dt < kMinStepsPerContact) {
+        warnings.push_back(fmt::format(
+            "'integration.dt_s' = {} s resolves a head-on contact of the smallest grains at {} "
+            "m/s (t_c = {:.3g} s) by only {:.1f} steps (want >= {}); reduce dt",
+            dt, kTypicalImpactSpeed_m_s, t_c, t_c / dt, kMinStepsPerContact));
+    }
+    const auto check_gamma = [&](std::string_view key, double gamma) {
+        if (gamma * dt > kMaxGammaDt)
+            warnings.push_back(
+                fmt::format("'{}' * 'integration.dt_s' = {:.3g} > {}: the damping "
+                            "is not resolved by the time step",
+                            key, gamma * dt, kMaxGammaDt));
+    };
+    check_gamma("contact.gamma_n_per_s", c.contact.gamma_n_per_s);
+    check_gamma("contact.gamma_s_per_s", c.contact.gamma_s_per_s);
+    return warnings;
+}
+
+}  // namespace granpipe

@@ -1,0 +1,5 @@
+# I/O layer: atomic files, state CSV, LAMMPS data files, numeric tables.
+granpipe_test(io_atomic_file_test SOURCES atomic_file_test.cpp LIBS granpipe_io LABELS unit)
+granpipe_test(io_csv_state_test SOURCES csv_state_test.cpp LIBS granpipe_io LABELS unit)
+granpipe_test(io_lammps_data_test SOURCES lammps_data_test.cpp LIBS granpipe_io LABELS unit)
+granpipe_test(io_csv_table_test SOURCES csv_table_test.cpp LIBS granpipe_io LABELS unit)
