@@ -12,7 +12,7 @@ add_library(granpipe_engine STATIC ${engine_sources})
 target_include_directories(granpipe_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(granpipe_engine PUBLIC granpipe_flags OpenMP::OpenMP_CXX)
 
-foreach(layer scenario io analysis render cli)
+foreach(layer scenario io analysis render run cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
   endif()

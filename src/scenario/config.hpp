@@ -77,6 +77,7 @@ struct OutputConfig {
     int density_every = 1000;              ///< steps between density-field rows
     double density_bin_m = 0.02;           ///< density bin length along x (m), 2R
     std::int64_t checkpoint_every = 50000; ///< steps between checkpoints (0: only at exit)
+    std::int64_t snapshot_every = 20000;   ///< steps between particle snapshots (0: off)
     int trajectory_every = 0;              ///< steps between trajectory frames (0: off)
     std::string trajectory_format = "vtk"; ///< "vtk", "lammps" or "both"
     bool figures = true;                   ///< draw figures at the end of the run

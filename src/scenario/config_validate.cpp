@@ -186,6 +186,7 @@ void check_output(const Checker& check, const Config& c) {
     check.require(o.density_bin_m > 0 && o.density_bin_m <= c.pipe.length_m, "output.density_bin_m",
                   fmt::format("in (0, pipe.length_m = {}]", c.pipe.length_m), o.density_bin_m);
     check.require(o.checkpoint_every >= 0, "output.checkpoint_every", ">= 0", o.checkpoint_every);
+    check.require(o.snapshot_every >= 0, "output.snapshot_every", ">= 0", o.snapshot_every);
     check.require(o.trajectory_every >= 0, "output.trajectory_every", ">= 0", o.trajectory_every);
     check.require(is_choice(o.trajectory_format, kTrajectoryFormats), "output.trajectory_format",
                   "one of \"vtk\", \"lammps\", \"both\"",

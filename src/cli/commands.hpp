@@ -1,0 +1,17 @@
+// The subcommands of `granpipe`. Each adds itself to the CLI11 app and sets the
+// function that runs it; main.cpp only dispatches and maps errors to exit codes.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace granpipe::cli {
+
+/// What a parsed subcommand runs; returns the process exit code.
+using Action = std::function<int()>;
+
+void add_run_command(CLI::App& app, Action& action);
+void add_scenario_commands(CLI::App& app, Action& action);  // scenarios, config
+void add_plot_command(CLI::App& app, Action& action);
+
+}  // namespace granpipe::cli

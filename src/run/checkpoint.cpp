@@ -1,0 +1,206 @@
+#include "run/checkpoint.hpp"
+
+#include <fmt/format.h>
+
+#include <cstring>
+#include <fstream>
+#include <iterator>
+
+#include "core/error.hpp"
+#include "io/atomic_file.hpp"
+
+namespace granpipe {
+
+namespace {
+
+constexpr char kMagic[12] = {'G', 'R', 'A', 'N', 'P', 'I', 'P', 'E', 'C', 'K', 'P', 'T'};
+
+std::uint64_t fnv1a(const std::string& bytes) {
+    std::uint64_t h = 0xcbf29ce484222325ULL;
+    for (unsigned char c : bytes) {
+        h ^= c;
+        h *= 0x100000001b3ULL;
+    }
+    return h;
+}
+
+class Writer {
+public:
+    template <typename T>
+    void pod(const T& v) {
+        buf_.append(reinterpret_cast<const char*>(&v), sizeof(T));
+    }
+    template <typename T>
+    void array(const std::vector<T>& v, std::size_t n) {
+        pod<std::uint64_t>(n);
+        buf_.append(reinterpret_cast<const char*>(v.data()), n * sizeof(T));
+    }
+    void text(const std::string& s) {
+        pod<std::uint64_t>(s.size());
+        buf_ += s;
+    }
+    const std::string& bytes() const { return buf_; }
+
+private:
+    std::string buf_;
+};
+
+class Reader {
+public:
+    Reader(const std::string& bytes, std::string name) : buf_(bytes), name_(std::move(name)) {}
+    template <typename T>
+    T pod() {
+        need(sizeof(T));
+        T v;
+        std::memcpy(&v, buf_.data() + pos_, sizeof(T));
+        pos_ += sizeof(T);
+        return v;
+    }
+    template <typename T>
+    void array(std::vector<T>& v, std::size_t expected) {
+        const auto n = pod<std::uint64_t>();
+        if (n != expected) {
+            throw InputError(fmt::format("{}: corrupt checkpoint (array of {} values, expected {})",
+                                         name_, n, expected));
+        }
+        need(n * sizeof(T));
+        v.resize(n);
+        std::memcpy(v.data(), buf_.data() + pos_, n * sizeof(T));
+        pos_ += n * sizeof(T);
+    }
+    std::string text() {
+        const auto n = pod<std::uint64_t>();
+        need(n);
+        std::string s = buf_.substr(pos_, n);
+        pos_ += n;
+        return s;
+    }
+    bool done() const { return pos_ == buf_.size(); }
+
+private:
+    void need(std::size_t n) const {
+        if (pos_ + n > buf_.size()) {
+            throw InputError(fmt::format("{}: corrupt checkpoint (payload ends early)", name_));
+        }
+    }
+    const std::string& buf_;
+    std::string name_;
+    std::size_t pos_ = 0;
+};
+
+// One list of the saved arrays, used by both directions so they cannot disagree.
+template <typename Visit>
+void visit_arrays(Particles& p, Visit&& visit) {
+    const std::size_t local = p.n_local(), grains = p.n_grains;
+    for (auto* a : {&p.x, &p.y, &p.vx, &p.vy, &p.omega, &p.radius, &p.mass}) visit(*a, local);
+    for (auto* a : {&p.ax, &p.ay, &p.x3, &p.y3, &p.x4, &p.y4, &p.x5, &p.y5, &p.angle, &p.alpha,
+                    &p.angle3, &p.inv_mass, &p.inv_inertia}) {
+        visit(*a, grains);
+    }
+    visit(p.id, grains);
+    visit(p.image, grains);
+}
+
+/// Copies every saved array (the local and per-grain ranges) from one store into another
+/// of the same sizes.
+void copy_saved_arrays(const Particles& from, Particles& to) {
+    std::vector<void*> sources;
+    visit_arrays(const_cast<Particles&>(from), [&](auto& a, std::size_t) { sources.push_back(&a); });
+    std::size_t k = 0;
+    visit_arrays(to, [&](auto& a, std::size_t n) {
+        const auto* src = static_cast<const std::remove_reference_t<decltype(a)>*>(sources[k++]);
+        std::copy(src->begin(), src->begin() + static_cast<std::ptrdiff_t>(n), a.begin());
+    });
+}
+
+}  // namespace
+
+Checkpoint capture_checkpoint(const Simulation& sim, std::string config_toml) {
+    Checkpoint c;
+    c.step = sim.step_count();
+    c.rebuilds = sim.neighbors().rebuilds();
+    c.config_toml = std::move(config_toml);
+    c.particles.resize(sim.particles().n_grains, sim.particles().n_walls);
+    copy_saved_arrays(sim.particles(), c.particles);
+    c.x_ref = sim.neighbors().x_ref();
+    c.y_ref = sim.neighbors().y_ref();
+    return c;
+}
+
+void write_checkpoint(const std::filesystem::path& path, const Checkpoint& ckpt) {
+    Writer w;
+    w.pod(ckpt.step);
+    w.pod(ckpt.rebuilds);
+    w.text(ckpt.config_toml);
+    w.pod<std::uint64_t>(ckpt.particles.n_grains);
+    w.pod<std::uint64_t>(ckpt.particles.n_walls);
+    Particles& p = const_cast<Particles&>(ckpt.particles);  // read only
+    visit_arrays(p, [&](auto& a, std::size_t n) { w.array(a, n); });
+    w.array(ckpt.x_ref, ckpt.x_ref.size());
+    w.array(ckpt.y_ref, ckpt.y_ref.size());
+
+    AtomicFile file(path);
+    std::ostream& out = file.stream();
+    out.write(kMagic, sizeof kMagic);
+    const std::uint32_t version = kCheckpointVersion;
+    const std::uint64_t size = w.bytes().size(), sum = fnv1a(w.bytes());
+    out.write(reinterpret_cast<const char*>(&version), sizeof version);
+    out.write(reinterpret_cast<const char*>(&size), sizeof size);
+    out.write(w.bytes().data(), static_cast<std::streamsize>(size));
+    out.write(reinterpret_cast<const char*>(&sum), sizeof sum);
+    file.commit();
+}
+
+Checkpoint read_checkpoint(const std::filesystem::path& path) {
+    const std::string name = path.string();
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(fmt::format("{}: cannot open checkpoint", name));
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    constexpr std::size_t head = sizeof kMagic + sizeof(std::uint32_t) + sizeof(std::uint64_t);
+    if (bytes.size() < head || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0) {
+        throw InputError(fmt::format("{}: not a granpipe checkpoint (bad magic)", name));
+    }
+    std::uint32_t version;
+    std::uint64_t size;
+    std::memcpy(&version, bytes.data() + sizeof kMagic, sizeof version);
+    std::memcpy(&size, bytes.data() + sizeof kMagic + sizeof version, sizeof size);
+    if (version != kCheckpointVersion) {
+        throw InputError(fmt::format("{}: checkpoint version {} (this granpipe reads version {})",
+                                     name, version, kCheckpointVersion));
+    }
+    if (bytes.size() != head + size + sizeof(std::uint64_t)) {
+        throw InputError(fmt::format("{}: truncated or padded checkpoint ({} bytes, expected {})",
+                                     name, bytes.size(), head + size + sizeof(std::uint64_t)));
+    }
+    const std::string payload = bytes.substr(head, size);
+    std::uint64_t stored;
+    std::memcpy(&stored, bytes.data() + head + size, sizeof stored);
+    if (stored != fnv1a(payload)) {
+        throw InputError(fmt::format("{}: checkpoint checksum mismatch (the file is corrupt)", name));
+    }
+
+    Reader r(payload, name);
+    Checkpoint c;
+    c.step = r.pod<std::int64_t>();
+    c.rebuilds = r.pod<std::int64_t>();
+    c.config_toml = r.text();
+    const auto grains = r.pod<std::uint64_t>();
+    const auto walls = r.pod<std::uint64_t>();
+    c.particles.resize(grains, walls);
+    visit_arrays(c.particles, [&](auto& a, std::size_t n) { r.array(a, n); });
+    r.array(c.x_ref, grains);
+    r.array(c.y_ref, grains);
+    if (!r.done()) throw InputError(fmt::format("{}: corrupt checkpoint (trailing bytes)", name));
+    return c;
+}
+
+Simulation restore_simulation(const Checkpoint& ckpt, const SimulationParams& params) {
+    Simulation sim(ckpt.particles, params);
+    // The constructor primed lists and motion history for a fresh start; put the saved
+    // state back over them.
+    copy_saved_arrays(ckpt.particles, sim.mutable_particles());
+    sim.restore(ckpt.step, ckpt.x_ref, ckpt.y_ref, ckpt.rebuilds);
+    return sim;
+}
+
+}  // namespace granpipe

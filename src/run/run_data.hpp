@@ -1,0 +1,44 @@
+// Reading a run directory back: the resolved scenario, the energy history, the density
+// field and the snapshots, for `granpipe plot` and `granpipe analyze`.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <vector>
+
+#include "io/particle_table.hpp"
+#include "scenario/config.hpp"
+
+namespace granpipe {
+
+struct EnergySeries {
+    std::vector<std::int64_t> step;
+    std::vector<double> time_s, e_kin, e_rot, e_axial, e_transverse;  ///< J
+};
+
+struct DensitySeries {
+    double length_m = 0.0, bin_width_m = 0.0;
+    std::vector<std::int64_t> step;
+    std::vector<double> time_s, x_com_m;
+    std::vector<std::vector<double>> phi;  ///< [sample][bin], area fraction
+};
+
+struct SnapshotFile {
+    std::int64_t step = 0;
+    std::filesystem::path path;
+};
+
+struct RunData {
+    std::filesystem::path directory;
+    Config config;
+    double total_grain_mass_kg = 0.0;  ///< from summary.json, else from final.csv
+};
+
+/// Throws InputError naming the file when the directory is not a run directory.
+RunData open_run(const std::filesystem::path& dir);
+EnergySeries read_energies(const RunData& run);
+DensitySeries read_density(const RunData& run);
+/// Snapshot files in step order (may be empty).
+std::vector<SnapshotFile> list_snapshots(const RunData& run);
+
+}  // namespace granpipe

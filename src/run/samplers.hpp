@@ -1,0 +1,51 @@
+// The time series a run records, one sampler per file. Each row depends only on the
+// state at its step (no accumulated state), so a resumed run writes the same rows.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <vector>
+
+#include "engine/simulation.hpp"
+#include "io/csv_table.hpp"
+#include "observe/density_field.hpp"
+#include "scenario/config.hpp"
+
+namespace granpipe {
+
+/// Free cross-section width of the pipe (m): between the wall grains' inner surfaces.
+double free_width_m(const Config& config);
+
+class Samplers {
+public:
+    /// New tables in `dir`, or (resume_step set) the tables continued after that step.
+    Samplers(const std::filesystem::path& dir, const Config& config,
+             std::optional<std::int64_t> resume_step);
+    /// Records whatever is due at the simulation's current step.
+    void sample(const Simulation& sim);
+    /// Makes every row so far durable (before a checkpoint).
+    void flush();
+    /// Renames the tables into place (the run ends).
+    void finish();
+    /// The translational kinetic energy at the last energy row (J), for progress.
+    double last_e_kin() const { return last_e_kin_; }
+
+    static constexpr int kProfileBins = 12;   ///< bins across the pipe for profile.csv
+    static constexpr int kWindows = 4;        ///< fixed windows for windows.csv
+    static constexpr int kWindowEvery = 10;   ///< steps between windows.csv rows
+
+private:
+    void sample_energies(const Simulation& sim);
+    void sample_density(const Simulation& sim);
+    void sample_profile(const Simulation& sim);
+    void sample_windows(const Simulation& sim);
+
+    Config config_;
+    DensityBins bins_;
+    double y_lo_, y_hi_, window_length_;
+    CsvTableWriter energies_, density_, profile_, windows_;
+    std::vector<double> row_, phi_;
+    double last_e_kin_ = 0.0;
+};
+
+}  // namespace granpipe

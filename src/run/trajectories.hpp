@@ -1,0 +1,33 @@
+// Trajectory frames for ParaView (VTK XML .vtp + .pvd) and OVITO (LAMMPS dump), written
+// every output.trajectory_every steps into trajectory/ (off when 0).
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+
+#include "engine/simulation.hpp"
+#include "io/lammps_dump.hpp"
+#include "io/vtk_trajectory.hpp"
+#include "scenario/config.hpp"
+
+namespace granpipe {
+
+class Trajectories {
+public:
+    Trajectories(const std::filesystem::path& dir, const Config& config,
+                 std::optional<std::int64_t> resume_step);
+    ~Trajectories();
+    void record(const Simulation& sim);
+    void flush();
+    void finish();
+
+private:
+    int every_;
+    double length_m_, width_m_;
+    std::unique_ptr<VtkTrajectoryWriter> vtk_;
+    std::unique_ptr<LammpsDumpWriter> dump_;
+    std::vector<std::uint32_t> ids_;
+};
+
+}  // namespace granpipe
