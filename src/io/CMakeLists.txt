@@ -1,10 +1,13 @@
-# I/O layer: crash-safe output files, state CSV, LAMMPS data files, numeric tables.
+# I/O layer: crash-safe output files, state CSV, LAMMPS data files, numeric tables,
+# trajectories (VTK XML for ParaView, LAMMPS dumps for OVITO).
 add_library(granpipe_io STATIC
   atomic_file.cpp
   csv_state.cpp
   csv_table.cpp
   lammps_data.cpp
-  number_text.cpp)
+  lammps_dump.cpp
+  number_text.cpp
+  vtk_trajectory.cpp)
 target_link_libraries(granpipe_io
   PUBLIC granpipe_engine
   PRIVATE fmt::fmt nlohmann_json::nlohmann_json granpipe_flags)
