@@ -10,7 +10,7 @@ foreach(layer ${engine_layers})
 endforeach()
 add_library(granpipe_engine STATIC ${engine_sources})
 target_include_directories(granpipe_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(granpipe_engine PUBLIC granpipe_flags OpenMP::OpenMP_CXX)
+target_link_libraries(granpipe_engine PUBLIC granpipe_flags OpenMP::OpenMP_CXX fmt::fmt)
 
 foreach(layer scenario io analysis render run cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)

@@ -1,0 +1,11 @@
+# Physics verification: every test compares the engine with an oracle computed
+# independently of it (analytic results, a fine RK4 integration, a brute-force
+# neighbour search). See docs/verification.md for each oracle, tolerance and the
+# numbers measured. Helpers: support/*.hpp (header-only).
+set(physics_unit_tests free_fall collision rolling contact_law conservation
+    integrator_order neighbor_oracle geometry determinism)
+foreach(t ${physics_unit_tests})
+  granpipe_test(physics_${t}_test SOURCES ${t}_test.cpp LIBS granpipe_engine fmt::fmt LABELS unit)
+endforeach()
+granpipe_test(physics_paper_small_test SOURCES paper_small_test.cpp LIBS granpipe_engine fmt::fmt
+              LABELS integration)
