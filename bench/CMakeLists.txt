@@ -3,6 +3,6 @@
 file(GLOB bench_sources ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 if(bench_sources)
   add_executable(granpipe_microbench ${bench_sources})
-  target_link_libraries(granpipe_microbench PRIVATE granpipe_engine benchmark::benchmark benchmark::benchmark_main granpipe_flags)
+  target_link_libraries(granpipe_microbench PRIVATE granpipe_engine fmt::fmt benchmark::benchmark benchmark::benchmark_main granpipe_flags)
   target_include_directories(granpipe_microbench PRIVATE ${PROJECT_SOURCE_DIR}/src)
 endif()

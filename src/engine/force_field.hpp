@@ -19,6 +19,13 @@ struct ForceFieldParams {
 };
 
 /// Zeroes and fills fx, fy, torque of every owned grain (ghost forces are folded in).
+/// Parallel (OpenMP) for large systems; the result is bit-identical for any thread count
+/// and to compute_forces_reference.
 void compute_forces(Particles& p, const NeighborList& neighbors, const ForceFieldParams& params);
+
+/// The plain serial loops (scatter into both partners of a pair): the oracle of
+/// compute_forces in tests and microbenchmarks.
+void compute_forces_reference(Particles& p, const NeighborList& neighbors,
+                              const ForceFieldParams& params);
 
 }  // namespace granpipe

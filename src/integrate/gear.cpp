@@ -1,6 +1,23 @@
 #include "integrate/gear.hpp"
 
+#include <cmath>
+
+#include "integrate/parallel_range.hpp"
+
 namespace granpipe {
+
+namespace {
+
+/// A higher Nordsieck derivative this small carries no information (it is 10^200 below
+/// anything physical; its contribution to x, v or a underflows), but once it decays into
+/// the subnormal range every operation on it costs ~100 cycles on x86. Flushing it to
+/// zero keeps the integrator on the fast path and leaves every normal-range value, and so
+/// positions and velocities, unchanged bit for bit (tests/perf/golden_test.cpp).
+constexpr double kNegligible = 1e-200;
+
+inline double flush_negligible(double v) { return std::fabs(v) < kNegligible ? 0.0 : v; }
+
+}  // namespace
 
 GearIntegrator::GearIntegrator(double dt_s, GearCoefficients c) : dt_(dt_s) {
     const double dt = dt_s;
@@ -21,51 +38,87 @@ GearIntegrator::GearIntegrator(double dt_s, GearCoefficients c) : dt_(dt_s) {
     }
 }
 
-void GearIntegrator::predict(Particles& p) const {
-    const std::size_t n = p.n_grains;
-    auto taylor = [&](double* __restrict x, double* __restrict v, double* __restrict a,
-                      double* __restrict d3, double* __restrict d4, const double* __restrict d5) {
-        for (std::size_t i = 0; i < n; ++i) {
-            x[i] += t1_ * v[i] + t2_ * a[i] + t3_ * d3[i] + t4_ * d4[i] + t5_ * d5[i];
-            v[i] += t1_ * a[i] + t2_ * d3[i] + t3_ * d4[i] + t4_ * d5[i];
-            a[i] += t1_ * d3[i] + t2_ * d4[i] + t3_ * d5[i];
-            d3[i] += t1_ * d4[i] + t2_ * d5[i];
-            d4[i] += t1_ * d5[i];
-        }
-    };
-    taylor(p.x.data(), p.vx.data(), p.ax.data(), p.x3.data(), p.x4.data(), p.x5.data());
-    taylor(p.y.data(), p.vy.data(), p.ay.data(), p.y3.data(), p.y4.data(), p.y5.data());
-    for (std::size_t i = 0; i < n; ++i) {
-        p.angle[i] += t1_ * p.omega[i] + t2_ * p.alpha[i] + t3_ * p.angle3[i];
-        p.omega[i] += t1_ * p.alpha[i] + t2_ * p.angle3[i];
-        p.alpha[i] += t1_ * p.angle3[i];
+namespace {
+
+// Taylor step of one coordinate's Nordsieck vector (unscaled derivatives), i in [b, e).
+void taylor_step(std::size_t b, std::size_t e, const double t[6], double* __restrict x,
+                 double* __restrict v, double* __restrict a, double* __restrict d3,
+                 double* __restrict d4, const double* __restrict d5) {
+    const double t1 = t[1], t2 = t[2], t3 = t[3], t4 = t[4], t5 = t[5];
+    for (std::size_t i = b; i < e; ++i) {
+        x[i] += t1 * v[i] + t2 * a[i] + t3 * d3[i] + t4 * d4[i] + t5 * d5[i];
+        v[i] += t1 * a[i] + t2 * d3[i] + t3 * d4[i] + t4 * d5[i];
+        a[i] += t1 * d3[i] + t2 * d4[i] + t3 * d5[i];
+        d3[i] += t1 * d4[i] + t2 * d5[i];
+        d4[i] += t1 * d5[i];
     }
 }
 
-void GearIntegrator::correct(Particles& p) const {
-    const std::size_t n = p.n_grains;
-    auto gear = [&](const double* __restrict f, double* __restrict x, double* __restrict v,
-                    double* __restrict a, double* __restrict d3, double* __restrict d4,
-                    double* __restrict d5) {
-        for (std::size_t i = 0; i < n; ++i) {
-            const double err = f[i] * p.inv_mass[i] - a[i];
-            x[i] += cp_[0] * err;
-            v[i] += cp_[1] * err;
-            a[i] += cp_[2] * err;
-            d3[i] += cp_[3] * err;
-            d4[i] += cp_[4] * err;
-            d5[i] += cp_[5] * err;
-        }
-    };
-    gear(p.fx.data(), p.x.data(), p.vx.data(), p.ax.data(), p.x3.data(), p.x4.data(), p.x5.data());
-    gear(p.fy.data(), p.y.data(), p.vy.data(), p.ay.data(), p.y3.data(), p.y4.data(), p.y5.data());
-    for (std::size_t i = 0; i < n; ++i) {
-        const double err = p.torque[i] * p.inv_inertia[i] - p.alpha[i];
-        p.angle[i] += cr_[0] * err;
-        p.omega[i] += cr_[1] * err;
-        p.alpha[i] += cr_[2] * err;
-        p.angle3[i] += cr_[3] * err;
+void taylor_step_rotation(std::size_t b, std::size_t e, const double t[6],
+                          double* __restrict angle, double* __restrict omega,
+                          double* __restrict alpha, const double* __restrict angle3) {
+    const double t1 = t[1], t2 = t[2], t3 = t[3];
+    for (std::size_t i = b; i < e; ++i) {
+        angle[i] += t1 * omega[i] + t2 * alpha[i] + t3 * angle3[i];
+        omega[i] += t1 * alpha[i] + t2 * angle3[i];
+        alpha[i] += t1 * angle3[i];
     }
+}
+
+// Corrector of one coordinate: err = F/m - a_predicted, each derivative moves by c_k err.
+void gear_correct(std::size_t b, std::size_t e, const double* c, const double* __restrict f,
+                  const double* __restrict inv_mass, double* __restrict x, double* __restrict v,
+                  double* __restrict a, double* __restrict d3, double* __restrict d4,
+                  double* __restrict d5) {
+    const double c0 = c[0], c1 = c[1], c2 = c[2], c3 = c[3], c4 = c[4], c5 = c[5];
+    for (std::size_t i = b; i < e; ++i) {
+        const double err = f[i] * inv_mass[i] - a[i];
+        x[i] += c0 * err;
+        v[i] += c1 * err;
+        a[i] += c2 * err;
+        d3[i] = flush_negligible(d3[i] + c3 * err);
+        d4[i] = flush_negligible(d4[i] + c4 * err);
+        d5[i] = flush_negligible(d5[i] + c5 * err);
+    }
+}
+
+void gear_correct_rotation(std::size_t b, std::size_t e, const double* c,
+                           const double* __restrict torque, const double* __restrict inv_inertia,
+                           double* __restrict angle, double* __restrict omega,
+                           double* __restrict alpha, double* __restrict angle3) {
+    const double c0 = c[0], c1 = c[1], c2 = c[2], c3 = c[3];
+    for (std::size_t i = b; i < e; ++i) {
+        const double err = torque[i] * inv_inertia[i] - alpha[i];
+        angle[i] += c0 * err;
+        omega[i] += c1 * err;
+        alpha[i] += c2 * err;
+        angle3[i] = flush_negligible(angle3[i] + c3 * err);
+    }
+}
+
+}  // namespace
+
+void GearIntegrator::predict(Particles& p) const {
+    const double t[6] = {1.0, t1_, t2_, t3_, t4_, t5_};
+    parallel_range(p.n_grains, [&](std::size_t b, std::size_t e) {
+        taylor_step(b, e, t, p.x.data(), p.vx.data(), p.ax.data(), p.x3.data(), p.x4.data(),
+                    p.x5.data());
+        taylor_step(b, e, t, p.y.data(), p.vy.data(), p.ay.data(), p.y3.data(), p.y4.data(),
+                    p.y5.data());
+        taylor_step_rotation(b, e, t, p.angle.data(), p.omega.data(), p.alpha.data(),
+                             p.angle3.data());
+    });
+}
+
+void GearIntegrator::correct(Particles& p) const {
+    parallel_range(p.n_grains, [&](std::size_t b, std::size_t e) {
+        gear_correct(b, e, cp_.data(), p.fx.data(), p.inv_mass.data(), p.x.data(), p.vx.data(),
+                     p.ax.data(), p.x3.data(), p.x4.data(), p.x5.data());
+        gear_correct(b, e, cp_.data(), p.fy.data(), p.inv_mass.data(), p.y.data(), p.vy.data(),
+                     p.ay.data(), p.y3.data(), p.y4.data(), p.y5.data());
+        gear_correct_rotation(b, e, cr_.data(), p.torque.data(), p.inv_inertia.data(),
+                              p.angle.data(), p.omega.data(), p.alpha.data(), p.angle3.data());
+    });
 }
 
 void GearIntegrator::initialise(Particles& p) const {

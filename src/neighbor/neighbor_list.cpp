@@ -174,6 +174,30 @@ void NeighborList::build_lists(const Particles& p) {
         std::sort(found.begin(), found.end());
         for (std::uint32_t b : found) wall_pairs_.push(static_cast<std::uint32_t>(g), b);
     }
+    build_contact_index(p);
+}
+
+void NeighborList::build_contact_index(const Particles& p) {
+    const std::size_t n = p.n_total();
+    // Offsets of rows in a list grouped by increasing i: counting, then a prefix sum.
+    auto row_offsets = [n](const std::vector<std::uint32_t>& keys, std::vector<std::uint32_t>& begin) {
+        begin.assign(n + 1, 0);
+        for (std::uint32_t k : keys) ++begin[k + 1];
+        for (std::size_t m = 0; m < n; ++m) begin[m + 1] += begin[m];
+    };
+    row_offsets(grain_pairs_.i, index_.own_begin);
+    row_offsets(wall_pairs_.i, index_.wall_begin);
+    row_offsets(grain_pairs_.j, index_.incoming_begin);
+    // Pairs by partner j, in increasing pair order (a stable counting sort).
+    index_.incoming.resize(grain_pairs_.size());
+    scratch_.assign(index_.incoming_begin.begin(), index_.incoming_begin.end() - 1);
+    for (std::size_t k = 0; k < grain_pairs_.size(); ++k) {
+        index_.incoming[scratch_[grain_pairs_.j[k]]++] = static_cast<std::uint32_t>(k);
+    }
+    index_.ghost_of.assign(p.n_grains, ContactIndex::kNoGhost);
+    for (std::size_t g = p.grain_ghost_begin(); g < n; ++g) {
+        index_.ghost_of[p.ghost_owner[g]] = static_cast<std::uint32_t>(g);
+    }
 }
 
 }  // namespace granpipe

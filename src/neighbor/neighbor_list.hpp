@@ -26,6 +26,17 @@ struct PairList {
     void push(std::uint32_t a, std::uint32_t b) { i.push_back(a); j.push_back(b); }
 };
 
+/// The pair lists indexed per particle, for the deterministic gather of contact forces
+/// (engine/force_field.cpp): for particle m, its grain pairs as i are
+/// [own_begin[m], own_begin[m + 1]), its grain pairs as j are incoming[incoming_begin[m] ..
+/// incoming_begin[m + 1]) in increasing pair order, its wall pairs are [wall_begin[m],
+/// wall_begin[m + 1]); ghost_of[i] is the grain ghost of owned grain i, or kNoGhost.
+/// Rebuilt with the lists; indices cover [0, n_total).
+struct ContactIndex {
+    static constexpr std::uint32_t kNoGhost = 0xffffffffu;
+    std::vector<std::uint32_t> own_begin, incoming_begin, incoming, wall_begin, ghost_of;
+};
+
 class NeighborList {
 public:
     /// length_m: periodic length L; skin_m: Verlet skin; max_radius_m: largest radius of
@@ -51,6 +62,7 @@ public:
 
     const PairList& grain_pairs() const { return grain_pairs_; }
     const PairList& wall_pairs() const { return wall_pairs_; }
+    const ContactIndex& contact_index() const { return index_; }
     const std::vector<double>& x_ref() const { return x_ref_; }
     const std::vector<double>& y_ref() const { return y_ref_; }
     std::int64_t rebuilds() const { return rebuilds_; }
@@ -63,9 +75,11 @@ private:
     void wrap_grains(Particles& p) const;
     void make_grain_ghosts(Particles& p) const;
     void build_lists(const Particles& p);
+    void build_contact_index(const Particles& p);
 
     double length_, skin_, reach_;
     PairList grain_pairs_, wall_pairs_;
+    ContactIndex index_;
     CellGrid grid_;
     std::vector<double> x_ref_, y_ref_;  // owned-grain positions at the last rebuild
     std::vector<std::uint32_t> scratch_;  // partners of one particle during a build

@@ -1,0 +1,157 @@
+#include "engine/bench_suite.hpp"
+
+#include <fmt/format.h>
+#include <omp.h>
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <ostream>
+
+#include "engine/system_builder.hpp"
+
+namespace granpipe {
+
+namespace {
+
+constexpr std::int64_t kPaperGrains = 600;
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+/// Median steps/s of `repetitions` timed blocks of `steps` steps, after one untimed block
+/// of steps / 5 (touches every page and settles the neighbour lists).
+double time_steps(Simulation& sim, std::int64_t steps, int repetitions) {
+    sim.run(std::max<std::int64_t>(1, steps / 5));
+    std::vector<double> rates;
+    for (int r = 0; r < repetitions; ++r) {
+        const auto t0 = std::chrono::steady_clock::now();
+        sim.run(steps);
+        const auto t1 = std::chrono::steady_clock::now();
+        rates.push_back(static_cast<double>(steps) / std::chrono::duration<double>(t1 - t0).count());
+    }
+    return median(rates);
+}
+
+BenchRow make_row(const char* system, const Simulation& sim, int threads, std::int64_t steps,
+                  double steps_per_s) {
+    BenchRow row;
+    row.system = system;
+    row.grains = static_cast<std::int64_t>(sim.particles().n_grains);
+    row.walls = static_cast<std::int64_t>(sim.particles().n_walls);
+    row.threads = threads;
+    row.steps = steps;
+    row.steps_per_s = steps_per_s;
+    row.grain_steps_per_s = steps_per_s * static_cast<double>(row.grains);
+    row.ns_per_grain_step = 1e9 / row.grain_steps_per_s;
+    row.peak_rss_bytes = peak_rss_bytes();
+    row.bytes_per_particle = row.peak_rss_bytes / static_cast<double>(row.grains + row.walls);
+    return row;
+}
+
+void print_header(std::ostream& out) {
+    out << fmt::format("{:<6} {:>9} {:>9} {:>3} {:>7} {:>11} {:>12} {:>8} {:>10} {:>9}\n", "system",
+                       "grains", "walls", "thr", "steps", "steps/s", "grain-st/s", "ns/g-st",
+                       "peak MiB", "B/part");
+}
+
+void print_row(std::ostream& out, const BenchRow& r) {
+    out << fmt::format("{:<6} {:>9} {:>9} {:>3} {:>7} {:>11.0f} {:>12.3e} {:>8.2f} {:>10.1f} {:>9.0f}\n",
+                       r.system, r.grains, r.walls, r.threads, r.steps, r.steps_per_s,
+                       r.grain_steps_per_s, r.ns_per_grain_step, r.peak_rss_bytes / 1048576.0,
+                       r.bytes_per_particle);
+    out.flush();
+}
+
+}  // namespace
+
+double peak_rss_bytes() {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return static_cast<double>(usage.ru_maxrss) * 1024.0;  // Linux: kilobytes
+}
+
+Simulation make_plug_flow_paper_system(std::int64_t warmup_steps) {
+    Simulation sim = make_simulation(Config{});
+    sim.run(warmup_steps);
+    return sim;
+}
+
+Simulation tile_along_axis(const Simulation& base, std::int64_t tiles) {
+    const Particles& b = base.particles();
+    const std::size_t ng = b.n_grains, nw = b.n_walls, k = static_cast<std::size_t>(tiles);
+    const double length = base.params().length_m;
+    Particles p;
+    p.resize(ng * k, nw * k);
+    for (std::size_t c = 0; c < k; ++c) {
+        const double shift = length * static_cast<double>(c);
+        for (std::size_t i = 0; i < ng; ++i) {
+            const std::size_t d = c * ng + i;
+            p.x[d] = b.x[i] + shift;
+            p.y[d] = b.y[i];
+            p.vx[d] = b.vx[i];
+            p.vy[d] = b.vy[i];
+            p.omega[d] = b.omega[i];
+            p.radius[d] = b.radius[i];
+            p.mass[d] = b.mass[i];
+            p.angle[d] = b.angle[i];
+            p.inv_mass[d] = b.inv_mass[i];
+            p.inv_inertia[d] = b.inv_inertia[i];
+            p.id[d] = static_cast<std::uint32_t>(d);
+            p.image[d] = 0;
+        }
+        for (std::size_t w = 0; w < nw; ++w) {
+            const std::size_t s = ng + w, d = ng * k + c * nw + w;
+            p.x[d] = b.x[s] + shift;
+            p.y[d] = b.y[s];
+            p.vx[d] = p.vy[d] = p.omega[d] = 0.0;
+            p.radius[d] = b.radius[s];
+            p.mass[d] = b.mass[s];
+        }
+    }
+    SimulationParams params = base.params();
+    params.length_m = length * static_cast<double>(tiles);
+    return Simulation(std::move(p), params);
+}
+
+std::vector<BenchRow> run_bench_suite(const BenchOptions& options, std::ostream& out) {
+    const int saved_threads = omp_get_max_threads();
+    std::vector<BenchRow> rows;
+    out << fmt::format("granpipe bench: Gear integrator, dt = 1e-5 s, plug-flow state after {} steps "
+                       "of the paper's run; OpenMP max threads {}\n",
+                       options.warmup_steps, saved_threads);
+    print_header(out);
+    Simulation paper = make_plug_flow_paper_system(options.warmup_steps);
+    auto steps_for = [&](std::int64_t grains) {
+        if (options.steps > 0) return options.steps;
+        return options.quick ? std::max<std::int64_t>(100, 20000000 / grains)
+                             : std::max<std::int64_t>(200, 120000000 / grains);
+    };
+    if (options.paper_row) {
+        for (int t : options.threads) {
+            omp_set_num_threads(t);
+            const std::int64_t steps = steps_for(kPaperGrains);  // the run continues
+            rows.push_back(make_row("paper", paper, t, steps, time_steps(paper, steps, 5)));
+            print_row(out, rows.back());
+        }
+    }
+    for (std::int64_t size : options.sizes) {
+        if (options.quick && size > 60000) continue;
+        const std::int64_t tiles = std::max<std::int64_t>(1, size / kPaperGrains);
+        for (int t : options.threads) {
+            omp_set_num_threads(t);
+            Simulation sim = tile_along_axis(paper, tiles);
+            const std::int64_t grains = tiles * kPaperGrains;
+            const std::int64_t steps = steps_for(grains);
+            const int repetitions = grains <= 60000 ? 3 : 1;
+            rows.push_back(make_row("tiled", sim, t, steps, time_steps(sim, steps, repetitions)));
+            print_row(out, rows.back());
+        }
+    }
+    omp_set_num_threads(saved_threads);
+    return rows;
+}
+
+}  // namespace granpipe

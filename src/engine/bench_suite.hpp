@@ -1,0 +1,54 @@
+// The standard speed benchmark behind `granpipe bench` (docs/performance.md): the paper's
+// system in the plug-flow regime, and longer pipes at the paper's density, timed for each
+// thread count. Prints a table and returns its rows.
+#pragma once
+
+#include <cstdint>
+#include <iosfwd>
+#include <vector>
+
+#include "engine/simulation.hpp"
+
+namespace granpipe {
+
+struct BenchOptions {
+    /// Grain counts of the pipe rows; each is the paper's plug-flow state (600 grains,
+    /// after warmup_steps) tiled sizes[k] / 600 times along the axis: the paper's density
+    /// and regime, pipe length L * sizes[k] / 600. Rounded to a multiple of 600.
+    std::vector<std::int64_t> sizes{6000, 60000, 600000, 6000000};
+    /// Timed steps per row; 0 picks max(200, 1.2e8 / grains) (quick: max(100, 2e7 / grains)).
+    std::int64_t steps = 0;
+    std::vector<int> threads{1, 2};  ///< OpenMP thread counts, one row each
+    bool quick = false;              ///< sizes up to 6e4 only, fewer steps
+    bool paper_row = true;           ///< also time the paper's 600-grain system itself
+    std::int64_t warmup_steps = 40000;  ///< steps of the paper's run before timing (plug flow)
+};
+
+struct BenchRow {
+    const char* system;              ///< "paper" or "tiled"
+    std::int64_t grains = 0;
+    std::int64_t walls = 0;          ///< wall grains
+    int threads = 1;
+    std::int64_t steps = 0;          ///< timed steps (per repetition)
+    double steps_per_s = 0;          ///< median over repetitions
+    double grain_steps_per_s = 0;
+    double ns_per_grain_step = 0;
+    double peak_rss_bytes = 0;       ///< process peak RSS after the row (getrusage)
+    double bytes_per_particle = 0;   ///< peak RSS / (grains + wall grains)
+};
+
+/// The paper's system (Config{}) after `warmup_steps` steps: the plug-flow regime.
+Simulation make_plug_flow_paper_system(std::int64_t warmup_steps);
+
+/// `tiles` copies of `base`'s grains and wall grains side by side along the axis, in a
+/// pipe `tiles` times as long (same width, density and flow state). The motion history
+/// restarts from the forces of the tiled state.
+Simulation tile_along_axis(const Simulation& base, std::int64_t tiles);
+
+/// Process peak resident set size (bytes).
+double peak_rss_bytes();
+
+/// Runs the suite, prints a table (one row per system and thread count) to `out`.
+std::vector<BenchRow> run_bench_suite(const BenchOptions& options, std::ostream& out);
+
+}  // namespace granpipe

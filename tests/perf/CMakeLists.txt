@@ -1,0 +1,6 @@
+# Performance-related correctness: the golden run of the default scenario (physics
+# unchanged by optimisation) and bit-identical results for any thread count.
+granpipe_test(test_perf_golden SOURCES golden_test.cpp LIBS granpipe_engine fmt::fmt LABELS integration)
+target_compile_definitions(test_perf_golden PRIVATE GRANPIPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+granpipe_test(test_perf_thread_determinism SOURCES thread_determinism_test.cpp
+              LIBS granpipe_engine fmt::fmt LABELS integration)
