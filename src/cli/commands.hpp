@@ -13,5 +13,6 @@ using Action = std::function<int()>;
 void add_run_command(CLI::App& app, Action& action);
 void add_scenario_commands(CLI::App& app, Action& action);  // scenarios, config
 void add_plot_command(CLI::App& app, Action& action);
+void add_bench_command(CLI::App& app, Action& action);
 
 }  // namespace granpipe::cli

@@ -1,0 +1,32 @@
+// `granpipe bench [--quick] [--sizes N,...] [--steps N] [--threads T,...]`: the standard
+// speed benchmark (docs/performance.md): steps/s, grain-steps/s, ns per grain-step,
+// peak memory and threads, for the paper's system and longer pipes.
+#include <iostream>
+#include <memory>
+
+#include "cli/commands.hpp"
+#include "engine/bench_suite.hpp"
+
+namespace granpipe::cli {
+
+void add_bench_command(CLI::App& app, Action& action) {
+    auto opt = std::make_shared<BenchOptions>();
+    auto* cmd = app.add_subcommand("bench", "Time the standard systems (docs/performance.md)");
+    cmd->add_flag("--quick", opt->quick, "sizes up to 6e4 grains, fewer steps (about a minute)");
+    cmd->add_option("--sizes", opt->sizes, "grain counts of the longer pipes (multiples of 600)")
+        ->delimiter(',')
+        ->check(CLI::PositiveNumber);
+    cmd->add_option("--steps", opt->steps, "timed steps per row (0: automatic)");
+    cmd->add_option("--threads", opt->threads, "OpenMP thread counts, one row each")
+        ->delimiter(',')
+        ->check(CLI::Range(1, 256));
+    cmd->add_flag("!--no-paper", opt->paper_row, "skip the paper's 600-grain system");
+    cmd->callback([&action, opt] {
+        action = [opt] {
+            run_bench_suite(*opt, std::cout);
+            return 0;
+        };
+    });
+}
+
+}  // namespace granpipe::cli
