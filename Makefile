@@ -10,7 +10,7 @@ CMAKE_FLAGS ?=
 # Debian 12 packages the build needs (see README.md, "Dependencies").
 DEB_PACKAGES := g++ cmake make pkg-config libtomlplusplus-dev libcli11-dev libfmt-dev \
   nlohmann-json3-dev libcairo2-dev libplplot-dev plplot-driver-cairo libfftw3-dev \
-  libgsl-dev libhdf5-dev libgtest-dev libgmock-dev libbenchmark-dev ffmpeg
+  libgsl-dev libgtest-dev libgmock-dev libbenchmark-dev ffmpeg
 
 .PHONY: all deps build run test test-fast asan validate bench format clean
 

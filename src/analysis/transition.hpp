@@ -1,6 +1,6 @@
 // The free-fall-to-plateau transition of the kinetic-energy history (Poschel 1994: E_k
 // follows free fall, then near 35,000 steps the flow turns unstable and E_k stays roughly
-// constant; see MODEL.md "What the paper reports", item 1).
+// constant; see docs/model.md "What the paper reports", item 1).
 #pragma once
 
 #include <cstdint>

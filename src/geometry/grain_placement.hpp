@@ -1,5 +1,5 @@
 // Initial grain positions: no overlap, spread homogeneously along the whole pipe
-// (MODEL.md, "Initial state"). Grains are packed lane by lane (lanes across the pipe,
+// (docs/model.md, "Initial state"). Grains are packed lane by lane (lanes across the pipe,
 // neighbouring lanes staggered), then the packing is stretched along x to fill L;
 // stretching never brings two grains closer, so no overlap appears, across the seam
 // included.

@@ -1,4 +1,4 @@
-// The rough pipe wall of MODEL.md ("Frame and geometry"): a row of fixed spheres along
+// The rough pipe wall of docs/model.md ("Frame and geometry"): a row of fixed spheres along
 // a periodic length L at random centre spacings drawn uniformly from [s_min, s_max],
 // including the wrap-around gap, so the wall is seamless across the period.
 #pragma once

@@ -1,4 +1,4 @@
-// Gear predictor-corrector (MODEL.md, "Integration"): 6 values for positions with the
+// Gear predictor-corrector (docs/model.md, "Integration"): 6 values for positions with the
 // coefficients for velocity-dependent forces (3/16, 251/360, 1, 11/18, 1/6, 1/60), 4 for
 // the angle (1/6, 5/6, 1, 1/3). The Nordsieck vector is stored unscaled (x, v, a, x3, x4,
 // x5: plain time derivatives), so observers read velocities directly; the predictor is the

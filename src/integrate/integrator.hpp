@@ -1,5 +1,5 @@
 // The two halves of a time step around the force evaluation. Both integrators of
-// MODEL.md ("Integration") fit this shape: predict, compute forces, correct.
+// docs/model.md ("Integration") fit this shape: predict, compute forces, correct.
 #pragma once
 
 #include "state/particles.hpp"

@@ -1,4 +1,4 @@
-// Energies and momenta of the mobile grains (MODEL.md, "What the paper reports", 1).
+// Energies and momenta of the mobile grains (docs/model.md, "What the paper reports", 1).
 #pragma once
 
 #include "state/particles.hpp"

@@ -1,11 +1,11 @@
-// The contact law of MODEL.md ("Contact law, with signs") as pure functions over a
+// The contact law of docs/model.md ("Contact law, with signs") as pure functions over a
 // contact frame. One law serves grain-grain, grain-wall-grain and grain-flat-wall
 // contacts; only the frame (and m_eff) differs.
 //
 // Conventions (docs/conventions.md): n points from j to i; t = (-n_y, n_x);
 // overlap xi = r_i + r_j - |d| > 0 in contact; v_n = (v_i - v_j).n (xi_dot = -v_n);
 // slip v_t = (v_i - v_j).t - (a_i w_i + a_j w_j). Force on i: F_N n + F_S t, on j the
-// opposite; torque on i: -a_i F_S, on j: -a_j F_S. The lever arm a is r (MODEL.md's
+// opposite; torque on i: -a_i F_S, on j: -a_j F_S. The lever arm a is r (docs/model.md's
 // default) or the distance to the contact point (ContactLaw::contact_point_arm).
 #pragma once
 
@@ -14,14 +14,14 @@
 
 namespace granpipe {
 
-/// Parameters of the law (MODEL.md, "Default parameters").
+/// Parameters of the law (docs/model.md, "Default parameters").
 struct ContactLaw {
     double k_n = 1e5;          ///< Hertz constant (N/m^1.5)
     double gamma_n = 3e3;      ///< normal damping rate (1/s), multiplied by m_eff
     double gamma_s = 3e3;      ///< tangential damping rate (1/s), multiplied by m_eff
     double mu = 0.5;           ///< Coulomb coefficient
     bool clamp_normal = false; ///< clamp F_N >= 0
-    /// Lever arm of the tangential force. false (MODEL.md, the paper): r_i. true: the
+    /// Lever arm of the tangential force. false (docs/model.md, the paper): r_i. true: the
     /// distance from the centre to the middle of the overlap, r_i - xi/2, which makes
     /// the total angular momentum (orbital + spin) exactly conserved in grain-grain
     /// contacts; the two differ by O(xi/R) ~ 0.5 %. The same arm enters the slip speed,

@@ -149,7 +149,7 @@ void render_spacetime_comoving(const DensityField& field, const std::filesystem:
     const DensityField comoving = to_comoving_frame(field);
     const std::string title =
         options.title.empty() ? "Density along the pipe, frame co-moving with the centre of mass" : options.title;
-    render_diagram(comoving, {-0.5 * field.pipe_length_m, x_label(options, "x − x#dcom#u")}, title, path,
+    render_diagram(comoving, {-0.5 * field.pipe_length_m, x_label(options, "(x − x#dcom#u)")}, title, path,
                    options);
 }
 

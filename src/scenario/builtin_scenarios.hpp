@@ -17,7 +17,7 @@ struct BuiltinScenario {
 };
 
 /// poschel1992 (the C++ defaults: the paper's run) and poschel1992-gauss (Gaussian
-/// radii, sigma = 0.1 R, MODEL.md). The same as scenarios/<name>.toml.
+/// radii, sigma = 0.1 R, docs/model.md). The same as scenarios/<name>.toml.
 const std::vector<BuiltinScenario>& builtin_scenarios();
 
 /// A built-in scenario by name, else the TOML file at that path (built-in names win).

@@ -1,4 +1,4 @@
-// The resolved parameters of one run: every number of MODEL.md, in SI units.
+// The resolved parameters of one run: every number of docs/model.md, in SI units.
 // A scenario file (TOML) maps one-to-one onto these structs; see docs/config.md for
 // every key, its unit, default and allowed range. Defaults are the paper's run.
 #pragma once

@@ -37,7 +37,7 @@ double largest_grain_radius(const Config& config);
 
 /// Duration of an elastic head-on Hertz contact between two of the smallest grains at
 /// kTypicalImpactSpeed_m_s (s): t_c = 3.218065 (m_eff^2 / (k_N^2 v))^(1/5), m_eff = m/2
-/// (MODEL.md, "Contact law").
+/// (docs/model.md, "Contact law").
 double typical_contact_time_s(const Config& config);
 
 /// Physics warnings (one line each): dt resolves a contact by fewer than

@@ -162,7 +162,7 @@ TEST(HeadOnCollision, DampedRestitutionMatchesFineIntegration) {
 }
 
 TEST(HeadOnCollision, SlowImpactsAreMoreInelastic) {
-    // MODEL.md: restitution falls as the impact speed falls (beta grows as v^(-1/5)).
+    // docs/model.md: restitution falls as the impact speed falls (beta grows as v^(-1/5)).
     double previous = 0.0;
     for (double v : {0.03, 0.1, 0.3, 1.0, 3.0}) {
         const Measured m = collide(Partner::Grain, v, 3e3, false, IntegratorKind::Gear);

@@ -1,7 +1,7 @@
 // Conservation laws of an isolated cluster (no gravity, no walls, far from the seam):
 // linear momentum to round-off always; total angular momentum (orbital + spin) to
 // round-off with the contact-point lever arm and velocity Verlet (whose drift and kick
-// each conserve it exactly), with a measured O(xi/R) drift for MODEL.md's arm r_i; the
+// each conserve it exactly), with a measured O(xi/R) drift for docs/model.md's arm r_i; the
 // energy of an elastic frictionless gas (kinetic + rotational + 2/5 k xi^2.5 per contact)
 // within measured bounds for both integrators.
 #include <gtest/gtest.h>
@@ -132,7 +132,7 @@ TEST(Conservation, AngularMomentumExactWithContactPointArm) {
 
 TEST(Conservation, AngularMomentumDriftBounded) {
     // Gear is not exactly conservative for quadratic invariants (truncation error), and
-    // MODEL.md's arm r_i breaks the exact torque balance by O(xi/R). Bounds: measured
+    // docs/model.md's arm r_i breaks the exact torque balance by O(xi/R). Bounds: measured
     // values (docs/verification.md) times about 3.
     const Drift gear_cp = run(IntegratorKind::Gear, true, true, true, kSteps);
     const Drift gear_r = run(IntegratorKind::Gear, true, true, false, kSteps);

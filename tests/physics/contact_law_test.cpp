@@ -1,6 +1,6 @@
-// The contact law of MODEL.md, sign by sign: the pure functions of physics/ on random
+// The contact law of docs/model.md, sign by sign: the pure functions of physics/ on random
 // frames, and the force loop (engine/force_field) on hand-built pairs whose forces and
-// torques are computed here by hand from MODEL.md's formulas.
+// torques are computed here by hand from docs/model.md's formulas.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -87,7 +87,7 @@ PairResult evaluate(const GrainSpec& gi, const GrainSpec& gj, const ContactLaw& 
 
 TEST(ContactLaw, HandComputedContactPinsEverySign) {
     // Grain i to the right of j (n = (1, 0), t = (0, 1)), i moving up at u, no spin.
-    // MODEL.md: v_n = 0, v_t = u, F_N = k xi^1.5, F_S = -min(gamma_S m_eff u, mu F_N).
+    // docs/model.md: v_n = 0, v_t = u, F_N = k xi^1.5, F_S = -min(gamma_S m_eff u, mu F_N).
     const double xi = 1e-4, u = 0.2;
     const ContactLaw law = law_default();
     const GrainSpec j{.x = 0.5, .y = 0.025};
@@ -142,7 +142,7 @@ TEST(ContactLaw, ApproachingPairFeelsTheDashpotAndSpinEntersTheSlip) {
 
 TEST(ContactLaw, MeshedGearsDoNotSlip) {
     // r_i w_i = -r_j w_j and no relative translation: v_t = 0, so no tangential force
-    // and no torque (MODEL.md). Radii 0.01 and 0.02, spins 2 and -1: exactly meshed.
+    // and no torque (docs/model.md). Radii 0.01 and 0.02, spins 2 and -1: exactly meshed.
     for (double phi : {0.0, 0.7, 2.1, 4.0}) {
         const double ri = 0.01, rj = 0.02, dist = ri + rj - 2e-4;
         const GrainSpec j{.x = 0.5, .y = 0.03, .vx = 0.1, .vy = -0.05, .omega = -1.0, .radius = rj};

@@ -1,4 +1,4 @@
-// The paper's run in small (MODEL.md, "What the paper reports", 1): the default Config
+// The paper's run in small (docs/model.md, "What the paper reports", 1): the default Config
 // (poschel1992) for 60,000 steps. The grains first fall freely, E_k = 1/2 M (g t)^2; the
 // flow then brakes, E_k peaks and falls; the rotational energy stays small.
 #include <gtest/gtest.h>

@@ -189,7 +189,7 @@ TEST(Warnings, TypicalContactTimeMatchesTheTwoBodyProblem) {
     const double m = 4.0 / 3.0 * M_PI * std::pow(c.grains.radius_m, 3) * c.grains.density_kg_m3;
     const double expected = integrated_contact_time(m / 2.0, c.contact.k_n, 1.0);
     EXPECT_NEAR(typical_contact_time_s(c), expected, 1e-3 * expected);
-    EXPECT_NEAR(typical_contact_time_s(c), 1.73e-4, 0.01e-4);  // MODEL.md: about 18 steps
+    EXPECT_NEAR(typical_contact_time_s(c), 1.73e-4, 0.01e-4);  // docs/model.md: about 18 steps
 }
 
 TEST(Warnings, CoarseTimeStep) {

@@ -1,4 +1,4 @@
-// Independent fine integration of the normal two-body problem (MODEL.md, contact law):
+// Independent fine integration of the normal two-body problem (docs/model.md, contact law):
 //   m_in xi'' = -F_N,  F_N = k xi^1.5 + gamma m_eff xi'   (xi' = -v_n)
 // m_in is the inertial mass of the relative motion (m_eff for two grains, m_grain for a
 // grain hitting an immovable wall grain); m_eff is the mass in the dashpot, which for a

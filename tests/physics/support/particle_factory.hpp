@@ -1,5 +1,5 @@
 // Builds Particles by hand for the physics tests, independently of system_builder:
-// masses from m = 4/3 pi r^3 rho (MODEL.md), inertia I = f m r^2 with f = 2/5 (sphere)
+// masses from m = 4/3 pi r^3 rho (docs/model.md), inertia I = f m r^2 with f = 2/5 (sphere)
 // or 1/2 (disc), and small lookup helpers that match grains by their stable id (the
 // engine may reorder its arrays).
 #pragma once
