@@ -68,9 +68,7 @@ int run(const RunOptions& opt) {
         if (!request.resume) fs::remove_all(request.directory);
         throw;
     }
-    Config shown = request.config;
-    if (request.resume) shown.scenario.name = request.directory.filename().string();
-    print_summary(request.directory, outcome, shown);
+    print_summary(request.directory, outcome, outcome.config);
     return outcome.exit_code;
 }
 

@@ -16,6 +16,10 @@ int main(int argc, char** argv) {
     cli::add_run_command(app, action);
     cli::add_scenario_commands(app, action);
     cli::add_plot_command(app, action);
+    cli::add_analyze_command(app, action);
+    cli::add_stats_command(app, action);
+    cli::add_twin_command(app, action);
+    cli::add_ensemble_commands(app, action);
     cli::add_bench_command(app, action);
     try {
         app.parse(argc, argv);

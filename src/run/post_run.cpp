@@ -1,18 +1,35 @@
 #include "run/post_run.hpp"
 
 #include <cstdio>
+#include <exception>
 
+#include "run/analysis_figures.hpp"
+#include "run/analysis_report.hpp"
 #include "run/figures.hpp"
 
 namespace granpipe {
 
 void post_run(const std::filesystem::path& run_dir, bool figures, bool analysis, bool quiet,
               const std::string& figure_format) {
-    (void)analysis;  // wired to `granpipe analyze` once it lands
+    nlohmann::json report;
+    if (analysis) {
+        // First, so the energy figure can mark the transition. Sections that lack data say
+        // so inside analysis.json; anything else is reported but does not fail the run.
+        try {
+            report = write_run_analysis(run_dir);
+            if (!quiet) std::fprintf(stderr, "granpipe: analysis in %s/analysis.json\n", run_dir.c_str());
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "granpipe: warning: analysis failed: %s\n", e.what());
+        }
+    }
     if (figures) {
         FigureRequest request;
         request.format = figure_format;
-        const auto files = make_figures(run_dir, request);
+        auto files = make_figures(run_dir, request);
+        if (!report.is_null()) {
+            const auto more = make_analysis_figures(run_dir, report, figure_format);
+            files.insert(files.end(), more.begin(), more.end());
+        }
         if (!quiet) std::fprintf(stderr, "granpipe: %zu figures in %s/figures\n", files.size(), run_dir.c_str());
     }
 }

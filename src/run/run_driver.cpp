@@ -98,6 +98,7 @@ RunOutcome execute_run(const RunRequest& request) {
     write_file_atomically(dir / run_files::kConfig, config_toml);
 
     RunOutcome outcome;
+    outcome.config = config;
     outcome.first_step = sim->step_count();
     const std::int64_t last = std::max(config.scenario.steps, outcome.first_step);
     Samplers samplers(dir, config, resume_step);

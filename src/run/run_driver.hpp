@@ -32,6 +32,7 @@ struct RunOutcome {
     std::int64_t first_step = 0;  ///< the step the run started from
     std::int64_t last_step = 0;   ///< the step it reached
     double wall_s = 0.0;          ///< seconds spent stepping
+    Config config;                ///< the configuration the run used (from the checkpoint on resume)
 };
 
 /// Runs the request. Throws InputError for bad input discovered while building.

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "io_test_util.hpp"
+#include "support/input_error_util.hpp"
 
 namespace granpipe {
 namespace {

@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "core/random.hpp"
-#include "io_test_util.hpp"
+#include "support/input_error_util.hpp"
 
 namespace granpipe {
 namespace {

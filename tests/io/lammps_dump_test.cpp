@@ -10,7 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "io_test_util.hpp"
+#include "support/input_error_util.hpp"
 
 namespace granpipe {
 namespace {

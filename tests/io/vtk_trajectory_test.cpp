@@ -12,7 +12,7 @@
 #include <stdexcept>
 
 #include "io/number_text.hpp"
-#include "io_test_util.hpp"
+#include "support/input_error_util.hpp"
 
 namespace granpipe {
 namespace {

@@ -10,7 +10,7 @@
 #include "scenario/config_loader.hpp"
 #include "scenario/config_validate.hpp"
 #include "scenario/config_writer.hpp"
-#include "scenario_test_util.hpp"
+#include "support/input_error_util.hpp"
 
 namespace granpipe {
 namespace {

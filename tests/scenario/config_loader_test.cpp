@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "scenario_test_util.hpp"
+#include "support/input_error_util.hpp"
 
 namespace granpipe {
 namespace {

@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "scenario/config_loader.hpp"
-#include "scenario_test_util.hpp"
+#include "support/input_error_util.hpp"
 
 namespace granpipe {
 namespace {

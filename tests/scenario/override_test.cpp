@@ -3,7 +3,7 @@
 
 #include "scenario/config_loader.hpp"
 #include "scenario/config_validate.hpp"
-#include "scenario_test_util.hpp"
+#include "support/input_error_util.hpp"
 
 namespace granpipe {
 namespace {

@@ -1,4 +1,4 @@
-// Helpers for the io tests: expecting an InputError with a given message, and
+// Test helpers shared by the io and scenario tests: expecting an InputError with a given message, and
 // a scratch directory.
 #pragma once
 

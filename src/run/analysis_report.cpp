@@ -1,0 +1,402 @@
+#include "run/analysis_report.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <numbers>
+
+#include "analysis/autocorrelation.hpp"
+#include "analysis/log_histogram.hpp"
+#include "analysis/plug_tracking.hpp"
+#include "analysis/plugs.hpp"
+#include "analysis/power_law_analysis.hpp"
+#include "analysis/spatial_spectrum.hpp"
+#include "analysis/spectrum.hpp"
+#include "analysis/stats.hpp"
+#include "analysis/transition.hpp"
+#include "analysis/velocity_profile.hpp"
+#include "core/error.hpp"
+#include "io/atomic_file.hpp"
+#include "run/analysis_inputs.hpp"
+#include "run/run_data.hpp"
+#include "run/run_files.hpp"
+#include "run/samplers.hpp"
+
+namespace granpipe {
+
+namespace fs = std::filesystem;
+namespace ga = granpipe::analysis;
+using nlohmann::json;
+
+namespace {
+
+/// Runs one section; a section that lacks data reports why instead of failing the rest.
+template <typename Fn>
+json section(Fn&& fn) {
+    try {
+        json j = fn();
+        if (!j.contains("available")) j["available"] = true;
+        return j;
+    } catch (const std::exception& e) {
+        return unavailable(e.what());
+    }
+}
+
+json summary_of(std::span<const double> x) {
+    if (x.empty()) return json{{"n", 0}};
+    return json{{"n", x.size()}, {"mean", ga::mean(x)}, {"std", x.size() > 1 ? ga::stddev(x) : 0.0},
+                {"median", ga::median(x)}, {"min", *std::min_element(x.begin(), x.end())},
+                {"max", *std::max_element(x.begin(), x.end())}};
+}
+
+struct Regime {
+    std::int64_t start_step = 0;
+    std::string criterion;
+};
+
+// ---- 1. transition ----------------------------------------------------------------
+
+json transition_section(const RunData& run, const EnergySeries& e, Regime& regime) {
+    ga::TransitionParams p;
+    p.total_mass_kg = run.total_grain_mass_kg;
+    p.gravity_m_s2 = run.config.integration.gravity_m_s2;
+    const ga::Transition t = ga::detect_transition(e.step, e.time_s, e.e_kin, e.e_rot, p);
+    json j = t;
+    j["criterion"] = fmt::format(
+        "departure: first sample with e_kin < (1 - {}) * 1/2 M (g t)^2 for {} consecutive samples; "
+        "peak: maximum of e_kin; plateau: t >= t_peak + {} (t_end - t_peak)",
+        p.tolerance, p.min_consecutive, p.settle_fraction);
+    j["total_grain_mass_kg"] = p.total_mass_kg;
+    if (t.departed) {
+        regime.start_step = t.peak_step;
+        regime.criterion = "density samples at or after the kinetic-energy peak";
+    }
+    return j;
+}
+
+// ---- decorrelation of the density field -------------------------------------------
+
+struct Decorrelation {
+    std::size_t lag_samples = 1;
+    bool reached = false;
+    std::vector<double> rho;  ///< bin-averaged autocorrelation of phi
+};
+
+Decorrelation density_decorrelation(const ga::DensityField& f, double level) {
+    Decorrelation d;
+    const std::size_t n = f.n_samples(), nb = f.n_bins();
+    if (n < 4) return d;
+    d.rho.assign(n / 2, 0.0);
+    std::vector<double> series(n);
+    std::size_t used = 0;
+    for (std::size_t b = 0; b < nb; ++b) {
+        for (std::size_t s = 0; s < n; ++s) series[s] = f.phi[s][b];
+        if (ga::variance(series) <= 0.0) continue;
+        const std::vector<double> r = ga::autocorrelation(series);
+        for (std::size_t k = 0; k < d.rho.size(); ++k) d.rho[k] += r[k];
+        ++used;
+    }
+    if (used == 0) return d;
+    for (double& r : d.rho) r /= static_cast<double>(used);
+    d.lag_samples = d.rho.size();
+    for (std::size_t k = 1; k < d.rho.size(); ++k) {
+        if (d.rho[k] < level) {
+            d.lag_samples = k;
+            d.reached = true;
+            break;
+        }
+    }
+    return d;
+}
+
+/// Velocity of the density pattern: for each pair of successive profiles, the shift (in
+/// bins, within +-nb/4) that maximises their periodic cross-correlation (means removed),
+/// divided by the time between them. Independent of the plug criterion and the tracking.
+json pattern_velocity(const ga::DensityField& f) {
+    const std::size_t n = f.n_samples(), nb = f.n_bins();
+    std::vector<double> v;
+    const long max_shift = static_cast<long>(nb / 4);
+    for (std::size_t s = 0; s + 1 < n; ++s) {
+        const double ma = ga::mean(f.phi[s]), mb = ga::mean(f.phi[s + 1]);
+        double best = -std::numeric_limits<double>::infinity();
+        long best_shift = 0;
+        for (long k = -max_shift; k <= max_shift; ++k) {
+            double c = 0.0;
+            for (std::size_t b = 0; b < nb; ++b) {
+                const std::size_t bb = static_cast<std::size_t>((static_cast<long>(b) + k + static_cast<long>(nb)) % static_cast<long>(nb));
+                c += (f.phi[s][b] - ma) * (f.phi[s + 1][bb] - mb);
+            }
+            if (c > best) best = c, best_shift = k;
+        }
+        const double dt = f.time_s[s + 1] - f.time_s[s];
+        if (dt > 0) v.push_back(static_cast<double>(best_shift) * f.bin_width_m / dt);
+    }
+    json j = summary_of(v);
+    if (v.size() >= 2) j["standard_error"] = ga::stddev(v) / std::sqrt(static_cast<double>(v.size()));
+    j["method"] = "shift maximising the cross-correlation of successive density profiles";
+    return j;
+}
+
+// ---- 2. plugs ---------------------------------------------------------------------
+
+ga::PlugParams plug_params(const RunData& run, const AnalysisOptions& o) {
+    ga::PlugParams p;
+    p.threshold = o.plug_threshold;
+    p.pipe_width_m = free_width_m(run.config);
+    p.grain_radius_m = run.config.grains.radius_m;
+    return p;
+}
+
+json plugs_section(const RunData& run, const ga::DensityField& f, const AnalysisOptions& o) {
+    if (f.n_samples() < 2) throw InputError("fewer than 2 density samples in the plug regime");
+    const ga::PlugParams pp = plug_params(run, o);
+    std::vector<double> counts, lengths, grains, phis;
+    for (const auto& phi : f.phi) {
+        const auto plugs = ga::find_plugs(phi, f.bin_width_m, pp);
+        counts.push_back(static_cast<double>(plugs.size()));
+        for (const auto& p : plugs) {
+            lengths.push_back(p.length_m);
+            grains.push_back(p.grains);
+            phis.push_back(p.mean_phi);
+        }
+    }
+    const ga::PlugTracking tr = ga::track_plugs(f, pp);
+    json j;
+    j["criterion"] = pp;
+    j["criterion"]["text"] = fmt::format(
+        "a bin of width {:.4g} m is dense if phi >= {}; runs of dense bins with gaps of at most {} bin "
+        "merged; plugs shorter than {} bins dropped",
+        f.bin_width_m, pp.threshold, pp.merge_gap_bins, pp.min_bins);
+    j["samples"] = f.n_samples();
+    j["count_per_sample"] = summary_of(counts);
+    j["length_m"] = summary_of(lengths);
+    j["grains"] = summary_of(grains);
+    j["mean_phi"] = summary_of(phis);
+    // The plugs of the last sample, with the velocity of the track each belongs to.
+    const auto last = ga::find_plugs(f.phi.back(), f.bin_width_m, pp);
+    json listed = json::array();
+    for (const auto& p : last) {
+        json q{{"centre_m", p.centre_m}, {"length_m", p.length_m}, {"grains", p.grains}, {"mean_phi", p.mean_phi}};
+        double best = std::numeric_limits<double>::infinity();
+        for (const auto& t : tr.tracks) {
+            if (t.time_s.back() != f.time_s.back()) continue;
+            const double d = std::fabs(ga::minimal_image(t.position_m.back() - p.centre_m, f.pipe_length_m()));
+            if (d < best) {
+                best = d;
+                q["velocity_m_s"] = t.mean_velocity_m_s;
+                q["track_id"] = t.id;
+            }
+        }
+        listed.push_back(q);
+    }
+    j["last_sample"] = json{{"step", f.step.back()}, {"plugs", listed}};
+    std::vector<double> life_all, life_done, track_v;
+    for (const auto& t : tr.tracks) {
+        if (t.time_s.size() < 2) continue;
+        life_all.push_back(t.lifetime_s);
+        if (!t.censored) life_done.push_back(t.lifetime_s);
+        if (std::isfinite(t.mean_velocity_m_s)) track_v.push_back(t.mean_velocity_m_s);
+    }
+    json tj = tr;
+    tj["lifetime_s_all"] = summary_of(life_all);
+    tj["lifetime_s_uncensored"] = summary_of(life_done);
+    tj["track_velocity_m_s"] = summary_of(track_v);
+    j["tracking"] = tj;
+    j["velocity"] = json{{"plug_m_s", tr.plug_velocity_m_s},
+                         {"plug_error_m_s", tr.plug_velocity_error_m_s},
+                         {"com_m_s", tr.com_velocity_m_s},
+                         {"relative_m_s", tr.relative_velocity_m_s},
+                         {"plug_over_com", tr.plug_velocity_m_s / tr.com_velocity_m_s},
+                         {"pattern_m_s", pattern_velocity(f)}};
+    j["events"] = json{{"merges", tr.n_merges}, {"splits", tr.n_splits},
+                       {"nucleations", tr.n_nucleations}, {"dissolutions", tr.n_dissolutions}};
+    return j;
+}
+
+// ---- 3. distances -----------------------------------------------------------------
+
+json distances_section(const RunData& run, const ga::DensityField& f, const Decorrelation& dec,
+                       const AnalysisOptions& o) {
+    if (f.n_samples() < 2) throw InputError("fewer than 2 density samples in the plug regime");
+    const ga::PlugParams pp = plug_params(run, o);
+    const std::size_t stride = std::max<std::size_t>(1, dec.lag_samples);
+    std::vector<double> d;
+    std::size_t used = 0;
+    for (std::size_t s = 0; s < f.n_samples(); s += stride) {
+        const auto plugs = ga::find_plugs(f.phi[s], f.bin_width_m, pp);
+        const auto ds = ga::plug_distances(plugs, f.pipe_length_m());
+        d.insert(d.end(), ds.begin(), ds.end());
+        ++used;
+    }
+    const std::int64_t dstep = f.n_samples() >= 2 ? f.step[1] - f.step[0] : 0;
+    json j;
+    j["decorrelation"] = json{
+        {"method", fmt::format("first lag where the bin-averaged autocorrelation of phi drops below {:.4g}",
+                               o.decorrelation_level)},
+        {"lag_samples", stride},
+        {"lag_steps", static_cast<std::int64_t>(stride) * dstep},
+        {"reached", dec.reached}};
+    j["samples_used"] = used;
+    j["n"] = d.size();
+    j["pipe_length_m"] = f.pipe_length_m();
+    j["summary_m"] = summary_of(d);
+    if (o.keep_distance_values) j["values_m"] = d;
+    if (d.size() >= 2) j["log_histogram"] = ga::log_histogram(d);
+    j["fit"] = section([&] {
+        ga::PowerLawAnalysisParams p;
+        p.fit.min_tail = o.min_tail;
+        p.gof.n_bootstrap = o.n_bootstrap;
+        p.gof.seed = o.bootstrap_seed;
+        p.xmax = f.pipe_length_m();
+        if (d.size() < o.min_tail) {
+            throw InputError(fmt::format("{} decorrelated distances, fewer than the {} a power-law fit needs "
+                                         "(pool seeds: granpipe ensemble)", d.size(), o.min_tail));
+        }
+        return json(ga::analyze_power_law(d, p));
+    });
+    return j;
+}
+
+// ---- 4. spatial spectrum -----------------------------------------------------------
+
+json spatial_section(const ga::DensityField& f, const Decorrelation& dec) {
+    ga::SpatialPeakParams p;
+    const double m = static_cast<double>(f.n_samples()) / static_cast<double>(std::max<std::size_t>(1, dec.lag_samples));
+    p.effective_samples = std::max(1.0, m);
+    json j = ga::spatial_power_spectrum(f.phi, f.bin_width_m, p);
+    j["effective_samples"] = p.effective_samples;
+    j["test"] = fmt::format(
+        "largest ordinate m* against the mean of {} neighbours each side; F(2M, 2 n_nb M) with M = {:.1f} "
+        "decorrelated profiles; global p = 1-(1-p_local)^K over the K candidate modes; dominant if p_global < {}",
+        p.neighbours, p.effective_samples, p.significance);
+    return j;
+}
+
+// ---- 5. spectrum in time -----------------------------------------------------------
+
+json time_spectrum_section(const RunData& run, std::int64_t first_step) {
+    const WindowSeries w = read_windows(run);
+    std::vector<std::vector<double>> counts(w.count.size());
+    std::vector<double> t;
+    for (std::size_t i = 0; i < w.step.size(); ++i) {
+        if (w.step[i] < first_step) continue;
+        t.push_back(w.time_s[i]);
+        for (std::size_t k = 0; k < w.count.size(); ++k) counts[k].push_back(w.count[k][i]);
+    }
+    if (t.size() < 64) throw InputError(fmt::format("{} window samples after the transition, fewer than 64", t.size()));
+    const double dt = (t.back() - t.front()) / static_cast<double>(t.size() - 1);
+    ga::Psd avg;
+    for (std::size_t k = 0; k < counts.size(); ++k) {
+        const ga::Psd p = ga::welch_psd(counts[k], dt);
+        if (k == 0) {
+            avg = p;
+        } else {
+            for (std::size_t i = 0; i < avg.power.size(); ++i) avg.power[i] += p.power[i];
+            avg.n_segments += p.n_segments;
+        }
+    }
+    for (double& v : avg.power) v /= static_cast<double>(counts.size());
+    const ga::SpectralSlope s = ga::fit_spectral_slope_auto(avg);
+    json j;
+    j["window_length_m"] = w.window_length_m;
+    j["windows"] = counts.size();
+    j["samples"] = t.size();
+    j["dt_s"] = dt;
+    j["first_step"] = first_step;
+    j["psd"] = avg;
+    j["slope"] = s;
+    const double z = s.alpha_error > 0 ? (s.alpha - 4.0 / 3.0) / s.alpha_error : 0.0;
+    j["vs_four_thirds"] = json{{"alpha_reference", 4.0 / 3.0}, {"z", z}, {"consistent_2sigma", std::fabs(z) < 2.0},
+                               {"note", "alpha_error is the OLS error of the log-binned fit (optimistic)"}};
+    return j;
+}
+
+// ---- 6. velocity profile -----------------------------------------------------------
+
+json profile_section(const RunData& run, std::int64_t first_step) {
+    const ProfileSeries p = read_profile(run);
+    const std::size_t nb = p.vx_m_s.empty() ? 0 : p.vx_m_s.front().size();
+    const double h = (p.y_hi_m - p.y_lo_m) / static_cast<double>(std::max<std::size_t>(nb, 1));
+    std::vector<double> y, v;
+    std::size_t samples = 0;
+    for (std::size_t s = 0; s < p.step.size(); ++s) {
+        if (p.step[s] < first_step) continue;
+        ++samples;
+        for (std::size_t b = 0; b < nb; ++b) {
+            if (p.count[s][b] <= 0) continue;
+            y.push_back(p.y_lo_m + (static_cast<double>(b) + 0.5) * h);
+            v.push_back(p.vx_m_s[s][b]);
+        }
+    }
+    ga::VelocityProfileParams vp;
+    vp.y_min_m = p.y_lo_m;
+    vp.y_max_m = p.y_hi_m;
+    vp.n_bins = nb;
+    json j = ga::velocity_profile(y, v, vp);
+    j["samples"] = samples;
+    j["first_step"] = first_step;
+    j["method"] = "per-sample bin means of profile.csv pooled; error bars from their scatter over samples";
+    return j;
+}
+
+}  // namespace
+
+json unavailable(const std::string& reason) { return json{{"available", false}, {"reason", reason}}; }
+
+json analyze_run_directory(const fs::path& dir, const AnalysisOptions& o) {
+    const RunData run = open_run(dir);
+    const Config& c = run.config;
+    json out;
+    out["granpipe_version"] = GRANPIPE_VERSION;
+    const EnergySeries e = read_energies(run);
+    out["run"] = json{{"directory", dir.string()}, {"scenario", c.scenario.name}, {"seed", c.scenario.seed},
+                      {"steps", e.step.empty() ? 0 : e.step.back()}, {"dt_s", c.integration.dt_s},
+                      {"grains", c.grains.count}, {"grain_radius_m", c.grains.radius_m},
+                      {"radius_distribution", c.grains.distribution == RadiusDistribution::Gaussian ? "gaussian" : "monodisperse"},
+                      {"pipe_length_m", c.pipe.length_m}, {"pipe_width_m", c.pipe.width_m},
+                      {"free_width_m", free_width_m(c)}, {"total_grain_mass_kg", run.total_grain_mass_kg}};
+    out["options"] = json{{"plug_threshold", o.plug_threshold}, {"n_bootstrap", o.n_bootstrap},
+                          {"bootstrap_seed", o.bootstrap_seed}, {"min_tail", o.min_tail},
+                          {"decorrelation_level", o.decorrelation_level}};
+
+    Regime regime;
+    regime.start_step = e.step.empty() ? 0 : e.step.back() / 2;
+    regime.criterion = "no transition detected: the later half of the run";
+    out["transition"] = section([&] { return transition_section(run, e, regime); });
+    out["regime"] = json{{"start_step", regime.start_step}, {"criterion", regime.criterion}};
+
+    DensitySeries d;
+    ga::DensityField f;
+    Decorrelation dec;
+    bool have_density = false;
+    std::string density_problem;
+    try {
+        d = read_density(run);
+        f = density_field_from(d, regime.start_step);
+        dec = density_decorrelation(f, o.decorrelation_level);
+        have_density = f.n_samples() >= 2;
+        if (!have_density) density_problem = fmt::format("{} density samples after step {}", f.n_samples(), regime.start_step);
+    } catch (const std::exception& ex) {
+        density_problem = ex.what();
+    }
+    if (have_density) {
+        out["plugs"] = section([&] { return plugs_section(run, f, o); });
+        out["distances"] = section([&] { return distances_section(run, f, dec, o); });
+        out["spatial_spectrum"] = section([&] { return spatial_section(f, dec); });
+    } else {
+        for (const char* k : {"plugs", "distances", "spatial_spectrum"}) out[k] = unavailable(density_problem);
+    }
+    out["time_spectrum"] = section([&] { return time_spectrum_section(run, regime.start_step); });
+    out["velocity_profile"] = section([&] { return profile_section(run, regime.start_step); });
+    return out;
+}
+
+json write_run_analysis(const fs::path& dir, const AnalysisOptions& o) {
+    json j = analyze_run_directory(dir, o);
+    write_file_atomically(dir / run_files::kAnalysis, j.dump(1) + "\n");
+    return j;
+}
+
+}  // namespace granpipe

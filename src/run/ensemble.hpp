@@ -1,0 +1,45 @@
+// `granpipe ensemble` and `granpipe compare`: independent seeds of one scenario, run in
+// parallel, each analysed (analysis.json), then pooled (ensemble.json): means with
+// standard errors across seeds (independent, so SE = std/sqrt(n)), distances between
+// plugs pooled over seeds for one CSN fit, time spectra averaged over seeds. Two
+// ensembles are compared observable by observable (Welch t on per-seed values, KS on
+// the pooled distances), with a Bonferroni-corrected family-wise verdict.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "run/analysis_report.hpp"
+#include "scenario/config.hpp"
+
+namespace granpipe {
+
+struct EnsembleRequest {
+    Config config;                    ///< the scenario; scenario.seed is replaced per run
+    std::filesystem::path directory;  ///< created: seed-<S>/ per seed, ensemble.json, figures/
+    std::size_t seeds = 16;
+    std::uint64_t first_seed = 1;     ///< seeds first_seed .. first_seed + seeds - 1
+    std::size_t jobs = 2;             ///< runs in parallel
+    AnalysisOptions per_seed;         ///< analysis of each seed (fewer bootstrap replicates)
+    AnalysisOptions pooled;           ///< the pooled power-law fit
+    bool figures = true;              ///< pooled figures in DIR/figures
+    bool quiet = false;
+};
+
+/// Runs, analyses and pools; writes and returns DIR/ensemble.json.
+nlohmann::json run_ensemble(const EnsembleRequest& request);
+
+/// Pools per-seed analysis.json documents (the part of run_ensemble after the runs).
+nlohmann::json pool_analyses(const std::vector<nlohmann::json>& analyses, const AnalysisOptions& pooled);
+
+/// Reads DIR/ensemble.json (InputError if missing or malformed).
+nlohmann::json read_ensemble(const std::filesystem::path& dir);
+
+/// Compares two ensemble.json documents; `significance` is the family-wise level,
+/// split over the tests made (Bonferroni).
+nlohmann::json compare_ensembles(const nlohmann::json& a, const nlohmann::json& b, double significance = 0.05);
+
+}  // namespace granpipe

@@ -1,0 +1,208 @@
+// The analysis commands through the CLI: `analyze` on a short real run writes every
+// section with sane values; `stats powerlaw` recovers a Pareto exponent and rejects bad
+// input with exit status 2; `twin` shows the separation growing; `ensemble` pools seeds;
+// `compare` tells synthetic ensembles apart (and not identical distributions).
+#include <gtest/gtest.h>
+#include <fmt/format.h>
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <string>
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+std::string bin() {
+    const char* b = std::getenv("GRANPIPE_BIN");
+    return b ? b : "granpipe";
+}
+
+fs::path scratch(const std::string& name) {
+    const fs::path d = fs::temp_directory_path() / fmt::format("granpipe-commands-{}-{}", name, ::getpid());
+    fs::remove_all(d);
+    fs::create_directories(d);
+    return d;
+}
+
+/// Runs `granpipe ARGS` (stdout to `out` if given); returns the exit status.
+int granpipe(const std::string& args, const fs::path& out = {}) {
+    std::string cmd = bin() + " " + args;
+    cmd += out.empty() ? " > /dev/null 2>&1" : fmt::format(" > '{}' 2>/dev/null", out.string());
+    const int status = std::system(cmd.c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+json read_json(const fs::path& p) {
+    std::ifstream in(p);
+    return json::parse(in);
+}
+
+/// A shared 60,000-step default run (the transition happens near 25,000 steps).
+const fs::path& short_run() {
+    static const fs::path dir = [] {
+        const fs::path d = scratch("run") / "r";
+        EXPECT_EQ(granpipe(fmt::format("run --steps 60000 --out '{}' -q --no-figures", d.string())), 0);
+        return d;
+    }();
+    return dir;
+}
+
+}  // namespace
+
+TEST(AnalyzeCommand, RunWritesAnalysisWithEverySection) {
+    const json j = read_json(short_run() / "analysis.json");  // written by `run` itself
+    for (const char* k : {"run", "transition", "regime", "plugs", "distances", "spatial_spectrum", "time_spectrum",
+                          "velocity_profile"}) {
+        EXPECT_TRUE(j.contains(k)) << k;
+    }
+    const json& t = j["transition"];
+    ASSERT_TRUE(t["available"].get<bool>());
+    EXPECT_TRUE(t["departed"].get<bool>());
+    EXPECT_GT(t["peak_step"].get<int>(), 15000);
+    EXPECT_LT(t["peak_step"].get<int>(), 60000);
+    EXPECT_LE(t["departure_step"].get<int>(), t["peak_step"].get<int>());
+    EXPECT_GT(t["plateau_e_kin"]["mean"].get<double>(), 0.0);
+    EXPECT_LT(t["plateau_rot_over_kin"]["mean"].get<double>(), 0.5);  // E_r stays small
+    ASSERT_TRUE(j["plugs"]["available"].get<bool>());
+    EXPECT_GT(j["plugs"]["count_per_sample"]["mean"].get<double>(), 1.0);
+    EXPECT_GT(j["plugs"]["velocity"]["com_m_s"].get<double>(), 0.0);  // falling along +x
+    ASSERT_TRUE(j["distances"]["available"].get<bool>());
+    EXPECT_GT(j["distances"]["n"].get<int>(), 10);
+    EXPECT_TRUE(j["distances"]["fit"].contains("available"));  // fitted or says why not
+    const json& ts = j["time_spectrum"];
+    ASSERT_TRUE(ts["available"].get<bool>());
+    EXPECT_GT(ts["slope"]["alpha"].get<double>(), 0.0);
+    EXPECT_GT(ts["slope"]["f_hi_hz"].get<double>(), ts["slope"]["f_lo_hz"].get<double>());
+    ASSERT_TRUE(j["velocity_profile"]["available"].get<bool>());
+    EXPECT_GT(j["velocity_profile"]["constant_m_s"].get<double>(), 0.0);
+    ASSERT_TRUE(j["spatial_spectrum"]["available"].get<bool>());
+    EXPECT_GT(j["spatial_spectrum"]["peak_wavelength_m"].get<double>(), 0.0);
+}
+
+TEST(AnalyzeCommand, ReanalysisWithOptionsAndFigures) {
+    const fs::path d = short_run();
+    ASSERT_EQ(granpipe(fmt::format("analyze '{}' --bootstrap 50 --threshold 0.7", d.string())), 0);
+    const json j = read_json(d / "analysis.json");
+    EXPECT_DOUBLE_EQ(j["options"]["plug_threshold"].get<double>(), 0.7);
+    for (const char* f : {"plug_distances.png", "time_spectrum.png", "velocity_profile.png", "spatial_spectrum.png", "energy.png"}) {
+        EXPECT_TRUE(fs::exists(d / "figures" / f)) << f;
+    }
+}
+
+TEST(AnalyzeCommand, MissingDataIsReportedInsteadOfFailing) {
+    const fs::path d = scratch("tiny") / "r";
+    ASSERT_EQ(granpipe(fmt::format("run --steps 3000 --out '{}' -q --no-figures", d.string())), 0);
+    // Still free fall: no transition; and a power-law fit that cannot have its tail.
+    ASSERT_EQ(granpipe(fmt::format("analyze '{}' --no-figures --min-tail 100000", d.string())), 0);
+    const json j = read_json(d / "analysis.json");
+    EXPECT_FALSE(j["transition"]["departed"].get<bool>());
+    EXPECT_NE(j["regime"]["criterion"].get<std::string>().find("no transition"), std::string::npos);
+    const json& dist = j["distances"];
+    const json& why = dist["available"].get<bool>() ? dist["fit"] : dist;
+    EXPECT_FALSE(why["available"].get<bool>());
+    EXPECT_FALSE(why["reason"].get<std::string>().empty());
+    EXPECT_EQ(granpipe("analyze /nonexistent/run/dir"), 2);
+}
+
+TEST(AnalyzeCommand, NoAnalysisFlag) {
+    const fs::path d = scratch("noanalysis") / "r";
+    ASSERT_EQ(granpipe(fmt::format("run --steps 2000 --out '{}' -q --no-figures --no-analysis", d.string())), 0);
+    EXPECT_FALSE(fs::exists(d / "analysis.json"));
+}
+
+TEST(StatsCommand, PowerlawRecoversParetoExponent) {
+    const fs::path d = scratch("stats");
+    std::mt19937_64 rng(42);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    {
+        std::ofstream out(d / "pareto.txt");
+        out << "# Pareto, alpha = 2.5, x_min = 1\n";
+        for (int i = 0; i < 3000; ++i) out << fmt::format("{:.17g}\n", std::pow(1.0 - u(rng), -1.0 / 1.5));
+    }
+    ASSERT_EQ(granpipe(fmt::format("stats powerlaw '{}' --bootstrap 100", (d / "pareto.txt").string()), d / "fit.json"), 0);
+    const json j = read_json(d / "fit.json");
+    EXPECT_NEAR(j["power_law"]["alpha"].get<double>(), 2.5, 0.15);
+    EXPECT_GT(j["goodness_of_fit"]["p_value"].get<double>(), 0.1);  // not rejected
+    EXPECT_NE(j["verdict"].get<std::string>(), "rejected");
+    EXPECT_TRUE(j.contains("vs_exponential"));
+    EXPECT_TRUE(j.contains("truncated_power_law"));
+    {
+        std::ofstream out(d / "bad.txt");
+        out << "1.0\nabc\n";
+    }
+    EXPECT_EQ(granpipe(fmt::format("stats powerlaw '{}'", (d / "bad.txt").string())), 2);
+    EXPECT_EQ(granpipe(fmt::format("stats powerlaw '{}'", (d / "missing.txt").string())), 2);
+}
+
+TEST(TwinCommand, SeparationGrows) {
+    const fs::path d = scratch("twin") / "t";
+    ASSERT_EQ(granpipe(fmt::format("twin --steps 30000 --epsilon 1e-9 --out '{}' -q --no-figures --no-analysis", d.string())), 0);
+    const json j = read_json(d / "twin.json");
+    EXPECT_NEAR(j["initial_separation"].get<double>(), 1e-9, 1e-12);
+    EXPECT_GT(j["final_separation"].get<double>(), 1e3 * j["initial_separation"].get<double>());
+    ASSERT_TRUE(j["divergence"]["available"].get<bool>());
+    EXPECT_GT(j["divergence"]["rate_per_s"].get<double>(), 0.0);
+    EXPECT_TRUE(fs::exists(d / "separation.csv"));
+    EXPECT_TRUE(fs::exists(d / "a" / "energies.csv"));
+    EXPECT_TRUE(fs::exists(d / "b" / "density.csv"));
+    EXPECT_EQ(granpipe(fmt::format("twin --steps 100 --epsilon -1 --out '{}'", (d / "x").string())), 2);
+}
+
+TEST(EnsembleCommand, PoolsSeeds) {
+    const fs::path d = scratch("ensemble") / "e";
+    ASSERT_EQ(granpipe(fmt::format("ensemble --seeds 2 --jobs 2 --steps 40000 --seed-bootstrap 20 --bootstrap 50 --out '{}' -q "
+                                   "--no-figures", d.string())),
+              0);
+    const json j = read_json(d / "ensemble.json");
+    EXPECT_EQ(j["n_seeds"].get<int>(), 2);
+    EXPECT_EQ(j["per_seed"]["peak_step"].size(), 2u);
+    EXPECT_EQ(j["summary"]["plateau_e_kin_J"]["n"].get<int>(), 2);
+    EXPECT_GT(j["pooled"]["distances"]["n"].get<int>(), 0);
+    EXPECT_TRUE(fs::exists(d / "seed-0001" / "analysis.json"));
+    EXPECT_TRUE(fs::exists(d / "seed-0002" / "analysis.json"));
+}
+
+namespace {
+
+void write_synthetic(const fs::path& dir, double shift, std::uint64_t seed) {
+    fs::create_directories(dir);
+    std::mt19937_64 rng(seed);
+    std::normal_distribution<double> n(1.0, 0.1);
+    std::exponential_distribution<double> ex(1.0 / (0.3 + shift));
+    json e;
+    e["scenario"] = fmt::format("synthetic-{}", shift);
+    e["n_seeds"] = 16;
+    for (int i = 0; i < 16; ++i) {
+        e["per_seed"]["plateau_e_kin_J"].push_back(n(rng) + shift);
+        e["per_seed"]["peak_step"].push_back(30000 + 1000 * n(rng));
+    }
+    for (int i = 0; i < 800; ++i) e["pooled"]["distances"]["values_m"].push_back(ex(rng));
+    std::ofstream(dir / "ensemble.json") << e.dump();
+}
+
+}  // namespace
+
+TEST(CompareCommand, SyntheticEnsembles) {
+    const fs::path d = scratch("compare");
+    write_synthetic(d / "a", 0.0, 1);
+    write_synthetic(d / "a2", 0.0, 2);
+    write_synthetic(d / "shifted", 0.5, 3);
+    ASSERT_EQ(granpipe(fmt::format("compare '{}' '{}'", (d / "a").string(), (d / "a2").string()), d / "same.json"), 0);
+    const json same = read_json(d / "same.json");
+    EXPECT_FALSE(same["different"].get<bool>());
+    EXPECT_EQ(same["n_tests"].get<int>(), 3);
+    ASSERT_EQ(granpipe(fmt::format("compare '{}' '{}'", (d / "a").string(), (d / "shifted").string()), d / "diff.json"), 0);
+    const json diff = read_json(d / "diff.json");
+    EXPECT_TRUE(diff["different"].get<bool>());
+    EXPECT_TRUE(diff["tests"]["plateau_e_kin_J"]["different_bonferroni"].get<bool>());
+    EXPECT_TRUE(diff["tests"]["distance_distribution"]["different_bonferroni"].get<bool>());
+    EXPECT_FALSE(diff["tests"]["peak_step"]["different_bonferroni"].get<bool>());
+    EXPECT_EQ(granpipe(fmt::format("compare '{}' '{}'", (d / "a").string(), (d / "nothing.json").string())), 2);
+}
