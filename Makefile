@@ -12,7 +12,7 @@ DEB_PACKAGES := g++ cmake make pkg-config libtomlplusplus-dev libcli11-dev libfm
   nlohmann-json3-dev libcairo2-dev libplplot-dev plplot-driver-cairo libfftw3-dev \
   libgsl-dev libgtest-dev libgmock-dev libbenchmark-dev ffmpeg
 
-.PHONY: all deps build run test test-fast asan validate bench format clean
+.PHONY: all deps build run test asan validate bench reproduce format clean
 
 all: build
 
@@ -46,8 +46,10 @@ test: deps
 
 asan: deps
 	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=Debug -DGRANPIPE_WERROR=ON -DGRANPIPE_SANITIZE=ON $(CMAKE_FLAGS)
-	cmake --build $(ASAN_BUILD) -j $(JOBS)
-	cd $(ASAN_BUILD) && ctest --output-on-failure -j $(JOBS) -L unit
+	cmake --build $(ASAN_BUILD) -j $(JOBS) --target \
+	  $$(cd $(ASAN_BUILD) && ctest -N -L unit | awk '/Test +#/ {print $$3}')
+	cd $(ASAN_BUILD) && LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitizer/lsan.supp \
+	  UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j $(JOBS) -L unit
 
 # Long validation runs (minutes to hours); not part of CI.
 validate: build
@@ -55,6 +57,17 @@ validate: build
 
 bench: build
 	./$(BUILD)/granpipe bench
+
+# The measurements of docs/reproduction.md (about 5 minutes on 2 cores) into repro/.
+REPRO ?= repro
+reproduce: build
+	rm -rf $(REPRO) && mkdir -p $(REPRO)
+	./$(BUILD)/granpipe run poschel1992 --out $(REPRO)/run -q
+	./$(BUILD)/granpipe twin poschel1992 --epsilon 1e-9 --out $(REPRO)/twin -q
+	./$(BUILD)/granpipe ensemble poschel1992 --seeds 8 --jobs 2 --out $(REPRO)/ens-mono
+	./$(BUILD)/granpipe ensemble poschel1992-gauss --seeds 8 --jobs 2 --out $(REPRO)/ens-gauss
+	./$(BUILD)/granpipe compare $(REPRO)/ens-mono $(REPRO)/ens-gauss > $(REPRO)/compare.json
+	@echo "granpipe: measurements in $(REPRO)/ (see docs/reproduction.md)"
 
 format:
 	find src tests bench -name '*.cpp' -o -name '*.hpp' | xargs clang-format -i

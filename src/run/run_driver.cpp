@@ -91,7 +91,6 @@ RunOutcome execute_run(const RunRequest& request) {
         fs::remove(dir / run_files::kSummary);  // the run is incomplete again
     } else {
         sim.emplace(start_simulation(config));
-        if (request.prepare) request.prepare(*sim);
     }
     if (request.total_steps) config.scenario.steps = *request.total_steps;
     const std::string config_toml = to_toml(config);

@@ -5,14 +5,11 @@
 
 #include <cstdint>
 #include <filesystem>
-#include <functional>
 #include <optional>
 
 #include "scenario/config.hpp"
 
 namespace granpipe {
-
-class Simulation;
 
 struct RunRequest {
     Config config;                      ///< resolved and validated
@@ -22,9 +19,6 @@ struct RunRequest {
     bool quiet = false;                 ///< no progress output
     bool figures = true;                ///< draw figures at the end
     bool analysis = true;               ///< run the analysis at the end
-    /// Applied to a new run's simulation before its first step (e.g. the twin run's
-    /// perturbation); call Simulation::reinitialise() after editing particles.
-    std::function<void(Simulation&)> prepare;
 };
 
 struct RunOutcome {
