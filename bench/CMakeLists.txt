@@ -1,8 +1,10 @@
-# Google Benchmark microbenchmarks (contact kernel, neighbour search, integrator).
-# Whole-run speed targets live in `granpipe bench`; see docs/performance.md.
-file(GLOB bench_sources ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-if(bench_sources)
-  add_executable(granpipe_microbench ${bench_sources})
-  target_link_libraries(granpipe_microbench PRIVATE granpipe_engine fmt::fmt benchmark::benchmark benchmark::benchmark_main granpipe_flags)
-  target_include_directories(granpipe_microbench PRIVATE ${PROJECT_SOURCE_DIR}/src)
-endif()
+# Google Benchmark microbenchmarks (contact kernel, neighbour search, integrator), and a
+# stand-alone driver of the whole-run suite behind `granpipe bench` (the same
+# run_bench_suite, without the CLI; see docs/performance.md).
+add_executable(granpipe_microbench ${CMAKE_CURRENT_SOURCE_DIR}/micro_engine.cpp)
+target_link_libraries(granpipe_microbench PRIVATE granpipe_engine fmt::fmt benchmark::benchmark benchmark::benchmark_main granpipe_flags)
+target_include_directories(granpipe_microbench PRIVATE ${PROJECT_SOURCE_DIR}/src)
+
+add_executable(granpipe_bench_suite ${CMAKE_CURRENT_SOURCE_DIR}/suite_main.cpp)
+target_link_libraries(granpipe_bench_suite PRIVATE granpipe_engine fmt::fmt granpipe_flags)
+target_include_directories(granpipe_bench_suite PRIVATE ${PROJECT_SOURCE_DIR}/src)

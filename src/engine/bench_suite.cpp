@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <omp.h>
 #include <sys/resource.h>
+#include <time.h>
 
 #include <algorithm>
 #include <chrono>
@@ -21,23 +22,40 @@ double median(std::vector<double> v) {
     return v.empty() ? 0.0 : v[v.size() / 2];
 }
 
+double process_cpu_s() {
+    timespec ts{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+struct Rates {
+    double wall, cpu;  // steps per second of wall-clock time, of process CPU time
+};
+
 /// Median steps/s of `repetitions` timed blocks of `steps` steps, after one untimed block
-/// of steps / 5 (touches every page and settles the neighbour lists).
-double time_steps(Simulation& sim, std::int64_t steps, int repetitions) {
+/// of steps / 5 (touches every page and settles the neighbour lists). Also per second of
+/// CPU time of the process (all threads): on a loaded machine, the one-thread figure that
+/// does not count the time the thread was descheduled.
+Rates time_steps(Simulation& sim, std::int64_t steps, int repetitions) {
     sim.run(std::max<std::int64_t>(1, steps / 5));
-    std::vector<double> rates;
+    std::vector<double> wall, cpu;
     for (int r = 0; r < repetitions; ++r) {
         const auto t0 = std::chrono::steady_clock::now();
+        const double c0 = process_cpu_s();
         sim.run(steps);
+        const double c1 = process_cpu_s();
         const auto t1 = std::chrono::steady_clock::now();
-        rates.push_back(static_cast<double>(steps) / std::chrono::duration<double>(t1 - t0).count());
+        wall.push_back(static_cast<double>(steps) / std::chrono::duration<double>(t1 - t0).count());
+        cpu.push_back(static_cast<double>(steps) / std::max(c1 - c0, 1e-9));
     }
-    return median(rates);
+    return {median(wall), median(cpu)};
 }
 
 BenchRow make_row(const char* system, const Simulation& sim, int threads, std::int64_t steps,
-                  double steps_per_s) {
+                  Rates rates) {
+    const double steps_per_s = rates.wall;
     BenchRow row;
+    row.cpu_steps_per_s = rates.cpu;
     row.system = system;
     row.grains = static_cast<std::int64_t>(sim.particles().n_grains);
     row.walls = static_cast<std::int64_t>(sim.particles().n_walls);
@@ -52,16 +70,17 @@ BenchRow make_row(const char* system, const Simulation& sim, int threads, std::i
 }
 
 void print_header(std::ostream& out) {
-    out << fmt::format("{:<6} {:>9} {:>9} {:>3} {:>7} {:>11} {:>12} {:>8} {:>10} {:>9}\n", "system",
-                       "grains", "walls", "thr", "steps", "steps/s", "grain-st/s", "ns/g-st",
-                       "peak MiB", "B/part");
+    out << fmt::format("{:<6} {:>9} {:>9} {:>3} {:>7} {:>11} {:>12} {:>8} {:>10} {:>9} {:>11}\n",
+                       "system", "grains", "walls", "thr", "steps", "steps/s", "grain-st/s",
+                       "ns/g-st", "peak MiB", "B/part", "cpu-st/s");
 }
 
 void print_row(std::ostream& out, const BenchRow& r) {
-    out << fmt::format("{:<6} {:>9} {:>9} {:>3} {:>7} {:>11.0f} {:>12.3e} {:>8.2f} {:>10.1f} {:>9.0f}\n",
-                       r.system, r.grains, r.walls, r.threads, r.steps, r.steps_per_s,
-                       r.grain_steps_per_s, r.ns_per_grain_step, r.peak_rss_bytes / 1048576.0,
-                       r.bytes_per_particle);
+    out << fmt::format(
+        "{:<6} {:>9} {:>9} {:>3} {:>7} {:>11.0f} {:>12.3e} {:>8.2f} {:>10.1f} {:>9.0f} {:>11.0f}\n",
+        r.system, r.grains, r.walls, r.threads, r.steps, r.steps_per_s, r.grain_steps_per_s,
+        r.ns_per_grain_step, r.peak_rss_bytes / 1048576.0, r.bytes_per_particle,
+        r.cpu_steps_per_s);
     out.flush();
 }
 

@@ -30,7 +30,8 @@ struct BenchRow {
     std::int64_t walls = 0;          ///< wall grains
     int threads = 1;
     std::int64_t steps = 0;          ///< timed steps (per repetition)
-    double steps_per_s = 0;          ///< median over repetitions
+    double steps_per_s = 0;          ///< median over repetitions (wall-clock time)
+    double cpu_steps_per_s = 0;      ///< the same per second of process CPU time (all threads)
     double grain_steps_per_s = 0;
     double ns_per_grain_step = 0;
     double peak_rss_bytes = 0;       ///< process peak RSS after the row (getrusage)

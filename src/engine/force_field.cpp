@@ -27,14 +27,27 @@ DiscState disc(const Particles& p, std::size_t k) {
 // Reference implementation: one serial loop per kind of contact, scattering into both
 // partners. The oracle of the gather below (bench and tests compare the two).
 
-void apply_gravity(Particles& p, const ForceFieldParams& params) {
-    std::fill(p.fx.begin(), p.fx.end(), 0.0);
-    std::fill(p.fy.begin(), p.fy.end(), 0.0);
-    std::fill(p.torque.begin(), p.torque.end(), 0.0);
+/// Sets fx, fy, torque of the range [b, e) to zero.
+void zero_forces(Particles& p, std::size_t b, std::size_t e) {
+    const auto pb = static_cast<std::ptrdiff_t>(b), pe = static_cast<std::ptrdiff_t>(e);
+    std::fill(p.fx.begin() + pb, p.fx.begin() + pe, 0.0);
+    std::fill(p.fy.begin() + pb, p.fy.begin() + pe, 0.0);
+    std::fill(p.torque.begin() + pb, p.torque.begin() + pe, 0.0);
+}
+
+/// Starts every owned grain at its weight and every grain ghost at zero. Wall grains and
+/// their images are zeroed too, but only when asked: no contact loop writes them (a wall
+/// pair adds to its grain only), so they stay zero from one step to the next, and at large
+/// sizes (two wall grains per grain) zeroing them every step cost more than the gravity.
+void apply_gravity(Particles& p, const ForceFieldParams& params, bool zero_walls) {
+    const double gx = params.gravity_x, gy = params.gravity_y;
     for (std::size_t i = 0; i < p.n_grains; ++i) {
-        p.fx[i] = p.mass[i] * params.gravity_x;
-        p.fy[i] = p.mass[i] * params.gravity_y;
+        p.fx[i] = p.mass[i] * gx;
+        p.fy[i] = p.mass[i] * gy;
+        p.torque[i] = 0.0;
     }
+    if (zero_walls) zero_forces(p, p.n_grains, p.grain_ghost_begin());
+    zero_forces(p, p.grain_ghost_begin(), p.n_total());
 }
 
 void grain_grain(Particles& p, const PairList& pairs, const ContactLaw& law) {
@@ -217,7 +230,7 @@ inline Gathered gather_contacts(const Particles& p, std::uint32_t m, Gathered ac
 template <bool kInfiniteWallMass>
 void gather_forces(std::size_t b, std::size_t e, Particles& p, const NeighborList& neighbors,
                    const PairForceBuffer& buf, const ForceFieldParams& params) {
-    const ContactIndex& index = neighbors.contact_index();
+    const ContactIndex& index = neighbors.contact_index(p);  // built by compute_forces
     const PairList& walls = neighbors.wall_pairs();
     for (std::size_t i = b; i < e; ++i) {
         const auto m = static_cast<std::uint32_t>(i);
@@ -242,15 +255,15 @@ void gather_forces(std::size_t b, std::size_t e, Particles& p, const NeighborLis
 }
 
 bool index_matches(const Particles& p, const NeighborList& neighbors) {
-    const ContactIndex& index = neighbors.contact_index();
+    const ContactIndex& index = neighbors.contact_index(p);  // builds it (serial) if stale
     return index.own_begin.size() == p.n_total() + 1 && index.ghost_of.size() == p.n_grains;
 }
 
 }  // namespace
 
 void compute_forces_reference(Particles& p, const NeighborList& neighbors,
-                              const ForceFieldParams& params) {
-    apply_gravity(p, params);
+                              const ForceFieldParams& params, bool walls_zeroed) {
+    apply_gravity(p, params, !walls_zeroed);
     grain_grain(p, neighbors.grain_pairs(), params.law);
     if (params.wall_mass_infinite) {
         grain_wall<true>(p, neighbors.wall_pairs(), params.law);
@@ -261,12 +274,13 @@ void compute_forces_reference(Particles& p, const NeighborList& neighbors,
     neighbors.fold_ghost_forces(p);
 }
 
-void compute_forces(Particles& p, const NeighborList& neighbors, const ForceFieldParams& params) {
+void compute_forces(Particles& p, const NeighborList& neighbors, const ForceFieldParams& params,
+                    bool walls_zeroed) {
     // One thread, or too few grains to share: the scatter loops are faster than the two
     // passes and give the same bits. Also when the lists carry no gather index.
     if (p.n_grains < kParallelMinElements || omp_get_max_threads() == 1 ||
         !index_matches(p, neighbors)) {
-        compute_forces_reference(p, neighbors, params);
+        compute_forces_reference(p, neighbors, params, walls_zeroed);
         return;
     }
     const PairList& pairs = neighbors.grain_pairs();
@@ -275,13 +289,8 @@ void compute_forces(Particles& p, const NeighborList& neighbors, const ForceFiel
     parallel_range(pairs.size(), [&](std::size_t b, std::size_t e) {
         pair_forces(b, e, p, pairs, params.law, buf);
     });
-    // Wall grains and their images feel forces but never move: zero, as in the reference.
-    std::fill(p.fx.begin() + static_cast<std::ptrdiff_t>(p.n_grains),
-              p.fx.begin() + static_cast<std::ptrdiff_t>(p.grain_ghost_begin()), 0.0);
-    std::fill(p.fy.begin() + static_cast<std::ptrdiff_t>(p.n_grains),
-              p.fy.begin() + static_cast<std::ptrdiff_t>(p.grain_ghost_begin()), 0.0);
-    std::fill(p.torque.begin() + static_cast<std::ptrdiff_t>(p.n_grains),
-              p.torque.begin() + static_cast<std::ptrdiff_t>(p.grain_ghost_begin()), 0.0);
+    // Wall grains and their images never move and gather nothing: zero, as in the reference.
+    if (!walls_zeroed) zero_forces(p, p.n_grains, p.grain_ghost_begin());
     parallel_range(p.n_grains, [&](std::size_t b, std::size_t e) {
         if (params.wall_mass_infinite) {
             gather_forces<true>(b, e, p, neighbors, buf, params);

@@ -18,14 +18,18 @@ struct ForceFieldParams {
     double flat_wall_hi = 0.05;    ///< m
 };
 
-/// Zeroes and fills fx, fy, torque of every owned grain (ghost forces are folded in).
+/// Zeroes and fills fx, fy, torque of every owned grain (ghost forces are folded in) and
+/// zeroes those of wall grains and their images. walls_zeroed = true: the caller knows the
+/// wall entries are still zero from the last call (nothing writes them), and they are
+/// left alone (they are two thirds of the particles of a rough pipe).
 /// Parallel (OpenMP) for large systems; the result is bit-identical for any thread count
 /// and to compute_forces_reference.
-void compute_forces(Particles& p, const NeighborList& neighbors, const ForceFieldParams& params);
+void compute_forces(Particles& p, const NeighborList& neighbors, const ForceFieldParams& params,
+                    bool walls_zeroed = false);
 
 /// The plain serial loops (scatter into both partners of a pair): the oracle of
 /// compute_forces in tests and microbenchmarks.
 void compute_forces_reference(Particles& p, const NeighborList& neighbors,
-                              const ForceFieldParams& params);
+                              const ForceFieldParams& params, bool walls_zeroed = false);
 
 }  // namespace granpipe

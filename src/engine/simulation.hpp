@@ -1,7 +1,15 @@
 // The step loop. A Simulation owns the particle store, the neighbour lists and the
 // integrator, and advances them one step at a time:
 //   predict -> update neighbours (and ghosts) -> compute forces -> correct.
-// Observation, output and scheduling live outside (engine/run_driver.hpp).
+// With an integrator that stages its prediction (Gear), the corrector of one step and the
+// predictor of the next run as one pass over the motion history (half the memory
+// traffic), the prediction going to staged_ arrays that are swapped into the store at the
+// start of the next step:
+//   [predict into staged_, first step only] -> swap staged_ in -> update neighbours ->
+//   compute forces -> correct, and predict the next step into staged_.
+// Either way, after step() the store holds the corrected state at step_count(), and the
+// bits are those of the plain loop. Observation, output and scheduling live outside
+// (run/run_driver.cpp).
 #pragma once
 
 #include <cstdint>
@@ -42,7 +50,14 @@ public:
 
     /// Restart support: put back a saved state (same particle count) at a saved step,
     /// with the neighbour lists rebuilt from the saved reference positions.
-    Particles& mutable_particles() { return particles_; }
+    /// Every call drops the staged prediction, so edits made through the returned
+    /// reference before the next step() are seen by it; to edit again after a step, call
+    /// mutable_particles() again (do not keep the reference across steps for editing).
+    Particles& mutable_particles() {
+        staged_valid_ = false;
+        wall_forces_zero_ = false;
+        return particles_;
+    }
     void restore(std::int64_t step, const std::vector<double>& x_ref,
                  const std::vector<double>& y_ref, std::int64_t rebuilds);
     /// After editing positions or velocities by hand (tests, twin runs): rebuild lists
@@ -53,8 +68,13 @@ private:
     Particles particles_;
     SimulationParams params_;
     NeighborList neighbors_;
+    void stage_prediction();
+
     std::unique_ptr<Integrator> integrator_;
     std::int64_t step_ = 0;
+    StagedMotion staged_;          // next step's predicted x, y, vx, vy, omega (fused Gear)
+    bool staged_valid_ = false;    // staged_ holds the prediction from the current store
+    bool wall_forces_zero_ = false;// wall entries of fx, fy, torque are zero (force_field)
 };
 
 }  // namespace granpipe

@@ -30,6 +30,9 @@ public:
     void correct(Particles& p) const override;
     void initialise(Particles& p) const override;
     const char* name() const override { return "gear"; }
+    bool stages_prediction() const override { return true; }
+    void predict_staged(const Particles& p, StagedMotion& out) const override;
+    void correct_and_predict(Particles& p, StagedMotion& history) const override;
 
 private:
     double dt_;

@@ -15,6 +15,14 @@ public:
     /// [x_lo, x_hi) x [y_lo, y_hi). Points outside are clamped to the border cells.
     void build(std::span<const double> x, std::span<const double> y, std::size_t count,
                double x_lo, double x_hi, double y_lo, double y_hi, double min_cell);
+    /// The same for the points with index in [first.begin, first.end) or
+    /// [second.begin, second.end) (first before second, not overlapping): a grid of one
+    /// kind of particle only (mobile grains and their ghosts, or the static walls).
+    struct Range {
+        std::size_t begin, end;
+    };
+    void build(std::span<const double> x, std::span<const double> y, Range first, Range second,
+               double x_lo, double x_hi, double y_lo, double y_hi, double min_cell);
 
     int nx() const { return nx_; }
     int ny() const { return ny_; }
@@ -31,7 +39,7 @@ private:
     double x_lo_ = 0, y_lo_ = 0, inv_wx_ = 1, inv_wy_ = 1;
     std::vector<std::uint32_t> start_;    // nx*ny + 1 offsets into members_
     std::vector<std::uint32_t> members_;  // point indices grouped by cell
-    std::vector<std::uint32_t> cell_of_;  // scratch: cell index per point
+    std::vector<std::uint32_t> cell_of_;  // scratch: cell index per binned point
     std::vector<std::uint32_t> fill_;     // scratch: next free slot per cell
 };
 

@@ -4,12 +4,15 @@
 #include <cmath>
 #include <span>
 
+#include "state/vector_clones.hpp"
+
 namespace granpipe {
 
 NeighborList::NeighborList(double length_m, double skin_m, double max_radius_m)
     : length_(length_m), skin_(skin_m), reach_(2.0 * max_radius_m + skin_m) {}
 
-void NeighborList::setup_walls(Particles& p) const {
+void NeighborList::setup_walls(Particles& p) {
+    wall_grid_valid_ = false;
     std::vector<std::uint32_t> near_seam;
     for (std::size_t w = p.n_grains; w < p.n_local(); ++w) {
         if (p.x[w] < reach_) near_seam.push_back(static_cast<std::uint32_t>(w));
@@ -26,16 +29,46 @@ void NeighborList::setup_walls(Particles& p) const {
     }
 }
 
+namespace {
+
+/// True when some (x[i] - xr[i])^2 + (y[i] - yr[i])^2 exceeds limit2, i < n: an OR of
+/// comparisons (the same decision as max > limit, NaN included), which the compiler
+/// vectorises; a max reduction it does not.
+GRANPIPE_VECTOR_CLONES
+bool any_moved_beyond(const double* __restrict x, const double* __restrict y,
+                      const double* __restrict xr, const double* __restrict yr, std::size_t n,
+                      double limit2) {
+    int exceeded = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const double dx = x[i] - xr[i];
+        const double dy = y[i] - yr[i];
+        exceeded |= dx * dx + dy * dy > limit2 ? 1 : 0;
+    }
+    return exceeded != 0;
+}
+
+/// Positions and velocities of the grain ghosts [b, e) from their originals.
+GRANPIPE_VECTOR_CLONES
+void copy_to_ghosts(std::size_t b, std::size_t e, const std::uint32_t* __restrict owner,
+                    double length, double* x, double* y, double* vx, double* vy,
+                    double* omega) {
+    for (std::size_t g = b; g < e; ++g) {
+        const std::size_t o = owner[g];
+        x[g] = x[o] + length;
+        y[g] = y[o];
+        vx[g] = vx[o];
+        vy[g] = vy[o];
+        omega[g] = omega[o];
+    }
+}
+
+}  // namespace
+
 bool NeighborList::needs_rebuild(const Particles& p) const {
     if (x_ref_.size() != p.n_grains) return true;
     const double limit2 = 0.25 * skin_ * skin_;
-    double max2 = 0.0;
-    for (std::size_t i = 0; i < p.n_grains; ++i) {
-        const double dx = p.x[i] - x_ref_[i];
-        const double dy = p.y[i] - y_ref_[i];
-        max2 = std::max(max2, dx * dx + dy * dy);
-    }
-    return max2 > limit2;
+    return any_moved_beyond(p.x.data(), p.y.data(), x_ref_.data(), y_ref_.data(), p.n_grains,
+                            limit2);
 }
 
 bool NeighborList::update(Particles& p) {
@@ -73,14 +106,8 @@ void NeighborList::make_grain_ghosts(Particles& p) const {
 }
 
 void NeighborList::refresh_ghosts(Particles& p) const {
-    for (std::size_t g = p.grain_ghost_begin(); g < p.n_total(); ++g) {
-        const std::size_t o = p.ghost_owner[g];
-        p.x[g] = p.x[o] + length_;
-        p.y[g] = p.y[o];
-        p.vx[g] = p.vx[o];
-        p.vy[g] = p.vy[o];
-        p.omega[g] = p.omega[o];
-    }
+    copy_to_ghosts(p.grain_ghost_begin(), p.n_total(), p.ghost_owner.data(), length_, p.x.data(),
+                   p.y.data(), p.vx.data(), p.vy.data(), p.omega.data());
 }
 
 void NeighborList::fold_ghost_forces(Particles& p) const {
@@ -117,67 +144,101 @@ void NeighborList::rebuild_from_reference(Particles& p, const std::vector<double
     y_ref_ = y_ref;
 }
 
-void NeighborList::build_lists(const Particles& p) {
-    const std::size_t n = p.n_total();
-    double y_lo = 0.0, y_hi = 0.0;
-    if (n > 0) {
-        const auto [lo, hi] = std::minmax_element(p.y.begin(), p.y.begin() + static_cast<std::ptrdiff_t>(n));
-        y_lo = *lo;
-        y_hi = *hi + 1e-12;
+namespace {
+
+/// Lowest and highest y of the particles in [a.begin, a.end) and [b.begin, b.end).
+std::pair<double, double> y_extent(const Particles& p, CellGrid::Range a, CellGrid::Range b) {
+    double lo = 0.0, hi = 0.0;
+    bool any = false;
+    for (const CellGrid::Range& r : {a, b}) {
+        for (std::size_t k = r.begin; k < r.end; ++k) {
+            lo = any ? std::min(lo, p.y[k]) : p.y[k];
+            hi = any ? std::max(hi, p.y[k]) : p.y[k];
+            any = true;
+        }
     }
-    grid_.build(p.x, p.y, n, -reach_, length_ + reach_, y_lo, y_hi, reach_);
+    return {lo, hi + 1e-12};
+}
+
+}  // namespace
+
+void NeighborList::build_lists(const Particles& p) {
+    // Two grids with cells at least `reach` wide: one of the mobile grains and their
+    // ghosts (rebuilt every time), one of the wall grains and their images (built once:
+    // walls never move, and in a rough pipe they are two thirds of the particles). A pair
+    // is listed when it is closer than r_a + r_b + skin, whichever grid found it, so the
+    // lists are exactly those of a single grid over all particles.
+    const std::size_t n = p.n_total();
+    const std::size_t grains_end = p.n_grains, walls_end = p.n_local();
+    const std::size_t wall_ghosts_end = p.grain_ghost_begin();
+    const CellGrid::Range grains{0, grains_end}, grain_ghosts{wall_ghosts_end, n};
+    const CellGrid::Range walls{grains_end, walls_end}, wall_ghosts{walls_end, wall_ghosts_end};
+    {
+        const auto [y_lo, y_hi] = y_extent(p, grains, grain_ghosts);
+        grid_.build(p.x, p.y, grains, grain_ghosts, -reach_, length_ + reach_, y_lo, y_hi, reach_);
+    }
+    if (!wall_grid_valid_ || wall_grid_key_ != std::pair{walls_end, wall_ghosts_end}) {
+        const auto [y_lo, y_hi] = y_extent(p, walls, wall_ghosts);
+        wall_grid_.build(p.x, p.y, walls, wall_ghosts, -reach_, length_ + reach_, y_lo, y_hi,
+                         reach_);
+        wall_grid_key_ = {walls_end, wall_ghosts_end};
+        wall_grid_valid_ = true;
+    }
     grain_pairs_.clear();
     wall_pairs_.clear();
 
-    const std::size_t grains_end = p.n_grains, walls_end = p.n_local();
-    const std::size_t wall_ghosts_end = p.grain_ghost_begin();
     auto close = [&](std::size_t a, std::size_t b) {
         const double dx = p.x[a] - p.x[b], dy = p.y[a] - p.y[b];
         const double reach = p.radius[a] + p.radius[b] + skin_;
         return dx * dx + dy * dy < reach * reach;
     };
-    auto scan = [&](std::size_t a, auto&& accept) {
-        const int cx = grid_.cell_x(p.x[a]), cy = grid_.cell_y(p.y[a]);
-        for (int ix = std::max(cx - 1, 0); ix <= std::min(cx + 1, grid_.nx() - 1); ++ix) {
-            for (int iy = std::max(cy - 1, 0); iy <= std::min(cy + 1, grid_.ny() - 1); ++iy) {
-                for (std::uint32_t b : grid_.cell(ix, iy)) accept(b);
+    auto scan = [&](const CellGrid& grid, std::size_t a, auto&& accept) {
+        const int cx = grid.cell_x(p.x[a]), cy = grid.cell_y(p.y[a]);
+        for (int ix = std::max(cx - 1, 0); ix <= std::min(cx + 1, grid.nx() - 1); ++ix) {
+            for (int iy = std::max(cy - 1, 0); iy <= std::min(cy + 1, grid.ny() - 1); ++iy) {
+                for (std::uint32_t b : grid.cell(ix, iy)) accept(b);
             }
         }
     };
-    // The order of the pairs of one grain must not depend on the cell layout beyond the
-    // positions, so that a restart rebuilds identical lists; cells are visited in a fixed
-    // order and cell members are in index order, which is enough.
+    // The order of the pairs of one grain must not depend on the cell layout: the partners
+    // of each particle are sorted by index, so a restart (or another grid) rebuilds
+    // identical lists.
     std::vector<std::uint32_t>& found = scratch_;
     for (std::size_t i = 0; i < grains_end; ++i) {
         const auto ii = static_cast<std::uint32_t>(i);
         found.clear();
-        scan(i, [&](std::uint32_t b) {
-            const bool partner = (b > i && b < grains_end) || b >= wall_ghosts_end;
-            if (partner && close(i, b)) found.push_back(b);
+        scan(grid_, i, [&](std::uint32_t b) {
+            if ((b > i || b >= wall_ghosts_end) && close(i, b)) found.push_back(b);
         });
         std::sort(found.begin(), found.end());
         for (std::uint32_t b : found) grain_pairs_.push(ii, b);
         found.clear();
-        scan(i, [&](std::uint32_t b) {
-            const bool wall = b >= grains_end && b < wall_ghosts_end;
-            if (wall && close(i, b)) found.push_back(b);
+        scan(wall_grid_, i, [&](std::uint32_t b) {
+            if (close(i, b)) found.push_back(b);
         });
         std::sort(found.begin(), found.end());
         for (std::uint32_t b : found) wall_pairs_.push(ii, b);
     }
     for (std::size_t g = wall_ghosts_end; g < n; ++g) {
         found.clear();
-        scan(g, [&](std::uint32_t b) {
-            const bool wall = b >= grains_end && b < walls_end;
-            if (wall && close(g, b)) found.push_back(b);
+        scan(wall_grid_, g, [&](std::uint32_t b) {
+            if (b < walls_end && close(g, b)) found.push_back(b);
         });
         std::sort(found.begin(), found.end());
         for (std::uint32_t b : found) wall_pairs_.push(static_cast<std::uint32_t>(g), b);
     }
-    build_contact_index(p);
+    index_valid_ = false;  // built on first use: only the parallel force gather needs it
 }
 
-void NeighborList::build_contact_index(const Particles& p) {
+const ContactIndex& NeighborList::contact_index(const Particles& p) const {
+    if (!index_valid_) {
+        build_contact_index(p);
+        index_valid_ = true;
+    }
+    return index_;
+}
+
+void NeighborList::build_contact_index(const Particles& p) const {
     const std::size_t n = p.n_total();
     // Offsets of rows in a list grouped by increasing i: counting, then a prefix sum.
     auto row_offsets = [n](const std::vector<std::uint32_t>& keys, std::vector<std::uint32_t>& begin) {
@@ -190,9 +251,9 @@ void NeighborList::build_contact_index(const Particles& p) {
     row_offsets(grain_pairs_.j, index_.incoming_begin);
     // Pairs by partner j, in increasing pair order (a stable counting sort).
     index_.incoming.resize(grain_pairs_.size());
-    scratch_.assign(index_.incoming_begin.begin(), index_.incoming_begin.end() - 1);
+    index_fill_.assign(index_.incoming_begin.begin(), index_.incoming_begin.end() - 1);
     for (std::size_t k = 0; k < grain_pairs_.size(); ++k) {
-        index_.incoming[scratch_[grain_pairs_.j[k]]++] = static_cast<std::uint32_t>(k);
+        index_.incoming[index_fill_[grain_pairs_.j[k]]++] = static_cast<std::uint32_t>(k);
     }
     index_.ghost_of.assign(p.n_grains, ContactIndex::kNoGhost);
     for (std::size_t g = p.grain_ghost_begin(); g < n; ++g) {

@@ -11,6 +11,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "neighbor/cell_grid.hpp"
@@ -44,7 +45,7 @@ public:
     NeighborList(double length_m, double skin_m, double max_radius_m);
 
     /// Makes the static ghosts of the wall grains. Call once, before the first rebuild.
-    void setup_walls(Particles& p) const;
+    void setup_walls(Particles& p);
 
     /// After the particles moved (the predictor): rebuilds if needed, else refreshes the
     /// ghosts. Returns true when it rebuilt.
@@ -62,7 +63,9 @@ public:
 
     const PairList& grain_pairs() const { return grain_pairs_; }
     const PairList& wall_pairs() const { return wall_pairs_; }
-    const ContactIndex& contact_index() const { return index_; }
+    /// The gather index of the current lists (p: the particles they were built for),
+    /// built on the first call after a rebuild (serial; call it outside parallel regions).
+    const ContactIndex& contact_index(const Particles& p) const;
     const std::vector<double>& x_ref() const { return x_ref_; }
     const std::vector<double>& y_ref() const { return y_ref_; }
     std::int64_t rebuilds() const { return rebuilds_; }
@@ -75,12 +78,17 @@ private:
     void wrap_grains(Particles& p) const;
     void make_grain_ghosts(Particles& p) const;
     void build_lists(const Particles& p);
-    void build_contact_index(const Particles& p);
+    void build_contact_index(const Particles& p) const;
 
     double length_, skin_, reach_;
     PairList grain_pairs_, wall_pairs_;
-    ContactIndex index_;
-    CellGrid grid_;
+    mutable ContactIndex index_;      // lazily built from the lists (contact_index)
+    mutable bool index_valid_ = false;
+    mutable std::vector<std::uint32_t> index_fill_;  // scratch of the index build
+    CellGrid grid_;       // mobile grains and grain ghosts, rebuilt with the lists
+    CellGrid wall_grid_;  // wall grains and wall ghosts: static, built once
+    bool wall_grid_valid_ = false;
+    std::pair<std::size_t, std::size_t> wall_grid_key_{0, 0};  // (n_local, ghost begin)
     std::vector<double> x_ref_, y_ref_;  // owned-grain positions at the last rebuild
     std::vector<std::uint32_t> scratch_;  // partners of one particle during a build
     std::int64_t rebuilds_ = 0;

@@ -102,9 +102,15 @@ TEST(CliRun, SigintLeavesACheckpointFromWhichTheRunCompletes) {
     EXPECT_TRUE(fs::exists(dir / "r" / "checkpoint.bin"));
     EXPECT_FALSE(fs::exists(dir / "r" / "summary.json"));  // incomplete, recognisably
 
-    const CliResult resumed = run_cli("run --resume r --steps 60000" + kQuick, dir.path());
+    // Continue 10,000 steps past the interruption (wherever the run had got to).
+    const NumericTable rows = read_numeric_csv(dir / "r" / "energies.csv");
+    ASSERT_FALSE(rows.rows.empty());
+    const auto stopped = static_cast<long long>(rows.rows.back()[0]);
+    ASSERT_LT(stopped, 400000) << "the run finished before the signal";
+    const std::string steps = " --steps " + std::to_string(stopped + 10000);
+    const CliResult resumed = run_cli("run --resume r" + steps + kQuick, dir.path());
     ASSERT_EQ(resumed.status, 0) << resumed.output;
-    ASSERT_EQ(run_cli("run --steps 60000 --out ref" + kQuick, dir.path()).status, 0);
+    ASSERT_EQ(run_cli("run --out ref" + steps + kQuick, dir.path()).status, 0);
     expect_same_files(dir / "r", dir / "ref", {"energies.csv", "density.csv", "final.csv"});
 }
 
