@@ -83,7 +83,7 @@ void render_diagram(const DensityField& field, const FrameAxis& axis, const std:
     {
         const bool time_axis = field.dt_s > 0.0;
         const double right = time_axis ? 150.0 : 100.0;
-        const CanvasBox frame{64.0, 40.0, o.width_pt - 64.0 - right, o.height_pt - 40.0 - 52.0};
+        const CanvasBox frame{78.0, 40.0, o.width_pt - 78.0 - right, o.height_pt - 40.0 - 52.0};
         PlotStream ps(canvas, {0.0, 0.0, o.width_pt, o.height_pt}, 0.8);
         plstream& pls = *ps;
         ps.use_colour_map(density_grey_map());
@@ -101,7 +101,8 @@ void render_diagram(const DensityField& field, const FrameAxis& axis, const std:
         pls.syax(7, 0);
         pls.col0(internal::kBlack);
         pls.box("bcnst", 0.0, 0, time_axis ? "bnstv" : "bcnstv", 0.0, 0);
-        pls.lab(axis.label.c_str(), "time step", "");
+        pls.lab(axis.label.c_str(), "", "");
+        pls.mtex("l", 7.0, 0.5, 0.5, "time step");  // clear of six-digit tick labels
         pls.schr(0.0, 1.0);
         pls.mtex("t", 1.2, 0.5, 0.5, title.c_str());
         pls.schr(0.0, 0.8);
