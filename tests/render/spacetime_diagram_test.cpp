@@ -45,13 +45,13 @@ Column darkest_column(const PngProbe& png, int y0, int y1, int x0, int x1) {
     return best;
 }
 
-// Frame of the default layout (points): left 64, top 40, right margin 100, bottom 52.
+// Frame of the default layout (points): left 78, top 40, right margin 100, bottom 52.
 struct Frame {
     int x0, x1, y0, y1;
 };
 Frame frame_of(const PngProbe& png, const SpaceTimeOptions& o) {
     const double s = o.png_pixels_per_point;
-    return {static_cast<int>(64 * s) + 3, static_cast<int>((o.width_pt - 100) * s) - 3, static_cast<int>(40 * s) + 3,
+    return {static_cast<int>(78 * s) + 3, static_cast<int>((o.width_pt - 100) * s) - 3, static_cast<int>(40 * s) + 3,
             png.height() - static_cast<int>(52 * s) - 3};
 }
 
