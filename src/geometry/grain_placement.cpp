@@ -31,8 +31,14 @@ Placement place_grains(const std::vector<double>& radii, const Channel& channel)
     // lane equals the clearance between two lanes (for grains of the mean radius), so no
     // grain starts next to a wall and the first collisions come late.
     const double clearance = std::max(gap, (width - 2.0 * r_mean * lanes) / (lanes + 1));
+    // A grain in a wall lane keeps the clearance from its wall whatever its radius: a
+    // large grain moves inward by r - r_mean, so no polydisperse grain starts touching a
+    // wall (equal radii keep the lane centres exactly).
+    const bool equal_radii = r_max == *std::min_element(radii.begin(), radii.end());
     auto lane_y = [&](int lane, double r) {
-        const double centre = channel.y_lo_m + clearance * (lane + 1) + r_mean * (2 * lane + 1);
+        double centre = channel.y_lo_m + clearance * (lane + 1) + r_mean * (2 * lane + 1);
+        if (!equal_radii && lanes > 1 && lane == 0) centre += r - r_mean;
+        if (!equal_radii && lanes > 1 && lane == lanes - 1) centre -= r - r_mean;
         const double lo = channel.y_lo_m + r + gap, hi = channel.y_hi_m - r - gap;
         return hi <= lo ? 0.5 * (channel.y_lo_m + channel.y_hi_m) : std::clamp(centre, lo, hi);
     };

@@ -104,6 +104,24 @@ TEST(GrainPlacement, BuiltinGaussianScenarioFits) {
     }
 }
 
+TEST(GrainPlacement, EveryGrainStartsClearOfTheWallsWhateverItsRadius) {
+    // Lanes keep the same clearance from the wall grains' inner surfaces (about R/9 for
+    // D = 5 R) for small and large grains alike: no polydisperse grain starts touching a
+    // wall, so equal and Gaussian radii start their free fall alike.
+    for (double sigma : {0.0, 0.1}) {
+        Config c;
+        c.grains.distribution = sigma > 0 ? RadiusDistribution::Gaussian : RadiusDistribution::Monodisperse;
+        c.grains.radius_sigma_rel = sigma;
+        const Particles p = generate_particles(c);
+        const double lo = c.pipe.wall_radius_m, hi = c.pipe.width_m - c.pipe.wall_radius_m;
+        double closest = 1.0;
+        for (std::size_t i = 0; i < p.n_grains; ++i) {
+            closest = std::min({closest, p.y[i] - p.radius[i] - lo, hi - p.y[i] - p.radius[i]});
+        }
+        EXPECT_GT(closest, 0.1 * c.grains.radius_m) << "sigma " << sigma;
+    }
+}
+
 TEST(GrainPlacement, GaussianRadiiTruncatedAtThreeSigma) {
     Config c;
     c.grains.count = 10000;
