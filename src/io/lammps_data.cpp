@@ -17,6 +17,7 @@
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
 #include "io/number_text.hpp"
+#include "io/text_location.hpp"
 
 namespace granpipe {
 namespace {
@@ -61,32 +62,25 @@ std::string joined(const std::vector<std::string_view>& words) {
 class Parser {
   public:
     Parser(std::string_view source, const std::set<int>& wall_types)
-        : source_(source), wall_types_(wall_types) {}
+        : at_{std::string(source), 0}, wall_types_(wall_types) {}
 
     LammpsData parse(std::istream& in);
 
   private:
-    [[noreturn]] void fail(const std::string& message) const {
-        throw InputError(fmt::format("{}:{}: {}", source_, line_number_, message));
-    }
+    [[noreturn]] void fail(const std::string& message) const { at_.fail(message); }
     double number(std::string_view word, std::string_view what) const {
-        const auto v = parse_double(word);
-        if (!v) fail(fmt::format("{}: not a number: '{}'", what, word));
-        return *v;
+        return at_.number(word, what);
     }
     std::int64_t integer(std::string_view word, std::string_view what) const {
-        const auto v = parse_int64(word);
-        if (!v) fail(fmt::format("{}: not an integer: '{}'", what, word));
-        return *v;
+        return at_.integer(word, what);
     }
     void header_line(const Line& line);
     void atom_line(const Line& line);
     void velocity_line(const Line& line);
     void section_line(const Line& line);
 
-    std::string_view source_;
+    TextLocation at_;  // source name and current line
     const std::set<int>& wall_types_;
-    std::size_t line_number_ = 0;
     std::string section_;  // "" while in the header
     std::optional<std::int64_t> atom_count_;
     bool have_x_ = false, have_y_ = false, have_atoms_ = false;
@@ -189,7 +183,7 @@ LammpsData Parser::parse(std::istream& in) {
     std::string text;
     bool title = true;
     while (std::getline(in, text)) {
-        ++line_number_;
+        ++at_.line;
         if (title) {  // the first line is always a free-form title
             title = false;
             continue;
@@ -211,12 +205,12 @@ LammpsData Parser::parse(std::istream& in) {
         throw InputError(
             fmt::format("{}: no 'Atoms # sphere' section (is this a LAMMPS data "
                         "file?)",
-                        source_));
+                        at_.source));
     }
     if (atom_count_ && *atom_count_ != static_cast<std::int64_t>(atoms_.size()))
-        throw InputError(fmt::format("{}: header says {} atoms, the Atoms section has {}", source_,
+        throw InputError(fmt::format("{}: header says {} atoms, the Atoms section has {}", at_.source,
                                      *atom_count_, atoms_.size()));
-    if (atoms_.empty()) throw InputError(fmt::format("{}: no atoms", source_));
+    if (atoms_.empty()) throw InputError(fmt::format("{}: no atoms", at_.source));
 
     LammpsData data;
     data.box = box_;

@@ -14,6 +14,7 @@
 
 #include "core/error.hpp"
 #include "io/number_text.hpp"
+#include "io/text_location.hpp"
 
 namespace granpipe {
 namespace {
@@ -40,16 +41,14 @@ std::vector<std::string_view> split_words(std::string_view text) {
 class DumpParser {
   public:
     DumpParser(std::istream& in, std::string_view source, bool tolerate_cut_tail)
-        : in_(in), source_(source), tolerant_(tolerate_cut_tail) {}
+        : in_(in), at_{std::string(source), 0}, tolerant_(tolerate_cut_tail) {}
 
     /// The next frame, or nullopt at the end. With `raw`, the frame's lines are
     /// appended to it exactly as read (each with its newline).
     std::optional<LammpsDumpFrame> next(std::string* raw);
 
   private:
-    [[noreturn]] void fail(const std::string& message) const {
-        throw InputError(fmt::format("{}:{}: {}", source_, line_number_, message));
-    }
+    [[noreturn]] void fail(const std::string& message) const { at_.fail(message); }
     /// The next line; false at the end of the input (or at a cut-off last line in
     /// tolerant mode).
     bool read_line();
@@ -57,28 +56,23 @@ class DumpParser {
     bool frame_line(std::string_view expected);
     void expect_item(std::string_view item);
     double number(std::string_view word, std::string_view what) const {
-        const auto v = parse_double(word);
-        if (!v) fail(fmt::format("{}: not a number: '{}'", what, word));
-        return *v;
+        return at_.number(word, what);
     }
     std::int64_t integer(std::string_view word, std::string_view what) const {
-        const auto v = parse_int64(word);
-        if (!v) fail(fmt::format("{}: not an integer: '{}'", what, word));
-        return *v;
+        return at_.integer(word, what);
     }
     bool read_atoms(LammpsDumpFrame& frame, std::size_t count);
 
     std::istream& in_;
-    std::string source_;
+    TextLocation at_;  // source name and current line
     bool tolerant_;
     std::string line_;
-    std::size_t line_number_ = 0;
     std::string* raw_ = nullptr;
 };
 
 bool DumpParser::read_line() {
     if (!std::getline(in_, line_)) return false;
-    ++line_number_;
+    ++at_.line;
     // getline sets eof when the last line has no newline: a crash cut it short.
     if (tolerant_ && in_.eof()) return false;
     if (raw_) {
@@ -91,7 +85,7 @@ bool DumpParser::read_line() {
 bool DumpParser::frame_line(std::string_view expected) {
     if (read_line()) return true;
     if (!tolerant_) {
-        ++line_number_;
+        ++at_.line;
         fail(fmt::format("the file ends inside a frame (expected {})", expected));
     }
     return false;
