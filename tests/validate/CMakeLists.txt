@@ -1,0 +1,4 @@
+# Long validation runs: `make validate` (ctest -L validate), not part of CI.
+granpipe_test(validate_paper_claims SOURCES paper_claims_test.cpp
+              LIBS nlohmann_json::nlohmann_json LABELS validate)
+set_tests_properties(validate_paper_claims PROPERTIES TIMEOUT 3600)
