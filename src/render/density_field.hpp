@@ -3,20 +3,13 @@
 // Also the change to the frame co-moving with the centre of mass.
 #pragma once
 
-#include <cstdint>
-#include <vector>
+#include "observe/density_series.hpp"
 
 namespace granpipe::render {
 
-struct DensityField {
-    double pipe_length_m = 0.0;  ///< L, the period of the pipe
-    double bin_width_m = 0.0;    ///< w; bin k covers [k w, (k+1) w), k < L/w
-    std::vector<std::int64_t> step;                 ///< time step of each row, increasing
-    std::vector<std::vector<double>> area_fraction; ///< [row][bin], dimensionless
-    std::vector<double> x_com_m;  ///< centre of mass along x per row (unwrapped or not), m;
-                                  ///< needed only for the co-moving frame
-    double dt_s = 0.0;            ///< time step, s; > 0 adds a time axis in s
-};
+/// The recorded density field (observe/density_series.hpp). The space-time diagrams
+/// add a time axis in seconds when time_s is given.
+using DensityField = granpipe::DensitySeries;
 
 /// Throws std::invalid_argument unless rows, steps and (if given) x_com agree in
 /// number, every row has the same number of bins, and L, w are positive.

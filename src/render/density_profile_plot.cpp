@@ -15,10 +15,10 @@ namespace granpipe::render {
 void render_density_profile(const DensityField& field, std::size_t row, const std::filesystem::path& path,
                             const DensityProfileOptions& o) {
     validate(field);
-    if (row >= field.area_fraction.size()) {
-        throw std::out_of_range(fmt::format("density profile: row {} of {}", row, field.area_fraction.size()));
+    if (row >= field.phi.size()) {
+        throw std::out_of_range(fmt::format("density profile: row {} of {}", row, field.phi.size()));
     }
-    const std::vector<double>& phi = field.area_fraction[row];
+    const std::vector<double>& phi = field.phi[row];
     // A step curve: each bin is flat over its width.
     std::vector<PLFLT> x;
     std::vector<PLFLT> y;

@@ -13,6 +13,14 @@ namespace granpipe::render {
 
 namespace {
 
+/// Seconds per step from the samples' times (0 when they are not given).
+double seconds_per_step(const DensityField& f) {
+    if (f.time_s.size() != f.step.size() || f.step.size() < 2) return 0.0;
+    const double steps = static_cast<double>(f.step.back() - f.step.front());
+    return steps > 0.0 ? (f.time_s.back() - f.time_s.front()) / steps : 0.0;
+}
+
+
 using internal::CanvasBox;
 using internal::PlotStream;
 
@@ -53,8 +61,8 @@ struct FrameAxis {
 
 void render_diagram(const DensityField& field, const FrameAxis& axis, const std::string& title,
                     const std::filesystem::path& path, const SpaceTimeOptions& o) {
-    const std::size_t bins = field.area_fraction.front().size();
-    const std::size_t rows = field.area_fraction.size();
+    const std::size_t bins = field.phi.front().size();
+    const std::size_t rows = field.phi.size();
     const double unit = o.length_unit_m > 0.0 ? o.length_unit_m : 1.0;
 
     ImageGrid grid;
@@ -70,7 +78,7 @@ void render_diagram(const DensityField& field, const FrameAxis& axis, const std:
     double zmax = o.phi_max;
     for (std::size_t r = 0; r < rows; ++r) {
         for (std::size_t k = 0; k < bins; ++k) {
-            const double phi = field.area_fraction[r][k];
+            const double phi = field.phi[r][k];
             data[k][r] = phi;
             zmin = std::min(zmin, phi);
             zmax = std::max(zmax, phi);
@@ -81,7 +89,8 @@ void render_diagram(const DensityField& field, const FrameAxis& axis, const std:
 
     Canvas canvas(path, o.width_pt, o.height_pt, o.png_pixels_per_point);
     {
-        const bool time_axis = field.dt_s > 0.0;
+        const double dt = seconds_per_step(field);
+        const bool time_axis = dt > 0.0;
         const double right = time_axis ? 150.0 : 100.0;
         const CanvasBox frame{78.0, 40.0, o.width_pt - 78.0 - right, o.height_pt - 40.0 - 52.0};
         PlotStream ps(canvas, {0.0, 0.0, o.width_pt, o.height_pt}, 0.8);
@@ -107,7 +116,7 @@ void render_diagram(const DensityField& field, const FrameAxis& axis, const std:
         pls.mtex("t", 1.2, 0.5, 0.5, title.c_str());
         pls.schr(0.0, 0.8);
         if (time_axis) {
-            pls.wind(xa, xb, ya * field.dt_s, yb * field.dt_s);
+            pls.wind(xa, xb, ya * dt, yb * dt);
             pls.box("", 0.0, 0, "cmstv", 0.0, 0);
             pls.mtex("r", 4.2, 0.5, 0.5, "t (s)");
         }
@@ -150,7 +159,7 @@ void render_spacetime_comoving(const DensityField& field, const std::filesystem:
     const DensityField comoving = to_comoving_frame(field);
     const std::string title =
         options.title.empty() ? "Density along the pipe, frame co-moving with the centre of mass" : options.title;
-    render_diagram(comoving, {-0.5 * field.pipe_length_m, x_label(options, "(x − x#dcom#u)")}, title, path,
+    render_diagram(comoving, {-0.5 * field.pipe_length_m(), x_label(options, "(x − x#dcom#u)")}, title, path,
                    options);
 }
 

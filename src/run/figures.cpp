@@ -21,17 +21,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-render::DensityField to_render_field(const DensitySeries& d, double dt) {
-    render::DensityField f;
-    f.pipe_length_m = d.length_m;
-    f.bin_width_m = d.bin_width_m;
-    f.step = d.step;
-    f.area_fraction = d.phi;
-    f.x_com_m = d.x_com_m;
-    f.dt_s = dt;
-    return f;
-}
-
 /// Snapshots worth a figure: the first, the last, and up to four evenly spaced between.
 std::vector<SnapshotFile> chosen_snapshots(const std::vector<SnapshotFile>& all) {
     constexpr std::size_t kMax = 6;
@@ -84,7 +73,7 @@ std::vector<fs::path> make_figures(const fs::path& run_dir, const FigureRequest&
 
     const DensitySeries d = read_density(run);
     if (d.step.size() >= 2) {
-        const render::DensityField field = to_render_field(d, c.integration.dt_s);
+        const DensitySeries& field = d;
         render::SpaceTimeOptions so;
         so.phi_max = 0.8;
         so.length_unit_m = c.grains.radius_m;

@@ -90,9 +90,8 @@ DensitySeries read_density(const RunData& run) {
     const std::size_t cs = column(t, "step", file), ct = column(t, "time", file),
                       cx = column(t, "x_com", file), first = column(t, "phi_0", file);
     DensitySeries d;
-    d.length_m = run.config.pipe.length_m;
     const std::size_t bins = t.header.size() - first;
-    d.bin_width_m = d.length_m / static_cast<double>(bins);
+    d.bin_width_m = run.config.pipe.length_m / static_cast<double>(bins);
     for (const auto& row : t.rows) {
         d.step.push_back(static_cast<std::int64_t>(std::llround(row[cs])));
         d.time_s.push_back(row[ct]);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "io/particle_table.hpp"
+#include "observe/density_series.hpp"
 #include "scenario/config.hpp"
 
 namespace granpipe {
@@ -16,12 +17,6 @@ struct EnergySeries {
     std::vector<double> time_s, e_kin, e_rot, e_axial, e_transverse;  ///< J
 };
 
-struct DensitySeries {
-    double length_m = 0.0, bin_width_m = 0.0;
-    std::vector<std::int64_t> step;
-    std::vector<double> time_s, x_com_m;
-    std::vector<std::vector<double>> phi;  ///< [sample][bin], area fraction
-};
 
 struct SnapshotFile {
     std::int64_t step = 0;

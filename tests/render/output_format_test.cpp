@@ -13,10 +13,9 @@ namespace {
 
 DensityField small_field() {
     DensityField f;
-    f.pipe_length_m = 1.0;
     f.bin_width_m = 0.1;
     f.step = {0, 1000};
-    f.area_fraction = {std::vector<double>(10, 0.3), std::vector<double>(10, 0.6)};
+    f.phi = {std::vector<double>(10, 0.3), std::vector<double>(10, 0.6)};
     f.x_com_m = {0.5, 0.6};
     return f;
 }

@@ -17,13 +17,12 @@ constexpr int kRows = 40;
 // L = 1 m, w = 0.01 m, rows at steps 0, 1000, ...
 DensityField field_with_streak(int (*streak_bin)(int), double (*x_com)(int)) {
     DensityField f;
-    f.pipe_length_m = 1.0;
     f.bin_width_m = 0.01;
     for (int r = 0; r < kRows; ++r) {
         std::vector<double> row(kBins, 0.2);
         for (int d = -2; d <= 2; ++d) row[static_cast<std::size_t>((streak_bin(r) + d + kBins) % kBins)] = 0.85;
         f.step.push_back(1000 * r);
-        f.area_fraction.push_back(row);
+        f.phi.push_back(row);
         f.x_com_m.push_back(x_com(r));
     }
     return f;
@@ -100,25 +99,23 @@ TEST(SpaceTimeDiagram, CoMovingFrameStraightensAStreakMovingWithTheCentreOfMass)
 
 TEST(SpaceTimeDiagram, ToComovingFrameShiftsByWholeBinsAndKeepsValues) {
     DensityField f;
-    f.pipe_length_m = 1.0;
     f.bin_width_m = 0.25;
     f.step = {0};
-    f.area_fraction = {{0.1, 0.2, 0.3, 0.4}};
+    f.phi = {{0.1, 0.2, 0.3, 0.4}};
     f.x_com_m = {0.75};  // xi = -0.5 .. 0.5 reads x = 0.25 .. 1.25
     const DensityField c = to_comoving_frame(f);
-    EXPECT_EQ(c.area_fraction[0], (std::vector<double>{0.2, 0.3, 0.4, 0.1}));
+    EXPECT_EQ(c.phi[0], (std::vector<double>{0.2, 0.3, 0.4, 0.1}));
     f.x_com_m = {0.75 + 3.0};  // unwrapped x_com, same picture
-    EXPECT_EQ(to_comoving_frame(f).area_fraction[0], c.area_fraction[0]);
+    EXPECT_EQ(to_comoving_frame(f).phi[0], c.phi[0]);
 }
 
 TEST(SpaceTimeDiagram, RejectsRaggedRowsAndMissingCentreOfMass) {
     DensityField f;
-    f.pipe_length_m = 1.0;
     f.bin_width_m = 0.5;
     f.step = {0, 1};
-    f.area_fraction = {{0.1, 0.2}, {0.1}};
+    f.phi = {{0.1, 0.2}, {0.1}};
     EXPECT_THROW(validate(f), std::invalid_argument);
-    f.area_fraction = {{0.1, 0.2}, {0.1, 0.3}};
+    f.phi = {{0.1, 0.2}, {0.1, 0.3}};
     EXPECT_NO_THROW(validate(f));
     EXPECT_THROW(to_comoving_frame(f), std::invalid_argument);
 }
