@@ -22,7 +22,8 @@ std::vector<double> autocorrelation(std::span<const double> x) {
     for (auto& c : spec) c = std::norm(c);
     const auto acov = inverse_real_fft(spec, len);
     std::vector<double> rho(n);
-    for (std::size_t t = 0; t < n; ++t) rho[t] = acov[0] > 0.0 ? acov[t] / acov[0] : (t == 0 ? 1.0 : 0.0);
+    for (std::size_t t = 0; t < n; ++t)
+        rho[t] = acov[0] > 0.0 ? acov[t] / acov[0] : (t == 0 ? 1.0 : 0.0);
     return rho;
 }
 

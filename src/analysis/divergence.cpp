@@ -22,8 +22,10 @@ Divergence fit_divergence(std::span<const double> time_s, std::span<const double
     const std::size_t n = dv.size();
     if (n < 8) throw InputError("fit_divergence: need at least 8 positive separations");
     Divergence r;
-    const auto nf = std::max<std::size_t>(3, static_cast<std::size_t>(params.floor_fraction * static_cast<double>(n)));
-    const auto ns = std::max<std::size_t>(3, static_cast<std::size_t>(params.saturation_fraction * static_cast<double>(n)));
+    const auto nf = std::max<std::size_t>(
+        3, static_cast<std::size_t>(params.floor_fraction * static_cast<double>(n)));
+    const auto ns = std::max<std::size_t>(
+        3, static_cast<std::size_t>(params.saturation_fraction * static_cast<double>(n)));
     r.floor = median(std::span(dv).first(std::min(nf, n)));
     r.saturation = median(std::span(dv).last(std::min(ns, n)));
     std::size_t lo = 0, hi = n;  // [lo, hi)
@@ -50,10 +52,12 @@ Divergence fit_divergence(std::span<const double> time_s, std::span<const double
 }
 
 std::vector<double> field_correlation(const DensityField& a, const DensityField& b) {
-    if (a.n_samples() != b.n_samples()) throw InputError("field_correlation: different sample counts");
+    if (a.n_samples() != b.n_samples())
+        throw InputError("field_correlation: different sample counts");
     std::vector<double> r(a.n_samples());
     for (std::size_t k = 0; k < r.size(); ++k) {
-        if (a.phi[k].size() != b.phi[k].size()) throw InputError("field_correlation: different bin counts");
+        if (a.phi[k].size() != b.phi[k].size())
+            throw InputError("field_correlation: different bin counts");
         r[k] = pearson_correlation(a.phi[k], b.phi[k]);
     }
     return r;
@@ -66,18 +70,24 @@ std::vector<double> field_distance(const DensityField& a, const DensityField& b)
         if (a.phi[k].size() != b.phi[k].size() || a.phi[k].empty())
             throw InputError("field_distance: different or zero bin counts");
         double s = 0.0;
-        for (std::size_t i = 0; i < a.phi[k].size(); ++i) s += (a.phi[k][i] - b.phi[k][i]) * (a.phi[k][i] - b.phi[k][i]);
+        for (std::size_t i = 0; i < a.phi[k].size(); ++i)
+            s += (a.phi[k][i] - b.phi[k][i]) * (a.phi[k][i] - b.phi[k][i]);
         r[k] = std::sqrt(s / static_cast<double>(a.phi[k].size()));
     }
     return r;
 }
 
 void to_json(nlohmann::json& j, const Divergence& d) {
-    j = nlohmann::json{{"rate_per_s", d.rate_per_s}, {"rate_error_per_s", d.rate_error_per_s},
-                       {"t_lo_s", d.t_lo_s},         {"t_hi_s", d.t_hi_s},
-                       {"floor", d.floor},           {"saturation", d.saturation},
-                       {"e_folds", d.e_folds},       {"range_ok", d.range_ok},
-                       {"range_method", d.range_method}, {"fit", d.fit}};
+    j = nlohmann::json{{"rate_per_s", d.rate_per_s},
+                       {"rate_error_per_s", d.rate_error_per_s},
+                       {"t_lo_s", d.t_lo_s},
+                       {"t_hi_s", d.t_hi_s},
+                       {"floor", d.floor},
+                       {"saturation", d.saturation},
+                       {"e_folds", d.e_folds},
+                       {"range_ok", d.range_ok},
+                       {"range_method", d.range_method},
+                       {"fit", d.fit}};
 }
 
 }  // namespace granpipe::analysis

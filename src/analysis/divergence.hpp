@@ -29,16 +29,16 @@ struct DivergenceParams {
 };
 
 struct Divergence {
-    double rate_per_s = 0.0;     ///< lambda, 1/s
+    double rate_per_s = 0.0;        ///< lambda, 1/s
     double rate_error_per_s = 0.0;  ///< OLS standard error
     double t_lo_s = 0.0;
     double t_hi_s = 0.0;
     double floor = 0.0;
     double saturation = 0.0;
-    double e_folds = 0.0;        ///< ln(d_hi / d_lo) over the fit range
-    bool range_ok = false;       ///< >= 5 points and >= 1 e-fold
-    std::string range_method;    ///< "given" or "automatic"
-    LinearFit fit;               ///< ln d vs t
+    double e_folds = 0.0;      ///< ln(d_hi / d_lo) over the fit range
+    bool range_ok = false;     ///< >= 5 points and >= 1 e-fold
+    std::string range_method;  ///< "given" or "automatic"
+    LinearFit fit;             ///< ln d vs t
 };
 
 /// time_s and d (positive; non-positive values are skipped) of equal length.

@@ -21,8 +21,10 @@ EnsembleSummary ensemble_summary(std::span<const double> x) {
     return s;
 }
 
-TwoSampleTest welch_t_test(std::span<const double> a, std::span<const double> b, double significance) {
-    if (a.size() < 2 || b.size() < 2) throw InputError("welch_t_test: need at least 2 values per sample");
+TwoSampleTest welch_t_test(std::span<const double> a, std::span<const double> b,
+                           double significance) {
+    if (a.size() < 2 || b.size() < 2)
+        throw InputError("welch_t_test: need at least 2 values per sample");
     const double na = static_cast<double>(a.size()), nb = static_cast<double>(b.size());
     const double va = variance(a) / na, vb = variance(b) / nb;
     TwoSampleTest t;
@@ -52,7 +54,8 @@ double kolmogorov_q(double lambda) {
     return std::clamp(2.0 * sum, 0.0, 1.0);
 }
 
-TwoSampleTest ks_two_sample(std::span<const double> a, std::span<const double> b, double significance) {
+TwoSampleTest ks_two_sample(std::span<const double> a, std::span<const double> b,
+                            double significance) {
     if (a.empty() || b.empty()) throw InputError("ks_two_sample: empty sample");
     std::vector<double> x(a.begin(), a.end()), y(b.begin(), b.end());
     std::sort(x.begin(), x.end());
@@ -77,12 +80,16 @@ TwoSampleTest ks_two_sample(std::span<const double> a, std::span<const double> b
 }
 
 void to_json(nlohmann::json& j, const EnsembleSummary& s) {
-    j = nlohmann::json{{"n", s.n}, {"mean", s.mean}, {"stddev", s.stddev}, {"standard_error", s.standard_error}};
+    j = nlohmann::json{
+        {"n", s.n}, {"mean", s.mean}, {"stddev", s.stddev}, {"standard_error", s.standard_error}};
 }
 
 void to_json(nlohmann::json& j, const TwoSampleTest& t) {
-    j = nlohmann::json{{"statistic", t.statistic}, {"dof", t.dof}, {"p_value", t.p_value},
-                       {"significance", t.significance}, {"different", t.different}};
+    j = nlohmann::json{{"statistic", t.statistic},
+                       {"dof", t.dof},
+                       {"p_value", t.p_value},
+                       {"significance", t.significance},
+                       {"different", t.different}};
 }
 
 }  // namespace granpipe::analysis

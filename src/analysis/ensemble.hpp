@@ -27,11 +27,13 @@ struct TwoSampleTest {
 };
 
 /// Welch's unequal-variance t-test; needs n >= 2 in each sample.
-TwoSampleTest welch_t_test(std::span<const double> a, std::span<const double> b, double significance = 0.01);
+TwoSampleTest welch_t_test(std::span<const double> a, std::span<const double> b,
+                           double significance = 0.01);
 
 /// Two-sample KS test, D = sup |F_a - F_b| (ties handled), p from the Kolmogorov
 /// distribution Q_KS((sqrt(Ne) + 0.12 + 0.11/sqrt(Ne)) D), Ne = n_a n_b / (n_a + n_b).
-TwoSampleTest ks_two_sample(std::span<const double> a, std::span<const double> b, double significance = 0.01);
+TwoSampleTest ks_two_sample(std::span<const double> a, std::span<const double> b,
+                            double significance = 0.01);
 
 /// Kolmogorov survival function Q_KS(lambda) = 2 sum_{j>=1} (-1)^{j-1} exp(-2 j^2 lambda^2).
 double kolmogorov_q(double lambda);

@@ -35,7 +35,8 @@ std::vector<std::complex<double>> real_fft(std::span<const double> x) {
     return out;
 }
 
-std::vector<double> inverse_real_fft(std::span<const std::complex<double>> spectrum, std::size_t n) {
+std::vector<double> inverse_real_fft(std::span<const std::complex<double>> spectrum,
+                                     std::size_t n) {
     if (n == 0 || spectrum.size() != n / 2 + 1)
         throw InputError("inverse_real_fft: spectrum must hold n/2 + 1 values");
     // c2r destroys its input, so work on a copy.

@@ -26,9 +26,12 @@ LinearFit fit_line(std::span<const double> x, std::span<const double> y) {
 }
 
 void to_json(nlohmann::json& j, const LinearFit& f) {
-    j = nlohmann::json{{"intercept", f.intercept},         {"slope", f.slope},
-                       {"intercept_error", f.intercept_error}, {"slope_error", f.slope_error},
-                       {"r_squared", f.r_squared},         {"n", f.n}};
+    j = nlohmann::json{{"intercept", f.intercept},
+                       {"slope", f.slope},
+                       {"intercept_error", f.intercept_error},
+                       {"slope_error", f.slope_error},
+                       {"r_squared", f.r_squared},
+                       {"n", f.n}};
 }
 
 }  // namespace granpipe::analysis

@@ -16,10 +16,12 @@ LogHistogram log_histogram(std::span<const double> data, double bins_per_decade)
     const double lo = *lo_it, hi = *hi_it;
     if (!(hi > lo)) return h;
     const double decades = std::log10(hi / lo);
-    const auto n_bins = static_cast<std::size_t>(std::max(1.0, std::ceil(decades * bins_per_decade)));
+    const auto n_bins =
+        static_cast<std::size_t>(std::max(1.0, std::ceil(decades * bins_per_decade)));
     const double dlog = decades / static_cast<double>(n_bins);
     h.edges.resize(n_bins + 1);
-    for (std::size_t i = 0; i <= n_bins; ++i) h.edges[i] = lo * std::pow(10.0, dlog * static_cast<double>(i));
+    for (std::size_t i = 0; i <= n_bins; ++i)
+        h.edges[i] = lo * std::pow(10.0, dlog * static_cast<double>(i));
     h.edges.back() = hi;
     h.counts.assign(n_bins, 0);
     for (double v : x) {
@@ -41,8 +43,8 @@ LogHistogram log_histogram(std::span<const double> data, double bins_per_decade)
 }
 
 void to_json(nlohmann::json& j, const LogHistogram& h) {
-    j = nlohmann::json{{"edges", h.edges}, {"centres", h.centres}, {"counts", h.counts},
-                       {"density", h.density}};
+    j = nlohmann::json{
+        {"edges", h.edges}, {"centres", h.centres}, {"counts", h.counts}, {"density", h.density}};
 }
 
 }  // namespace granpipe::analysis

@@ -22,7 +22,8 @@ struct Live {
 
 }  // namespace
 
-double com_velocity(std::span<const double> time_s, std::span<const double> x_com_m, double pipe_length_m) {
+double com_velocity(std::span<const double> time_s, std::span<const double> x_com_m,
+                    double pipe_length_m) {
     if (time_s.size() != x_com_m.size() || time_s.size() < 2) return kNaN;
     const auto x = unwrap_periodic(x_com_m, pipe_length_m);
     const double dt = time_s.back() - time_s.front();
@@ -50,7 +51,8 @@ PlugTracking track_plugs(std::span<const PlugSample> samples, double pipe_length
     };
 
     std::vector<Live> live;
-    for (const Plug& p : samples.front().plugs) live.push_back({new_track(samples.front().time_s, p.centre_m, "start"), kNaN});
+    for (const Plug& p : samples.front().plugs)
+        live.push_back({new_track(samples.front().time_s, p.centre_m, "start"), kNaN});
 
     std::vector<double> link_velocity;
     for (std::size_t k = 1; k < samples.size(); ++k) {
@@ -70,14 +72,19 @@ PlugTracking track_plugs(std::span<const PlugSample> samples, double pipe_length
             return minimal_image(news[j].centre_m - (olds[i].centre_m + shift[i]), L);
         };
         auto candidate = [&](std::size_t i, std::size_t j) {
-            return std::fabs(residual(i, j)) <= 0.5 * (olds[i].length_m + news[j].length_m) + params.match_slack_m;
+            return std::fabs(residual(i, j)) <=
+                   0.5 * (olds[i].length_m + news[j].length_m) + params.match_slack_m;
         };
         std::vector<std::size_t> fwd(no, kNone), bwd(nn, kNone);
         for (std::size_t i = 0; i < no; ++i)
             for (std::size_t j = 0; j < nn; ++j)
                 if (candidate(i, j)) {
-                    if (fwd[i] == kNone || std::fabs(residual(i, j)) < std::fabs(residual(i, fwd[i]))) fwd[i] = j;
-                    if (bwd[j] == kNone || std::fabs(residual(i, j)) < std::fabs(residual(bwd[j], j))) bwd[j] = i;
+                    if (fwd[i] == kNone ||
+                        std::fabs(residual(i, j)) < std::fabs(residual(i, fwd[i])))
+                        fwd[i] = j;
+                    if (bwd[j] == kNone ||
+                        std::fabs(residual(i, j)) < std::fabs(residual(bwd[j], j)))
+                        bwd[j] = i;
                 }
         // Origin of each new plug: its heaviest forward parent, else its backward pointer.
         std::vector<std::vector<std::size_t>> parents(nn), offspring(no);
@@ -91,7 +98,8 @@ PlugTracking track_plugs(std::span<const PlugSample> samples, double pipe_length
                     if (olds[i].line_density_m > olds[h].line_density_m) h = i;
                 origin[j] = h;
                 if (parents[j].size() >= 2) {
-                    out.events.push_back({"merge", samples[k].step, t, news[j].centre_m, parents[j].size()});
+                    out.events.push_back(
+                        {"merge", samples[k].step, t, news[j].centre_m, parents[j].size()});
                     out.n_merges += parents[j].size() - 1;
                 }
             } else {
@@ -123,12 +131,15 @@ PlugTracking track_plugs(std::span<const PlugSample> samples, double pipe_length
                 next[cont].velocity = live[i].velocity;  // a merged/split centre jumps
             }
             if (offspring[i].size() >= 2) {
-                out.events.push_back({"split", samples[k].step, t, olds[i].centre_m, offspring[i].size()});
+                out.events.push_back(
+                    {"split", samples[k].step, t, olds[i].centre_m, offspring[i].size()});
                 out.n_splits += offspring[i].size() - 1;
                 const double prev = tr.position_m[tr.position_m.size() - 2];
                 const double v_parent = live[i].velocity;
                 for (std::size_t j : offspring[i])  // new_track may reallocate: no `tr` below
-                    if (j != cont) next[j] = {new_track(t, prev + shift[i] + residual(i, j), "split"), v_parent};
+                    if (j != cont)
+                        next[j] = {new_track(t, prev + shift[i] + residual(i, j), "split"),
+                                   v_parent};
             }
         }
         for (std::size_t j = 0; j < nn; ++j)
@@ -143,15 +154,18 @@ PlugTracking track_plugs(std::span<const PlugSample> samples, double pipe_length
     }
     for (PlugTrack& tr : out.tracks) {
         tr.lifetime_s = tr.time_s.back() - tr.time_s.front();
-        tr.mean_velocity_m_s = tr.lifetime_s > 0.0 ? (tr.position_m.back() - tr.position_m.front()) / tr.lifetime_s : kNaN;
+        tr.mean_velocity_m_s = tr.lifetime_s > 0.0
+                                   ? (tr.position_m.back() - tr.position_m.front()) / tr.lifetime_s
+                                   : kNaN;
         tr.censored = tr.born_by == "start" || tr.ended_by == "end";
     }
     out.n_links = link_velocity.size();
     if (!link_velocity.empty()) {
         out.plug_velocity_m_s = mean(link_velocity);
-        out.plug_velocity_error_m_s = link_velocity.size() >= 2
-                                          ? stddev(link_velocity) / std::sqrt(static_cast<double>(link_velocity.size()))
-                                          : kNaN;
+        out.plug_velocity_error_m_s =
+            link_velocity.size() >= 2
+                ? stddev(link_velocity) / std::sqrt(static_cast<double>(link_velocity.size()))
+                : kNaN;
     }
     if (have_com) {
         std::vector<double> ts;
@@ -162,7 +176,8 @@ PlugTracking track_plugs(std::span<const PlugSample> samples, double pipe_length
     return out;
 }
 
-PlugTracking track_plugs(const DensityField& field, const PlugParams& plug_params, const TrackingParams& params) {
+PlugTracking track_plugs(const DensityField& field, const PlugParams& plug_params,
+                         const TrackingParams& params) {
     std::vector<PlugSample> samples(field.n_samples());
     for (std::size_t k = 0; k < samples.size(); ++k) {
         samples[k].step = k < field.step.size() ? field.step[k] : static_cast<std::int64_t>(k);
@@ -185,8 +200,11 @@ void to_json(nlohmann::json& j, const PlugTrack& t) {
 }
 
 void to_json(nlohmann::json& j, const PlugEvent& e) {
-    j = nlohmann::json{{"type", e.type}, {"step", e.step}, {"time_s", e.time_s},
-                       {"position_m", e.position_m}, {"multiplicity", e.multiplicity}};
+    j = nlohmann::json{{"type", e.type},
+                       {"step", e.step},
+                       {"time_s", e.time_s},
+                       {"position_m", e.position_m},
+                       {"multiplicity", e.multiplicity}};
 }
 
 void to_json(nlohmann::json& j, const PlugTracking& t) {

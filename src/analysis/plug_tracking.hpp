@@ -37,14 +37,15 @@ struct PlugTrack {
     std::vector<double> time_s;
     std::vector<double> position_m;  ///< unwrapped centre (continuous across the seam)
     double lifetime_s = 0.0;         ///< last time - first time
-    double mean_velocity_m_s = 0.0;  ///< (last - first unwrapped position) / lifetime; NaN if 1 point
-    bool censored = false;           ///< alive at the first or last sample: lifetime is a lower bound
-    std::string born_by;             ///< "start", "nucleation", "split"
-    std::string ended_by;            ///< "end", "dissolution", "merge"
+    double mean_velocity_m_s =
+        0.0;                ///< (last - first unwrapped position) / lifetime; NaN if 1 point
+    bool censored = false;  ///< alive at the first or last sample: lifetime is a lower bound
+    std::string born_by;    ///< "start", "nucleation", "split"
+    std::string ended_by;   ///< "end", "dissolution", "merge"
 };
 
 struct PlugEvent {
-    std::string type;     ///< "merge" (several -> one) or "split" (one -> several)
+    std::string type;       ///< "merge" (several -> one) or "split" (one -> several)
     std::int64_t step = 0;  ///< step of the later sample
     double time_s = 0.0;
     double position_m = 0.0;  ///< centre of the resulting (merge) or parent (split) plug, wrapped
@@ -54,13 +55,14 @@ struct PlugEvent {
 struct PlugTracking {
     std::vector<PlugTrack> tracks;
     std::vector<PlugEvent> events;
-    std::size_t n_merges = 0;   ///< sum over merge events of (multiplicity - 1)
-    std::size_t n_splits = 0;   ///< sum over split events of (multiplicity - 1)
+    std::size_t n_merges = 0;  ///< sum over merge events of (multiplicity - 1)
+    std::size_t n_splits = 0;  ///< sum over split events of (multiplicity - 1)
     std::size_t n_nucleations = 0;
     std::size_t n_dissolutions = 0;
     /// Plug velocity: mean over all one-to-one links of the displacement per interval, in m/s.
     double plug_velocity_m_s = std::numeric_limits<double>::quiet_NaN();
-    double plug_velocity_error_m_s = std::numeric_limits<double>::quiet_NaN();  ///< std / sqrt(links)
+    double plug_velocity_error_m_s =
+        std::numeric_limits<double>::quiet_NaN();  ///< std / sqrt(links)
     std::size_t n_links = 0;
     /// Centre-of-mass velocity: unwrapped x_com displacement / elapsed time (NaN without x_com).
     double com_velocity_m_s = std::numeric_limits<double>::quiet_NaN();
@@ -82,7 +84,8 @@ PlugTracking track_plugs(const DensityField& field, const PlugParams& plug_param
                          const TrackingParams& params = {});
 
 /// Centre-of-mass velocity from (time, x_com) with x_com unwrapped across the seam (m/s).
-double com_velocity(std::span<const double> time_s, std::span<const double> x_com_m, double pipe_length_m);
+double com_velocity(std::span<const double> time_s, std::span<const double> x_com_m,
+                    double pipe_length_m);
 
 void to_json(nlohmann::json& j, const PlugTrack& t);
 void to_json(nlohmann::json& j, const PlugEvent& e);

@@ -31,8 +31,7 @@ Plug make_plug(std::span<const double> phi, double w, std::size_t begin, std::si
         mass += v;
         moment += v * (static_cast<double>(u) + 0.5) * w;  // unwrapped: contiguous run
     }
-    const double centre = mass > 0.0 ? moment / mass
-                                     : 0.5 * (static_cast<double>(begin + end)) * w;
+    const double centre = mass > 0.0 ? moment / mass : 0.5 * (static_cast<double>(begin + end)) * w;
     p.centre_m = wrap_periodic(centre, L);
     p.length_m = static_cast<double>(p.n_bins) * w;
     p.line_density_m = mass * w;
@@ -46,7 +45,8 @@ Plug make_plug(std::span<const double> phi, double w, std::size_t begin, std::si
 
 }  // namespace
 
-std::vector<Plug> find_plugs(std::span<const double> phi, double bin_width_m, const PlugParams& params) {
+std::vector<Plug> find_plugs(std::span<const double> phi, double bin_width_m,
+                             const PlugParams& params) {
     const std::size_t nb = phi.size();
     if (nb == 0) return {};
     if (!(bin_width_m > 0.0)) throw InputError("find_plugs: bin width must be > 0");
@@ -103,9 +103,11 @@ std::vector<Plug> find_plugs(std::span<const double> phi, double bin_width_m, co
     for (const Run& r : merged) {
         const std::size_t len = r.end - r.begin;
         if (len >= std::max<std::size_t>(params.min_bins, 1))
-            plugs.push_back(make_plug(phi, bin_width_m, r.begin, std::min(r.end, r.begin + nb), params));
+            plugs.push_back(
+                make_plug(phi, bin_width_m, r.begin, std::min(r.end, r.begin + nb), params));
     }
-    std::sort(plugs.begin(), plugs.end(), [](const Plug& a, const Plug& b) { return a.centre_m < b.centre_m; });
+    std::sort(plugs.begin(), plugs.end(),
+              [](const Plug& a, const Plug& b) { return a.centre_m < b.centre_m; });
     return plugs;
 }
 
@@ -121,16 +123,21 @@ std::vector<double> plug_distances(std::span<const Plug> plugs, double pipe_leng
 }
 
 void to_json(nlohmann::json& j, const PlugParams& p) {
-    j = nlohmann::json{{"threshold", p.threshold},       {"relative_threshold", p.relative_threshold},
-                       {"merge_gap_bins", p.merge_gap_bins}, {"min_bins", p.min_bins},
-                       {"pipe_width_m", p.pipe_width_m}, {"grain_radius_m", p.grain_radius_m}};
+    j = nlohmann::json{
+        {"threshold", p.threshold},           {"relative_threshold", p.relative_threshold},
+        {"merge_gap_bins", p.merge_gap_bins}, {"min_bins", p.min_bins},
+        {"pipe_width_m", p.pipe_width_m},     {"grain_radius_m", p.grain_radius_m}};
 }
 
 void to_json(nlohmann::json& j, const Plug& p) {
-    j = nlohmann::json{{"first_bin", p.first_bin},   {"n_bins", p.n_bins},
-                       {"centre_m", p.centre_m},     {"length_m", p.length_m},
-                       {"line_density_m", p.line_density_m}, {"area_m2", p.area_m2},
-                       {"grains", p.grains},         {"mean_phi", p.mean_phi}};
+    j = nlohmann::json{{"first_bin", p.first_bin},
+                       {"n_bins", p.n_bins},
+                       {"centre_m", p.centre_m},
+                       {"length_m", p.length_m},
+                       {"line_density_m", p.line_density_m},
+                       {"area_m2", p.area_m2},
+                       {"grains", p.grains},
+                       {"mean_phi", p.mean_phi}};
 }
 
 }  // namespace granpipe::analysis

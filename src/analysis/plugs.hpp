@@ -19,25 +19,26 @@ struct PlugParams {
     std::size_t merge_gap_bins = 1;
     /// Plugs shorter than this many bins (after merging) are discarded. Default 2.
     std::size_t min_bins = 2;
-    double pipe_width_m = 0.0;     ///< D, in m; needed for the area and the grain count
-    double grain_radius_m = 0.0;   ///< R, in m; needed for the grain count
+    double pipe_width_m = 0.0;    ///< D, in m; needed for the area and the grain count
+    double grain_radius_m = 0.0;  ///< R, in m; needed for the grain count
 };
 
 struct Plug {
     std::size_t first_bin = 0;  ///< first bin (may be > last_bin for a plug across the seam)
     std::size_t n_bins = 0;
-    double centre_m = 0.0;      ///< phi-weighted centre, wrapped into [0, L)
-    double length_m = 0.0;      ///< n_bins w
+    double centre_m = 0.0;        ///< phi-weighted centre, wrapped into [0, L)
+    double length_m = 0.0;        ///< n_bins w
     double line_density_m = 0.0;  ///< sum phi_b w over the plug's bins (area / D), in m
-    double area_m2 = 0.0;       ///< D sum phi_b w (0 if pipe_width_m unset)
-    double grains = 0.0;        ///< area / (pi R^2) (0 if D or R unset)
+    double area_m2 = 0.0;         ///< D sum phi_b w (0 if pipe_width_m unset)
+    double grains = 0.0;          ///< area / (pi R^2) (0 if D or R unset)
     double mean_phi = 0.0;
 };
 
 /// Finds the plugs of one periodic profile (bin width w in m). A run of dense bins that
 /// wraps around the seam (bin nb-1 -> bin 0) is one plug. If every bin is dense the whole
 /// pipe is one plug. Plugs are returned sorted by centre.
-std::vector<Plug> find_plugs(std::span<const double> phi, double bin_width_m, const PlugParams& params = {});
+std::vector<Plug> find_plugs(std::span<const double> phi, double bin_width_m,
+                             const PlugParams& params = {});
 
 /// Distances between neighbouring plug centres (periodic, centre to centre) in m: for n >= 2
 /// plugs sorted by centre, n distances summing to L; empty for fewer than 2 plugs.

@@ -116,9 +116,12 @@ PowerLawFit fit_power_law(std::span<const double> data, const PowerLawFitParams&
 }
 
 void to_json(nlohmann::json& j, const PowerLawFit& f) {
-    j = nlohmann::json{{"alpha", f.alpha},           {"alpha_error", f.alpha_error},
-                       {"xmin", f.xmin},             {"ks_distance", f.ks_distance},
-                       {"n_tail", f.n_tail},         {"n_total", f.n_total},
+    j = nlohmann::json{{"alpha", f.alpha},
+                       {"alpha_error", f.alpha_error},
+                       {"xmin", f.xmin},
+                       {"ks_distance", f.ks_distance},
+                       {"n_tail", f.n_tail},
+                       {"n_total", f.n_total},
                        {"log_likelihood", f.log_likelihood}};
 }
 

@@ -20,12 +20,12 @@ struct PowerLawFitParams {
 };
 
 struct PowerLawFit {
-    double alpha = 0.0;        ///< MLE exponent, CSN eq. (3.1)
-    double alpha_error = 0.0;  ///< standard error (alpha - 1)/sqrt(n_tail), CSN eq. (3.2)
-    double xmin = 0.0;         ///< lower bound of the power-law tail (units of the data)
-    double ks_distance = 0.0;  ///< max |S(x) - P(x)| over the tail
-    std::size_t n_tail = 0;    ///< number of points with x >= x_min
-    std::size_t n_total = 0;   ///< number of positive data points used
+    double alpha = 0.0;           ///< MLE exponent, CSN eq. (3.1)
+    double alpha_error = 0.0;     ///< standard error (alpha - 1)/sqrt(n_tail), CSN eq. (3.2)
+    double xmin = 0.0;            ///< lower bound of the power-law tail (units of the data)
+    double ks_distance = 0.0;     ///< max |S(x) - P(x)| over the tail
+    std::size_t n_tail = 0;       ///< number of points with x >= x_min
+    std::size_t n_total = 0;      ///< number of positive data points used
     double log_likelihood = 0.0;  ///< sum over the tail of ln p(x_i)
 };
 

@@ -7,7 +7,8 @@
 
 namespace granpipe::analysis {
 
-PowerLawAnalysis analyze_power_law(std::span<const double> data, const PowerLawAnalysisParams& params) {
+PowerLawAnalysis analyze_power_law(std::span<const double> data,
+                                   const PowerLawAnalysisParams& params) {
     PowerLawAnalysis a;
     a.power_law = fit_power_law(data, params.fit);
     a.goodness_of_fit = power_law_goodness_of_fit(data, a.power_law, params.fit, params.gof);
@@ -37,7 +38,8 @@ PowerLawAnalysis analyze_power_law(std::span<const double> data, const PowerLawA
 
     if (a.goodness_of_fit.rejected) {
         a.verdict = "rejected";
-    } else if (a.vs_exponential.favoured == "exponential" || a.vs_lognormal.favoured == "lognormal") {
+    } else if (a.vs_exponential.favoured == "exponential" ||
+               a.vs_lognormal.favoured == "lognormal") {
         a.verdict = "alternative_favoured";
     } else if (a.vs_exponential.favoured == "power_law" && a.vs_lognormal.favoured == "power_law") {
         a.verdict = "power_law_favoured";

@@ -31,9 +31,9 @@ struct PowerLawAnalysis {
     ExponentialTailFit exponential;
     LogNormalTailFit lognormal;
     TruncatedPowerLawFit truncated;
-    VuongTest vs_exponential;        ///< model_a = power_law; R > 0 favours the power law
-    VuongTest vs_lognormal;          ///< model_a = power_law
-    VuongTest truncated_vs_plain;    ///< model_a = truncated_power_law, model_b = power_law
+    VuongTest vs_exponential;      ///< model_a = power_law; R > 0 favours the power law
+    VuongTest vs_lognormal;        ///< model_a = power_law
+    VuongTest truncated_vs_plain;  ///< model_a = truncated_power_law, model_b = power_law
     /// CSN-style verdict: "rejected" (bootstrap p <= 0.1), "power_law_favoured",
     /// "alternative_favoured" (an alternative wins a significant Vuong test), or
     /// "plausible_but_not_unique" (not rejected, no significant LR verdict).

@@ -20,7 +20,8 @@ PowerLawGof power_law_goodness_of_fit(std::span<const double> data, const PowerL
         ++n_total;
         if (v < fit.xmin) below.push_back(v);
     }
-    const double p_tail = static_cast<double>(n_total - below.size()) / static_cast<double>(n_total);
+    const double p_tail =
+        static_cast<double>(n_total - below.size()) / static_cast<double>(n_total);
     const double inv_exponent = -1.0 / (fit.alpha - 1.0);
     // The synthetic sets are refitted with the same scan; a fixed x_min stays fixed.
     const PowerLawFitParams synth_params = fit_params;
@@ -36,7 +37,8 @@ PowerLawGof power_law_goodness_of_fit(std::span<const double> data, const PowerL
                 // Inverse CDF of the power law: x = x_min (1 - u)^(-1/(alpha-1)).
                 s = fit.xmin * std::pow(1.0 - rng.uniform(), inv_exponent);
             } else {
-                const auto idx = static_cast<std::size_t>(rng.uniform() * static_cast<double>(below.size()));
+                const auto idx =
+                    static_cast<std::size_t>(rng.uniform() * static_cast<double>(below.size()));
                 s = below[std::min(idx, below.size() - 1)];
             }
         }
@@ -50,17 +52,19 @@ PowerLawGof power_law_goodness_of_fit(std::span<const double> data, const PowerL
     PowerLawGof g;
     g.n_bootstrap = params.n_bootstrap;
     g.p_value = static_cast<double>(exceed) / static_cast<double>(params.n_bootstrap);
-    g.p_value_error = std::sqrt(g.p_value * (1.0 - g.p_value) / static_cast<double>(params.n_bootstrap));
+    g.p_value_error =
+        std::sqrt(g.p_value * (1.0 - g.p_value) / static_cast<double>(params.n_bootstrap));
     g.rejected = g.p_value <= params.reject_p;
     return g;
 }
 
 void to_json(nlohmann::json& j, const PowerLawGof& g) {
-    j = nlohmann::json{{"p_value", g.p_value},
-                       {"p_value_error", g.p_value_error},
-                       {"n_bootstrap", g.n_bootstrap},
-                       {"rejected", g.rejected},
-                       {"method", "semi-parametric bootstrap, Clauset-Shalizi-Newman 2009 sec. 4.1"}};
+    j = nlohmann::json{
+        {"p_value", g.p_value},
+        {"p_value_error", g.p_value_error},
+        {"n_bootstrap", g.n_bootstrap},
+        {"rejected", g.rejected},
+        {"method", "semi-parametric bootstrap, Clauset-Shalizi-Newman 2009 sec. 4.1"}};
 }
 
 }  // namespace granpipe::analysis

@@ -20,10 +20,10 @@ struct PowerLawGofParams {
 };
 
 struct PowerLawGof {
-    double p_value = 0.0;          ///< fraction of synthetic sets with KS distance >= observed
-    double p_value_error = 0.0;    ///< binomial standard error sqrt(p(1-p)/n_bootstrap)
+    double p_value = 0.0;        ///< fraction of synthetic sets with KS distance >= observed
+    double p_value_error = 0.0;  ///< binomial standard error sqrt(p(1-p)/n_bootstrap)
     std::size_t n_bootstrap = 0;
-    bool rejected = false;         ///< p_value <= reject_p
+    bool rejected = false;  ///< p_value <= reject_p
 };
 
 /// Semi-parametric bootstrap: each synthetic set has the size n_total of the data; each

@@ -11,8 +11,8 @@
 
 namespace granpipe::analysis {
 
-SpatialSpectrum spatial_power_spectrum(std::span<const std::vector<double>> profiles, double bin_width_m,
-                                       const SpatialPeakParams& params) {
+SpatialSpectrum spatial_power_spectrum(std::span<const std::vector<double>> profiles,
+                                       double bin_width_m, const SpatialPeakParams& params) {
     if (profiles.empty()) throw InputError("spatial_power_spectrum: no profiles");
     const std::size_t nb = profiles.front().size();
     if (nb < 16) throw InputError("spatial_power_spectrum: need at least 16 bins");

@@ -24,7 +24,8 @@ Psd welch_psd(std::span<const double> x, double dt_s, const WelchParams& params)
     std::vector<double> window(len);
     double wsum2 = 0.0;
     for (std::size_t j = 0; j < len; ++j) {
-        window[j] = 0.5 * (1.0 - std::cos(2.0 * std::numbers::pi * static_cast<double>(j) / static_cast<double>(len)));
+        window[j] = 0.5 * (1.0 - std::cos(2.0 * std::numbers::pi * static_cast<double>(j) /
+                                          static_cast<double>(len)));
         wsum2 += window[j] * window[j];
     }
     const std::size_t hop = len / 2;
@@ -75,7 +76,8 @@ LogBinned log_bin(const Psd& psd, double f_lo, double f_hi, double bins_per_deca
     for (std::size_t k = 1; k < psd.frequency_hz.size(); ++k) {
         const double f = psd.frequency_hz[k];
         if (f < f_lo || f > f_hi || !(psd.power[k] > 0.0)) continue;
-        auto b = static_cast<std::size_t>(std::log10(f / f_lo) / decades * static_cast<double>(nbin));
+        auto b =
+            static_cast<std::size_t>(std::log10(f / f_lo) / decades * static_cast<double>(nbin));
         b = std::min(b, nbin - 1);
         sp[b] += psd.power[k];
         sf[b] += std::log10(f);
@@ -94,7 +96,8 @@ LogBinned log_bin(const Psd& psd, double f_lo, double f_hi, double bins_per_deca
 
 }  // namespace
 
-SpectralSlope fit_spectral_slope(const Psd& psd, double f_lo_hz, double f_hi_hz, double bins_per_decade) {
+SpectralSlope fit_spectral_slope(const Psd& psd, double f_lo_hz, double f_hi_hz,
+                                 double bins_per_decade) {
     double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
     for (std::size_t k = 1; k < psd.frequency_hz.size(); ++k) {
         const double f = psd.frequency_hz[k];
@@ -120,7 +123,8 @@ SpectralSlope fit_spectral_slope(const Psd& psd, double f_lo_hz, double f_hi_hz,
 
 SpectralSlope fit_spectral_slope_auto(const Psd& psd, const SlopeRangeParams& params) {
     const std::size_t nk = psd.frequency_hz.size();
-    if (nk < params.skip_low_bins + 4) throw InputError("fit_spectral_slope_auto: spectrum too short");
+    if (nk < params.skip_low_bins + 4)
+        throw InputError("fit_spectral_slope_auto: spectrum too short");
     const double f_lo = psd.frequency_hz[1 + params.skip_low_bins];
     const double f_top = psd.frequency_hz[nk - 1];
     const LogBinned b = log_bin(psd, f_lo, f_top, params.bins_per_decade);
@@ -130,7 +134,8 @@ SpectralSlope fit_spectral_slope_auto(const Psd& psd, const SlopeRangeParams& pa
         // Scan down from the top: the first window steeper than -flat_slope ends the floor.
         std::size_t end = b.x.size();
         for (; end >= w; --end) {
-            const LinearFit lf = fit_line(std::span(b.x).subspan(end - w, w), std::span(b.y).subspan(end - w, w));
+            const LinearFit lf =
+                fit_line(std::span(b.x).subspan(end - w, w), std::span(b.y).subspan(end - w, w));
             if (lf.slope < -params.flat_slope) break;
         }
         if (end < w) end = w;
@@ -151,15 +156,23 @@ SpectralSlope fit_spectral_slope_auto(const Psd& psd, const SlopeRangeParams& pa
 }
 
 void to_json(nlohmann::json& j, const Psd& p) {
-    j = nlohmann::json{{"frequency_hz", p.frequency_hz}, {"power", p.power}, {"df_hz", p.df_hz},
-                       {"segment_length", p.segment_length}, {"n_segments", p.n_segments}};
+    j = nlohmann::json{{"frequency_hz", p.frequency_hz},
+                       {"power", p.power},
+                       {"df_hz", p.df_hz},
+                       {"segment_length", p.segment_length},
+                       {"n_segments", p.n_segments}};
 }
 
 void to_json(nlohmann::json& j, const SpectralSlope& s) {
-    j = nlohmann::json{{"alpha", s.alpha},       {"alpha_error", s.alpha_error},
-                       {"f_lo_hz", s.f_lo_hz},   {"f_hi_hz", s.f_hi_hz},
-                       {"decades", s.decades},   {"range_ok", s.range_ok}, {"n_frequencies", s.n_frequencies},
-                       {"range_method", s.range_method}, {"fit", s.fit}};
+    j = nlohmann::json{{"alpha", s.alpha},
+                       {"alpha_error", s.alpha_error},
+                       {"f_lo_hz", s.f_lo_hz},
+                       {"f_hi_hz", s.f_hi_hz},
+                       {"decades", s.decades},
+                       {"range_ok", s.range_ok},
+                       {"n_frequencies", s.n_frequencies},
+                       {"range_method", s.range_method},
+                       {"fit", s.fit}};
 }
 
 }  // namespace granpipe::analysis

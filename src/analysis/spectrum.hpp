@@ -33,13 +33,14 @@ struct Psd {
 Psd welch_psd(std::span<const double> x, double dt_s, const WelchParams& params = {});
 
 struct SlopeRangeParams {
-    std::size_t skip_low_bins = 3;  ///< nonzero-frequency bins dropped at the low end (window leakage, trend)
+    std::size_t skip_low_bins =
+        3;  ///< nonzero-frequency bins dropped at the low end (window leakage, trend)
     double flat_slope = 0.3;        ///< local |slope| below this marks the high-frequency floor
     double bins_per_decade = 10.0;  ///< log-binning for the local slopes and the fit
     /// Once a floor is found, f_hi is the top of the highest log-bin whose mean power
     /// exceeds floor_factor times the floor level (so the bend into the floor is excluded).
     double floor_factor = 10.0;
-    std::size_t window_bins = 5;    ///< log-bins per local-slope window (half a decade)
+    std::size_t window_bins = 5;  ///< log-bins per local-slope window (half a decade)
 };
 
 struct SpectralSlope {
@@ -47,25 +48,26 @@ struct SpectralSlope {
     double alpha_error = 0.0;  ///< OLS standard error of the slope (see docs: optimistic)
     double f_lo_hz = 0.0;
     double f_hi_hz = 0.0;
-    double decades = 0.0;      ///< log10(f_hi / f_lo)
-    bool range_ok = false;     ///< at least one decade, >= 10 ordinates and >= 5 log-bins
+    double decades = 0.0;           ///< log10(f_hi / f_lo)
+    bool range_ok = false;          ///< at least one decade, >= 10 ordinates and >= 5 log-bins
     std::size_t n_frequencies = 0;  ///< raw periodogram ordinates in the range
-    std::string range_method;  ///< "given" or "automatic"
-    LinearFit fit;             ///< on log10 f, log10 P
+    std::string range_method;       ///< "given" or "automatic"
+    LinearFit fit;                  ///< on log10 f, log10 P
 };
 
 /// Least-squares fit of log10 P vs log10 f over the ordinates with f_lo <= f <= f_hi,
 /// after averaging P in logarithmic bins (bins_per_decade per decade; mean log10 f and
 /// log10 of the mean P per bin), so that every decade weighs the same: a fit to the raw
 /// ordinates is dominated by the highest decade, which holds 90 % of them.
-SpectralSlope fit_spectral_slope(const Psd& psd, double f_lo_hz, double f_hi_hz, double bins_per_decade = 10.0);
+SpectralSlope fit_spectral_slope(const Psd& psd, double f_lo_hz, double f_hi_hz,
+                                 double bins_per_decade = 10.0);
 
 /// Automatic range: f_lo = the (skip_low_bins + 1)-th nonzero frequency; f_hi = the top of
 /// the highest half-decade window (of the log-binned spectrum) whose local slope is steeper
 /// than -flat_slope, scanning down from the Nyquist frequency, so the flat high-frequency
 /// floor (noise, aliasing, discreteness of grain counts) is excluded; if such a floor was
-/// found, f_hi is lowered further to where the spectrum is floor_factor above the floor. Peaks are not
-/// excluded automatically: pass an explicit range if the spectrum has one.
+/// found, f_hi is lowered further to where the spectrum is floor_factor above the floor. Peaks are
+/// not excluded automatically: pass an explicit range if the spectrum has one.
 SpectralSlope fit_spectral_slope_auto(const Psd& psd, const SlopeRangeParams& params = {});
 
 void to_json(nlohmann::json& j, const Psd& p);

@@ -26,7 +26,9 @@ double variance(std::span<const double> x) {
     return s / static_cast<double>(x.size() - 1);
 }
 
-double stddev(std::span<const double> x) { return std::sqrt(variance(x)); }
+double stddev(std::span<const double> x) {
+    return std::sqrt(variance(x));
+}
 
 double median(std::span<const double> x) {
     if (x.empty()) return kNaN;

@@ -38,7 +38,7 @@ struct TruncatedData {
     double sum_y = 0.0;  ///< sum ln(x_i / x_min)
     double n = 0.0;
     double ln_xmin = 0.0;
-    double t = 0.0;      ///< ln(x_max / x_min)
+    double t = 0.0;  ///< ln(x_max / x_min)
 };
 
 double truncated_nll(double alpha, void* p) {
@@ -105,7 +105,8 @@ LogNormalTailFit fit_lognormal_tail(std::span<const double> tail, double xmin) {
     gsl_vector_set(x0, 1, std::log(s0));
     gsl_vector_set(step, 0, 0.5 * s0 + 0.1);
     gsl_vector_set(step, 1, 0.5);
-    gsl_multimin_fminimizer* mz = gsl_multimin_fminimizer_alloc(gsl_multimin_fminimizer_nmsimplex2, 2);
+    gsl_multimin_fminimizer* mz =
+        gsl_multimin_fminimizer_alloc(gsl_multimin_fminimizer_nmsimplex2, 2);
     gsl_multimin_fminimizer_set(mz, &fn, x0, step);
     int status = GSL_CONTINUE;
     for (int iter = 0; iter < 2000 && status == GSL_CONTINUE; ++iter) {
@@ -128,7 +129,8 @@ double truncated_power_law_log_pdf(double x, double alpha, double xmin, double x
     return -alpha * y - std::log(xmin) - log_reduced_norm(1.0 - alpha, std::log(xmax / xmin));
 }
 
-TruncatedPowerLawFit fit_truncated_power_law(std::span<const double> tail, double xmin, double xmax) {
+TruncatedPowerLawFit fit_truncated_power_law(std::span<const double> tail, double xmin,
+                                             double xmax) {
     require_tail(tail, xmin, "fit_truncated_power_law");
     if (!(xmax > xmin)) throw InputError("fit_truncated_power_law: need x_max > x_min");
     for (double x : tail)
@@ -179,7 +181,8 @@ TruncatedPowerLawFit fit_truncated_power_law(std::span<const double> tail, doubl
     r.log_likelihood = -truncated_nll(r.alpha, &d);
     const double e = 1e-4;
     const double curv = (truncated_nll(r.alpha + e, &d) - 2.0 * truncated_nll(r.alpha, &d) +
-                         truncated_nll(r.alpha - e, &d)) / (e * e);
+                         truncated_nll(r.alpha - e, &d)) /
+                        (e * e);
     r.alpha_error = curv > 0.0 ? 1.0 / std::sqrt(curv) : std::numeric_limits<double>::quiet_NaN();
 
     std::vector<double> sorted(tail.begin(), tail.end());
@@ -203,14 +206,19 @@ void to_json(nlohmann::json& j, const ExponentialTailFit& f) {
 }
 
 void to_json(nlohmann::json& j, const LogNormalTailFit& f) {
-    j = nlohmann::json{{"mu", f.mu}, {"sigma", f.sigma}, {"log_likelihood", f.log_likelihood},
+    j = nlohmann::json{{"mu", f.mu},
+                       {"sigma", f.sigma},
+                       {"log_likelihood", f.log_likelihood},
                        {"converged", f.converged}};
 }
 
 void to_json(nlohmann::json& j, const TruncatedPowerLawFit& f) {
-    j = nlohmann::json{{"alpha", f.alpha},         {"alpha_error", f.alpha_error},
-                       {"xmin", f.xmin},           {"xmax", f.xmax},
-                       {"ks_distance", f.ks_distance}, {"log_likelihood", f.log_likelihood},
+    j = nlohmann::json{{"alpha", f.alpha},
+                       {"alpha_error", f.alpha_error},
+                       {"xmin", f.xmin},
+                       {"xmax", f.xmax},
+                       {"ks_distance", f.ks_distance},
+                       {"log_likelihood", f.log_likelihood},
                        {"converged", f.converged}};
 }
 

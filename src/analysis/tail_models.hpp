@@ -43,7 +43,8 @@ LogNormalTailFit fit_lognormal_tail(std::span<const double> tail, double xmin);
 double lognormal_tail_log_pdf(double x, const LogNormalTailFit& f, double xmin);
 
 /// `tail` values must all lie in [xmin, xmax] (throws granpipe::InputError otherwise).
-TruncatedPowerLawFit fit_truncated_power_law(std::span<const double> tail, double xmin, double xmax);
+TruncatedPowerLawFit fit_truncated_power_law(std::span<const double> tail, double xmin,
+                                             double xmax);
 double truncated_power_law_log_pdf(double x, double alpha, double xmin, double xmax);
 
 void to_json(nlohmann::json& j, const ExponentialTailFit& f);

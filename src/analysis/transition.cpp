@@ -15,7 +15,8 @@ Transition detect_transition(std::span<const std::int64_t> step, std::span<const
     if (step.size() != n || time_s.size() != n || (!e_rot.empty() && e_rot.size() != n))
         throw InputError("detect_transition: step, time, e_kin (and e_rot) must have equal length");
     if (n < 4) throw InputError("detect_transition: need at least 4 samples");
-    if (!(params.total_mass_kg > 0.0)) throw InputError("detect_transition: total mass must be > 0");
+    if (!(params.total_mass_kg > 0.0))
+        throw InputError("detect_transition: total mass must be > 0");
     Transition tr;
     const double thr = 1.0 - params.tolerance;
     std::size_t below = 0;
@@ -32,7 +33,8 @@ Transition detect_transition(std::span<const std::int64_t> step, std::span<const
             break;
         }
     }
-    const auto peak = static_cast<std::size_t>(std::max_element(e_kin.begin(), e_kin.end()) - e_kin.begin());
+    const auto peak =
+        static_cast<std::size_t>(std::max_element(e_kin.begin(), e_kin.end()) - e_kin.begin());
     tr.peak_step = step[peak];
     tr.peak_time_s = time_s[peak];
     tr.peak_e_kin = e_kin[peak];
@@ -51,7 +53,8 @@ Transition detect_transition(std::span<const std::int64_t> step, std::span<const
         if (!e_rot.empty()) {
             tr.plateau_e_rot = series_statistics(e_rot.subspan(first));
             std::vector<double> ratio;
-            for (std::size_t i = first; i < n; ++i) ratio.push_back(e_kin[i] > 0.0 ? e_rot[i] / e_kin[i] : 0.0);
+            for (std::size_t i = first; i < n; ++i)
+                ratio.push_back(e_kin[i] > 0.0 ? e_rot[i] / e_kin[i] : 0.0);
             tr.plateau_rot_over_kin = series_statistics(ratio);
         }
     }

@@ -12,8 +12,8 @@
 namespace granpipe::analysis {
 
 struct TransitionParams {
-    double total_mass_kg = 0.0;   ///< M of all grains (per unit depth if energies are)
-    double gravity_m_s2 = 9.81;   ///< g
+    double total_mass_kg = 0.0;  ///< M of all grains (per unit depth if energies are)
+    double gravity_m_s2 = 9.81;  ///< g
     /// Departure: first sample (with t > 0) where e_kin / E_ff < 1 - tolerance, E_ff the
     /// free-fall energy 1/2 M (g t)^2 (grains at rest at t = 0). Default 0.05.
     double tolerance = 0.05;
@@ -35,8 +35,8 @@ struct Transition {
     bool has_plateau = false;
     std::int64_t plateau_start_step = 0;
     SeriesStatistics plateau_e_kin;
-    SeriesStatistics plateau_e_rot;          ///< empty (n = 0) if e_rot not given
-    SeriesStatistics plateau_rot_over_kin;   ///< e_rot / e_kin on the plateau
+    SeriesStatistics plateau_e_rot;         ///< empty (n = 0) if e_rot not given
+    SeriesStatistics plateau_rot_over_kin;  ///< e_rot / e_kin on the plateau
 };
 
 /// step, time_s, e_kin (J) of equal length; e_rot (J) optional (empty or same length).

@@ -12,7 +12,8 @@ namespace granpipe::analysis {
 
 VelocityProfile velocity_profile(std::span<const double> y_m, std::span<const double> vx_m_s,
                                  const VelocityProfileParams& params) {
-    if (y_m.size() != vx_m_s.size()) throw InputError("velocity_profile: y and vx differ in length");
+    if (y_m.size() != vx_m_s.size())
+        throw InputError("velocity_profile: y and vx differ in length");
     if (!(params.y_max_m > params.y_min_m) || params.n_bins < 3)
         throw InputError("velocity_profile: need y_max > y_min and at least 3 bins");
     const std::size_t nb = params.n_bins;
@@ -22,7 +23,8 @@ VelocityProfile velocity_profile(std::span<const double> y_m, std::span<const do
     for (std::size_t i = 0; i < y_m.size(); ++i) {
         const double u = (y_m[i] - params.y_min_m) / width;
         if (u < 0.0 || u > 1.0) continue;
-        const std::size_t b = std::min(nb - 1, static_cast<std::size_t>(u * static_cast<double>(nb)));
+        const std::size_t b =
+            std::min(nb - 1, static_cast<std::size_t>(u * static_cast<double>(nb)));
         s1[b] += vx_m_s[i];
         s2[b] += vx_m_s[i] * vx_m_s[i];
         ++cnt[b];
@@ -30,7 +32,8 @@ VelocityProfile velocity_profile(std::span<const double> y_m, std::span<const do
     VelocityProfile p;
     std::vector<double> sx, vy, wt;
     for (std::size_t b = 0; b < nb; ++b) {
-        const double yc = params.y_min_m + (static_cast<double>(b) + 0.5) * width / static_cast<double>(nb);
+        const double yc =
+            params.y_min_m + (static_cast<double>(b) + 0.5) * width / static_cast<double>(nb);
         if (cnt[b] == 0) continue;
         const double n = static_cast<double>(cnt[b]);
         const double m = s1[b] / n;
@@ -91,7 +94,8 @@ VelocityProfile velocity_profile(std::span<const double> y_m, std::span<const do
     }
     p.constant_m_s = swv / sw;
     double c2 = 0.0;
-    for (std::size_t i = 0; i < k; ++i) c2 += wt[i] * (vy[i] - p.constant_m_s) * (vy[i] - p.constant_m_s);
+    for (std::size_t i = 0; i < k; ++i)
+        c2 += wt[i] * (vy[i] - p.constant_m_s) * (vy[i] - p.constant_m_s);
     p.chi2_constant = c2 / (static_cast<double>(k) - 1.0);
 
     const std::size_t lo = std::min(params.wall_bins, (k - 1) / 2);
@@ -110,14 +114,22 @@ VelocityProfile velocity_profile(std::span<const double> y_m, std::span<const do
 }
 
 void to_json(nlohmann::json& j, const VelocityProfile& p) {
-    j = nlohmann::json{{"y_centre_m", p.y_centre_m},   {"v_mean_m_s", p.v_mean_m_s},
-                       {"v_error_m_s", p.v_error_m_s}, {"count", p.count},
-                       {"a", p.a},                     {"b", p.b},
-                       {"c", p.c},                     {"a_error", p.a_error},
-                       {"b_error", p.b_error},         {"c_error", p.c_error},
-                       {"chi2_parabola", p.chi2_parabola}, {"chi2_constant", p.chi2_constant},
-                       {"constant_m_s", p.constant_m_s}, {"flatness", p.flatness},
-                       {"relative_curvature", p.relative_curvature}, {"flat", p.flat}};
+    j = nlohmann::json{{"y_centre_m", p.y_centre_m},
+                       {"v_mean_m_s", p.v_mean_m_s},
+                       {"v_error_m_s", p.v_error_m_s},
+                       {"count", p.count},
+                       {"a", p.a},
+                       {"b", p.b},
+                       {"c", p.c},
+                       {"a_error", p.a_error},
+                       {"b_error", p.b_error},
+                       {"c_error", p.c_error},
+                       {"chi2_parabola", p.chi2_parabola},
+                       {"chi2_constant", p.chi2_constant},
+                       {"constant_m_s", p.constant_m_s},
+                       {"flatness", p.flatness},
+                       {"relative_curvature", p.relative_curvature},
+                       {"flat", p.flat}};
 }
 
 }  // namespace granpipe::analysis

@@ -10,12 +10,12 @@
 namespace granpipe::analysis {
 
 struct VuongTest {
-    std::string model_a;        ///< first model (positive R favours it)
-    std::string model_b;        ///< alternative
+    std::string model_a;                ///< first model (positive R favours it)
+    std::string model_b;                ///< alternative
     double log_likelihood_ratio = 0.0;  ///< R = sum_i (ln p_a(x_i) - ln p_b(x_i))
-    double sigma = 0.0;         ///< std of the pointwise differences ln p_a - ln p_b
-    double normalised_ratio = 0.0;  ///< R / (sigma sqrt(n)), asymptotically N(0, 1)
-    double p_value = 1.0;       ///< two-sided: erfc(|R| / (sigma sqrt(2 n)))
+    double sigma = 0.0;                 ///< std of the pointwise differences ln p_a - ln p_b
+    double normalised_ratio = 0.0;      ///< R / (sigma sqrt(n)), asymptotically N(0, 1)
+    double p_value = 1.0;               ///< two-sided: erfc(|R| / (sigma sqrt(2 n)))
     std::size_t n = 0;
     /// model_a or model_b if p_value < significance (default 0.1 as in CSN), else
     /// "inconclusive".

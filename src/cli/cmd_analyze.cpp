@@ -29,24 +29,33 @@ void print_headline(const nlohmann::json& j) {
     auto avail = [&](const char* k) { return j.contains(k) && j[k].value("available", false); };
     if (avail("transition")) {
         const auto& t = j["transition"];
-        std::printf("transition: departure step %lld, peak step %lld; plateau e_kin %.4g J (rel. fluct. %.3g), e_rot/e_kin %.3g\n",
-                    t["departure_step"].get<long long>(), t["peak_step"].get<long long>(),
-                    t["plateau_e_kin"].value("mean", 0.0), t["plateau_e_kin"].value("relative_fluctuation", 0.0),
-                    t["plateau_rot_over_kin"].value("mean", 0.0));
+        std::printf(
+            "transition: departure step %lld, peak step %lld; plateau e_kin %.4g J (rel. fluct. "
+            "%.3g), e_rot/e_kin %.3g\n",
+            t["departure_step"].get<long long>(), t["peak_step"].get<long long>(),
+            t["plateau_e_kin"].value("mean", 0.0),
+            t["plateau_e_kin"].value("relative_fluctuation", 0.0),
+            t["plateau_rot_over_kin"].value("mean", 0.0));
     }
     if (avail("plugs")) {
         const auto& p = j["plugs"];
-        std::printf("plugs: %.2f per sample; velocity %.4g m/s vs centre of mass %.4g m/s; %d merges, %d splits\n",
-                    p["count_per_sample"].value("mean", 0.0), p["velocity"].value("plug_m_s", 0.0),
-                    p["velocity"].value("com_m_s", 0.0), p["events"].value("merges", 0), p["events"].value("splits", 0));
+        std::printf(
+            "plugs: %.2f per sample; velocity %.4g m/s vs centre of mass %.4g m/s; %d merges, %d "
+            "splits\n",
+            p["count_per_sample"].value("mean", 0.0), p["velocity"].value("plug_m_s", 0.0),
+            p["velocity"].value("com_m_s", 0.0), p["events"].value("merges", 0),
+            p["events"].value("splits", 0));
     }
     if (avail("distances")) {
         const auto& f = j["distances"]["fit"];
         if (f.value("available", false)) {
-            std::printf("distances: n = %zu, power law alpha %.3g +- %.2g (x_min %.3g m), bootstrap p %.3g: %s\n",
-                        j["distances"].value("n", std::size_t{0}), f["power_law"].value("alpha", 0.0),
-                        f["power_law"].value("alpha_error", 0.0), f["power_law"].value("xmin", 0.0),
-                        f["goodness_of_fit"].value("p_value", 0.0), f.value("verdict", std::string()).c_str());
+            std::printf(
+                "distances: n = %zu, power law alpha %.3g +- %.2g (x_min %.3g m), bootstrap p "
+                "%.3g: %s\n",
+                j["distances"].value("n", std::size_t{0}), f["power_law"].value("alpha", 0.0),
+                f["power_law"].value("alpha_error", 0.0), f["power_law"].value("xmin", 0.0),
+                f["goodness_of_fit"].value("p_value", 0.0),
+                f.value("verdict", std::string()).c_str());
         } else {
             std::printf("distances: n = %zu; fit: %s\n", j["distances"].value("n", std::size_t{0}),
                         f.value("reason", std::string()).c_str());
@@ -54,18 +63,21 @@ void print_headline(const nlohmann::json& j) {
     }
     if (avail("spatial_spectrum")) {
         const auto& s = j["spatial_spectrum"];
-        std::printf("wavelength: peak %.3g m, p_global %.3g: %s\n", s.value("peak_wavelength_m", 0.0),
-                    s.value("p_global", 1.0), s.value("dominant", false) ? "dominant" : "no dominant wavelength");
+        std::printf("wavelength: peak %.3g m, p_global %.3g: %s\n",
+                    s.value("peak_wavelength_m", 0.0), s.value("p_global", 1.0),
+                    s.value("dominant", false) ? "dominant" : "no dominant wavelength");
     }
     if (avail("time_spectrum")) {
         const auto& s = j["time_spectrum"]["slope"];
-        std::printf("time spectrum: alpha %.3g +- %.2g over %.3g-%.3g Hz (%.2g decades)\n", s.value("alpha", 0.0),
-                    s.value("alpha_error", 0.0), s.value("f_lo_hz", 0.0), s.value("f_hi_hz", 0.0), s.value("decades", 0.0));
+        std::printf("time spectrum: alpha %.3g +- %.2g over %.3g-%.3g Hz (%.2g decades)\n",
+                    s.value("alpha", 0.0), s.value("alpha_error", 0.0), s.value("f_lo_hz", 0.0),
+                    s.value("f_hi_hz", 0.0), s.value("decades", 0.0));
     }
     if (avail("velocity_profile")) {
         const auto& v = j["velocity_profile"];
-        std::printf("velocity profile: relative curvature %.3g, flatness %.3g: %s\n", v.value("relative_curvature", 0.0),
-                    v.value("flatness", 0.0), v.value("flat", false) ? "flat" : "not flat");
+        std::printf("velocity profile: relative curvature %.3g, flatness %.3g: %s\n",
+                    v.value("relative_curvature", 0.0), v.value("flatness", 0.0),
+                    v.value("flat", false) ? "flat" : "not flat");
     }
 }
 
@@ -74,7 +86,8 @@ int analyze(const AnalyzeOptions& o) {
     const nlohmann::json j = write_run_analysis(dir, o.analysis);
     print_headline(j);
     if (!o.no_figures) {
-        const std::string format = o.format.empty() ? open_run(dir).config.output.figure_format : o.format;
+        const std::string format =
+            o.format.empty() ? open_run(dir).config.output.figure_format : o.format;
         FigureRequest request;
         request.format = format;
         make_figures(dir, request);
@@ -88,17 +101,22 @@ int analyze(const AnalyzeOptions& o) {
 
 void add_analyze_command(CLI::App& app, Action& action) {
     auto opt = std::make_shared<AnalyzeOptions>();
-    auto* cmd = app.add_subcommand("analyze", "Measure the paper's claims on a run directory (writes analysis.json)");
+    auto* cmd = app.add_subcommand(
+        "analyze", "Measure the paper's claims on a run directory (writes analysis.json)");
     cmd->add_option("directory", opt->directory, "run directory")->required();
-    cmd->add_option("--bootstrap", opt->analysis.n_bootstrap, "bootstrap replicates of the power-law test")
+    cmd->add_option("--bootstrap", opt->analysis.n_bootstrap,
+                    "bootstrap replicates of the power-law test")
         ->capture_default_str()
         ->check(CLI::Range(1, 1000000));
-    cmd->add_option("--threshold", opt->analysis.plug_threshold, "plug criterion: dense if phi >= this")
+    cmd->add_option("--threshold", opt->analysis.plug_threshold,
+                    "plug criterion: dense if phi >= this")
         ->capture_default_str()
         ->check(CLI::Range(0.0, 1.0));
-    cmd->add_option("--min-tail", opt->analysis.min_tail, "smallest power-law tail")->capture_default_str();
+    cmd->add_option("--min-tail", opt->analysis.min_tail, "smallest power-law tail")
+        ->capture_default_str();
     cmd->add_flag("--no-figures", opt->no_figures, "do not draw figures");
-    cmd->add_option("--format", opt->format, "figure format (default: the run's)")->check(CLI::IsMember({"png", "svg", "pdf"}));
+    cmd->add_option("--format", opt->format, "figure format (default: the run's)")
+        ->check(CLI::IsMember({"png", "svg", "pdf"}));
     cmd->callback([&action, opt] { action = [opt] { return analyze(*opt); }; });
 }
 

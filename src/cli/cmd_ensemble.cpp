@@ -32,7 +32,8 @@ struct EnsembleOptions {
     bool no_figures = false;
 };
 
-EnsembleRequest request_for(const EnsembleOptions& o, const ScenarioOptions& s, const fs::path& dir) {
+EnsembleRequest request_for(const EnsembleOptions& o, const ScenarioOptions& s,
+                            const fs::path& dir) {
     EnsembleRequest rq;
     rq.config = resolve(s, !o.quiet);
     rq.directory = dir;
@@ -53,7 +54,8 @@ void print_ensemble(const nlohmann::json& e) {
         std::printf("  %-36s %.5g +- %.2g %s (n = %d)\n", name, s[name].value("mean", 0.0),
                     s[name].value("standard_error", 0.0), unit, s[name].value("n", 0));
     };
-    std::printf("granpipe ensemble: %s, %d seeds\n", e.value("scenario", std::string()).c_str(), e.value("n_seeds", 0));
+    std::printf("granpipe ensemble: %s, %d seeds\n", e.value("scenario", std::string()).c_str(),
+                e.value("n_seeds", 0));
     line("departure_step", "steps");
     line("peak_step", "steps");
     line("plateau_e_kin_J", "J");
@@ -64,14 +66,17 @@ void print_ensemble(const nlohmann::json& e) {
     line("time_spectrum_alpha", "");
     const auto& d = e["pooled"]["distances"];
     if (d["fit"].value("available", false)) {
-        std::printf("  pooled distances: n = %d, alpha %.3g +- %.2g, bootstrap p %.3g: %s\n", d.value("n", 0),
-                    d["fit"]["power_law"].value("alpha", 0.0), d["fit"]["power_law"].value("alpha_error", 0.0),
-                    d["fit"]["goodness_of_fit"].value("p_value", 0.0), d["fit"].value("verdict", std::string()).c_str());
+        std::printf("  pooled distances: n = %d, alpha %.3g +- %.2g, bootstrap p %.3g: %s\n",
+                    d.value("n", 0), d["fit"]["power_law"].value("alpha", 0.0),
+                    d["fit"]["power_law"].value("alpha_error", 0.0),
+                    d["fit"]["goodness_of_fit"].value("p_value", 0.0),
+                    d["fit"].value("verdict", std::string()).c_str());
     }
     const auto& t = e["pooled"]["time_spectrum"];
     if (t.value("available", false)) {
-        std::printf("  pooled time spectrum: alpha %.3g +- %.2g over %.3g-%.3g Hz\n", t["slope"].value("alpha", 0.0),
-                    t["slope"].value("alpha_error", 0.0), t["slope"].value("f_lo_hz", 0.0), t["slope"].value("f_hi_hz", 0.0));
+        std::printf("  pooled time spectrum: alpha %.3g +- %.2g over %.3g-%.3g Hz\n",
+                    t["slope"].value("alpha", 0.0), t["slope"].value("alpha_error", 0.0),
+                    t["slope"].value("f_lo_hz", 0.0), t["slope"].value("f_hi_hz", 0.0));
     }
 }
 
@@ -90,8 +95,10 @@ struct CompareOptions {
     double significance = 0.05;
 };
 
-nlohmann::json load_or_run(const CompareOptions& o, const std::string& what, const fs::path& base, const char* tag) {
-    if (fs::is_directory(what) || (fs::exists(what) && fs::path(what).extension() == ".json")) return read_ensemble(what);
+nlohmann::json load_or_run(const CompareOptions& o, const std::string& what, const fs::path& base,
+                           const char* tag) {
+    if (fs::is_directory(what) || (fs::exists(what) && fs::path(what).extension() == ".json"))
+        return read_ensemble(what);
     ScenarioOptions s = o.ensemble.scenario;
     s.scenario = what;
     const fs::path dir = base / fmt::format("{}-{}", tag, fs::path(what).stem().string());
@@ -100,7 +107,8 @@ nlohmann::json load_or_run(const CompareOptions& o, const std::string& what, con
 }
 
 int compare(const CompareOptions& o) {
-    const bool run_any = !(fs::is_directory(o.a) || fs::exists(o.a)) || !(fs::is_directory(o.b) || fs::exists(o.b));
+    const bool run_any =
+        !(fs::is_directory(o.a) || fs::exists(o.a)) || !(fs::is_directory(o.b) || fs::exists(o.b));
     fs::path base;
     if (run_any) base = create_run_directory(o.ensemble.out, "compare");
     const nlohmann::json a = load_or_run(o, o.a, base, "a");
@@ -108,15 +116,20 @@ int compare(const CompareOptions& o) {
     const nlohmann::json r = compare_ensembles(a, b, o.significance);
     if (run_any) write_file_atomically(base / "compare.json", r.dump(2) + "\n");
     std::printf("%s\n", r.dump(2).c_str());
-    std::fprintf(stderr, "granpipe compare: %s vs %s: %s\n", o.a.c_str(), o.b.c_str(),
-                 r.value("different", false) ? "significantly different" : "no significant difference");
+    std::fprintf(
+        stderr, "granpipe compare: %s vs %s: %s\n", o.a.c_str(), o.b.c_str(),
+        r.value("different", false) ? "significantly different" : "no significant difference");
     return 0;
 }
 
 void add_shared(CLI::App& cmd, EnsembleOptions& o) {
-    cmd.add_option("--seeds", o.seeds, "number of seeds")->capture_default_str()->check(CLI::Range(1, 100000));
+    cmd.add_option("--seeds", o.seeds, "number of seeds")
+        ->capture_default_str()
+        ->check(CLI::Range(1, 100000));
     cmd.add_option("--first-seed", o.first_seed, "first seed")->capture_default_str();
-    cmd.add_option("--jobs,-j", o.jobs, "runs in parallel")->capture_default_str()->check(CLI::Range(1, 1024));
+    cmd.add_option("--jobs,-j", o.jobs, "runs in parallel")
+        ->capture_default_str()
+        ->check(CLI::Range(1, 1024));
     cmd.add_option("--seed-bootstrap", o.seed_bootstrap, "bootstrap replicates per seed")
         ->capture_default_str()
         ->check(CLI::Range(1, 1000000));
@@ -131,19 +144,25 @@ void add_shared(CLI::App& cmd, EnsembleOptions& o) {
 
 void add_ensemble_commands(CLI::App& app, Action& action) {
     auto opt = std::make_shared<EnsembleOptions>();
-    auto* cmd = app.add_subcommand("ensemble", "Run independent seeds in parallel and pool their statistics");
+    auto* cmd = app.add_subcommand("ensemble",
+                                   "Run independent seeds in parallel and pool their statistics");
     add_scenario_options(*cmd, opt->scenario);
-    cmd->add_option("--out", opt->out, "output directory (default: runs/<scenario>-ensemble-<UTC time>)");
+    cmd->add_option("--out", opt->out,
+                    "output directory (default: runs/<scenario>-ensemble-<UTC time>)");
     add_shared(*cmd, *opt);
     cmd->callback([&action, opt] { action = [opt] { return ensemble(*opt); }; });
 
     auto copt = std::make_shared<CompareOptions>();
-    auto* cmp = app.add_subcommand("compare", "Do two scenarios (or ensemble directories) differ significantly?");
+    auto* cmp = app.add_subcommand(
+        "compare", "Do two scenarios (or ensemble directories) differ significantly?");
     cmp->add_option("a", copt->a, "ensemble directory, ensemble.json, or scenario")->required();
     cmp->add_option("b", copt->b, "ensemble directory, ensemble.json, or scenario")->required();
-    cmp->add_option("--set", copt->ensemble.scenario.overrides, "override for scenarios that are run")->type_name("KEY=VALUE");
+    cmp->add_option("--set", copt->ensemble.scenario.overrides,
+                    "override for scenarios that are run")
+        ->type_name("KEY=VALUE");
     cmp->add_option("--steps", copt->ensemble.scenario.steps, "steps for scenarios that are run");
-    cmp->add_option("--out", copt->ensemble.out, "where scenarios are run (default: runs/compare-<UTC time>)");
+    cmp->add_option("--out", copt->ensemble.out,
+                    "where scenarios are run (default: runs/compare-<UTC time>)");
     cmp->add_option("--significance", copt->significance, "family-wise significance (Bonferroni)")
         ->capture_default_str()
         ->check(CLI::Range(0.0, 1.0));

@@ -21,7 +21,8 @@ void add_plot_command(CLI::App& app, Action& action) {
     cmd->add_flag("--movie", opt->request.movie, "also make figures/flow.mp4 from the snapshots");
     cmd->callback([&action, opt] {
         action = [opt] {
-            for (const auto& f : make_figures(opt->dir, opt->request)) std::printf("%s\n", f.c_str());
+            for (const auto& f : make_figures(opt->dir, opt->request))
+                std::printf("%s\n", f.c_str());
             return 0;
         };
     });

@@ -30,11 +30,13 @@ struct RunOptions {
 void print_summary(const fs::path& dir, const RunOutcome& o, const Config& c) {
     const double steps = static_cast<double>(o.last_step - o.first_step);
     const double rate = o.wall_s > 0 ? steps / o.wall_s : 0.0;
-    std::printf("granpipe: %s, %s steps %lld -> %lld (t = %.4g s) in %.1f s: %.0f steps/s, %.3g grain-steps/s\n",
-                c.scenario.name.c_str(), o.exit_code == 0 ? "ran" : "interrupted at",
-                static_cast<long long>(o.first_step), static_cast<long long>(o.last_step),
-                static_cast<double>(o.last_step) * c.integration.dt_s, o.wall_s, rate,
-                rate * c.grains.count);
+    std::printf(
+        "granpipe: %s, %s steps %lld -> %lld (t = %.4g s) in %.1f s: %.0f steps/s, %.3g "
+        "grain-steps/s\n",
+        c.scenario.name.c_str(), o.exit_code == 0 ? "ran" : "interrupted at",
+        static_cast<long long>(o.first_step), static_cast<long long>(o.last_step),
+        static_cast<double>(o.last_step) * c.integration.dt_s, o.wall_s, rate,
+        rate * c.grains.count);
     std::printf("granpipe: results in %s/ (energies.csv, density.csv, final.csv, %s)\n",
                 dir.c_str(), o.exit_code == 0 ? "figures/, summary.json" : "checkpoint.bin");
     if (o.exit_code != 0) {
@@ -79,7 +81,8 @@ void add_run_command(CLI::App& app, Action& action) {
     auto* cmd = app.add_subcommand("run", "Run a scenario (default: the paper's, poschel1992)");
     add_scenario_options(*cmd, opt->scenario);
     cmd->add_option("--out", opt->out, "run directory (default: runs/<scenario>-<UTC time>)");
-    cmd->add_option("--resume", opt->resume, "continue the run in this directory from its checkpoint")
+    cmd->add_option("--resume", opt->resume,
+                    "continue the run in this directory from its checkpoint")
         ->excludes("--out")
         ->excludes("--set")
         ->excludes("--seed");

@@ -39,7 +39,8 @@ std::vector<double> read_numbers(std::istream& in, const std::string& name) {
         double x = 0.0;
         const auto r = std::from_chars(field.data(), field.data() + field.size(), x);
         if (r.ec != std::errc() || r.ptr != field.data() + field.size()) {
-            throw InputError(fmt::format("{}:{}: '{}' is not a number (one number per line)", name, n, field));
+            throw InputError(
+                fmt::format("{}:{}: '{}' is not a number (one number per line)", name, n, field));
         }
         v.push_back(x);
     }
@@ -58,7 +59,8 @@ int powerlaw(const StatsOptions& o) {
     std::size_t positive = 0;
     for (double x : data) positive += x > 0.0 ? 1 : 0;
     if (positive < o.min_tail) {
-        throw InputError(fmt::format("{}: {} positive values, fewer than --min-tail {}", o.file, positive, o.min_tail));
+        throw InputError(fmt::format("{}: {} positive values, fewer than --min-tail {}", o.file,
+                                     positive, o.min_tail));
     }
     analysis::PowerLawAnalysisParams p;
     p.fit.min_tail = o.min_tail;
@@ -81,13 +83,19 @@ void add_stats_command(CLI::App& app, Action& action) {
     auto* stats = app.add_subcommand("stats", "Statistics on a file of numbers");
     stats->require_subcommand(1);
     auto opt = std::make_shared<StatsOptions>();
-    auto* cmd = stats->add_subcommand(
-        "powerlaw", "Power-law fit (CSN: MLE, x_min by KS, bootstrap p, LR tests, truncated power law) as JSON");
+    auto* cmd = stats->add_subcommand("powerlaw",
+                                      "Power-law fit (CSN: MLE, x_min by KS, bootstrap p, LR "
+                                      "tests, truncated power law) as JSON");
     cmd->add_option("file", opt->file, "one number per line ('-': stdin)")->required();
-    cmd->add_option("--xmax", opt->xmax, "upper bound of the truncated power law (default: largest value)");
+    cmd->add_option("--xmax", opt->xmax,
+                    "upper bound of the truncated power law (default: largest value)");
     cmd->add_option("--xmin", opt->xmin, "fix x_min instead of the KS scan");
-    cmd->add_option("--bootstrap", opt->bootstrap, "bootstrap replicates")->capture_default_str()->check(CLI::Range(1, 1000000));
-    cmd->add_option("--min-tail", opt->min_tail, "smallest tail size")->capture_default_str()->check(CLI::Range(2, 100000000));
+    cmd->add_option("--bootstrap", opt->bootstrap, "bootstrap replicates")
+        ->capture_default_str()
+        ->check(CLI::Range(1, 1000000));
+    cmd->add_option("--min-tail", opt->min_tail, "smallest tail size")
+        ->capture_default_str()
+        ->check(CLI::Range(2, 100000000));
     cmd->add_option("--seed", opt->seed, "bootstrap seed")->capture_default_str();
     cmd->callback([&action, opt] { action = [opt] { return powerlaw(*opt); }; });
 }

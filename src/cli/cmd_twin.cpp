@@ -30,25 +30,33 @@ int twin(TwinOptions& o) {
     rq.figures = !o.no_figures;
     rq.analysis = !o.no_analysis;
     const nlohmann::json j = run_twin(rq);
-    std::printf("granpipe twin: separation %.3g -> %.3g (max %.3g)\n", j.value("initial_separation", 0.0),
-                j.value("final_separation", 0.0), j.value("max_separation", 0.0));
+    std::printf("granpipe twin: separation %.3g -> %.3g (max %.3g)\n",
+                j.value("initial_separation", 0.0), j.value("final_separation", 0.0),
+                j.value("max_separation", 0.0));
     const auto& d = j["divergence"];
     if (d.value("available", false)) {
-        std::printf("granpipe twin: growth rate %.4g +- %.2g 1/s over t = %.4g..%.4g s (%.1f e-folds, %s)\n",
-                    d.value("rate_per_s", 0.0), d.value("rate_error_per_s", 0.0), d.value("t_lo_s", 0.0),
-                    d.value("t_hi_s", 0.0), d.value("e_folds", 0.0), d.value("range_ok", false) ? "range ok" : "range NOT ok");
+        std::printf(
+            "granpipe twin: growth rate %.4g +- %.2g 1/s over t = %.4g..%.4g s (%.1f e-folds, "
+            "%s)\n",
+            d.value("rate_per_s", 0.0), d.value("rate_error_per_s", 0.0), d.value("t_lo_s", 0.0),
+            d.value("t_hi_s", 0.0), d.value("e_folds", 0.0),
+            d.value("range_ok", false) ? "range ok" : "range NOT ok");
     } else {
-        std::printf("granpipe twin: no growth-rate fit: %s\n", d.value("reason", std::string()).c_str());
+        std::printf("granpipe twin: no growth-rate fit: %s\n",
+                    d.value("reason", std::string()).c_str());
     }
     const auto& e = j["energy"];
     if (e.contains("plateau_e_kin_z")) {
-        std::printf("granpipe twin: plateau e_kin differs by z = %.2f standard errors\n", e.value("plateau_e_kin_z", 0.0));
+        std::printf("granpipe twin: plateau e_kin differs by z = %.2f standard errors\n",
+                    e.value("plateau_e_kin_z", 0.0));
     }
     const auto& dc = j["density_correlation"];
     if (dc.contains("mean_last_fifth") && dc["mean_last_fifth"].is_number()) {
-        std::printf("granpipe twin: density-field correlation over the last fifth %.3g\n", dc["mean_last_fifth"].get<double>());
+        std::printf("granpipe twin: density-field correlation over the last fifth %.3g\n",
+                    dc["mean_last_fifth"].get<double>());
     }
-    std::printf("granpipe twin: results in %s/ (twin.json, separation.csv, a/, b/, figures/)\n", rq.directory.c_str());
+    std::printf("granpipe twin: results in %s/ (twin.json, separation.csv, a/, b/, figures/)\n",
+                rq.directory.c_str());
     return 0;
 }
 
@@ -56,18 +64,22 @@ int twin(TwinOptions& o) {
 
 void add_twin_command(CLI::App& app, Action& action) {
     auto opt = std::make_shared<TwinOptions>();
-    auto* cmd = app.add_subcommand("twin", "Run a scenario twice, the second with one grain moved by epsilon R");
+    auto* cmd = app.add_subcommand(
+        "twin", "Run a scenario twice, the second with one grain moved by epsilon R");
     add_scenario_options(*cmd, opt->scenario);
     cmd->add_option("--epsilon", opt->request.epsilon, "displacement of the grain, in units of R")
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
-    cmd->add_option("--grain", opt->request.grain, "id of the displaced grain")->capture_default_str();
+    cmd->add_option("--grain", opt->request.grain, "id of the displaced grain")
+        ->capture_default_str();
     cmd->add_option("--sample-every", opt->request.sample_every, "steps between separation samples")
         ->capture_default_str()
         ->check(CLI::Range(1, 1000000000));
-    cmd->add_option("--fit-from", opt->request.fit_t_lo_s, "start of the growth-rate fit (s; default: automatic)");
+    cmd->add_option("--fit-from", opt->request.fit_t_lo_s,
+                    "start of the growth-rate fit (s; default: automatic)");
     cmd->add_option("--fit-to", opt->request.fit_t_hi_s, "end of the growth-rate fit (s)");
-    cmd->add_option("--out", opt->out, "output directory (default: runs/<scenario>-twin-<UTC time>)");
+    cmd->add_option("--out", opt->out,
+                    "output directory (default: runs/<scenario>-twin-<UTC time>)");
     cmd->add_flag("--quiet,-q", opt->request.quiet, "no progress output");
     cmd->add_flag("--no-figures", opt->no_figures, "do not draw figures");
     cmd->add_flag("--no-analysis", opt->no_analysis, "do not analyse the two runs");

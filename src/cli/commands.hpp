@@ -14,7 +14,7 @@ void add_run_command(CLI::App& app, Action& action);
 void add_scenario_commands(CLI::App& app, Action& action);  // scenarios, config
 void add_plot_command(CLI::App& app, Action& action);
 void add_analyze_command(CLI::App& app, Action& action);
-void add_stats_command(CLI::App& app, Action& action);     // stats powerlaw
+void add_stats_command(CLI::App& app, Action& action);  // stats powerlaw
 void add_twin_command(CLI::App& app, Action& action);
 void add_ensemble_commands(CLI::App& app, Action& action);  // ensemble, compare
 void add_bench_command(CLI::App& app, Action& action);

@@ -9,8 +9,9 @@
 namespace granpipe::cli {
 
 void add_scenario_options(CLI::App& command, ScenarioOptions& o) {
-    command.add_option("scenario", o.scenario,
-                       "built-in scenario name (see `granpipe scenarios`) or TOML file")
+    command
+        .add_option("scenario", o.scenario,
+                    "built-in scenario name (see `granpipe scenarios`) or TOML file")
         ->capture_default_str();
     command.add_option("--set", o.overrides, "override one key, e.g. --set grains.count=300")
         ->type_name("KEY=VALUE");

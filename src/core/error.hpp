@@ -9,7 +9,7 @@ namespace granpipe {
 /// Bad input: a scenario key, a value out of range, a missing or malformed file.
 /// The message names the problem completely (file, key, line, allowed range).
 class InputError : public std::runtime_error {
-public:
+  public:
     using std::runtime_error::runtime_error;
 };
 

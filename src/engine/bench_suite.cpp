@@ -79,8 +79,7 @@ void print_row(std::ostream& out, const BenchRow& r) {
     out << fmt::format(
         "{:<6} {:>9} {:>9} {:>3} {:>7} {:>11.0f} {:>12.3e} {:>8.2f} {:>10.1f} {:>9.0f} {:>11.0f}\n",
         r.system, r.grains, r.walls, r.threads, r.steps, r.steps_per_s, r.grain_steps_per_s,
-        r.ns_per_grain_step, r.peak_rss_bytes / 1048576.0, r.bytes_per_particle,
-        r.cpu_steps_per_s);
+        r.ns_per_grain_step, r.peak_rss_bytes / 1048576.0, r.bytes_per_particle, r.cpu_steps_per_s);
     out.flush();
 }
 
@@ -138,9 +137,10 @@ Simulation tile_along_axis(const Simulation& base, std::int64_t tiles) {
 std::vector<BenchRow> run_bench_suite(const BenchOptions& options, std::ostream& out) {
     const int saved_threads = omp_get_max_threads();
     std::vector<BenchRow> rows;
-    out << fmt::format("granpipe bench: Gear integrator, dt = 1e-5 s, plug-flow state after {} steps "
-                       "of the paper's run; OpenMP max threads {}\n",
-                       options.warmup_steps, saved_threads);
+    out << fmt::format(
+        "granpipe bench: Gear integrator, dt = 1e-5 s, plug-flow state after {} steps "
+        "of the paper's run; OpenMP max threads {}\n",
+        options.warmup_steps, saved_threads);
     print_header(out);
     Simulation paper = make_plug_flow_paper_system(options.warmup_steps);
     auto steps_for = [&](std::int64_t grains) {

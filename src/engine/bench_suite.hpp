@@ -18,24 +18,24 @@ struct BenchOptions {
     std::vector<std::int64_t> sizes{6000, 60000, 600000, 6000000};
     /// Timed steps per row; 0 picks max(200, 1.2e8 / grains) (quick: max(100, 2e7 / grains)).
     std::int64_t steps = 0;
-    std::vector<int> threads{1, 2};  ///< OpenMP thread counts, one row each
-    bool quick = false;              ///< sizes up to 6e4 only, fewer steps
-    bool paper_row = true;           ///< also time the paper's 600-grain system itself
+    std::vector<int> threads{1, 2};     ///< OpenMP thread counts, one row each
+    bool quick = false;                 ///< sizes up to 6e4 only, fewer steps
+    bool paper_row = true;              ///< also time the paper's 600-grain system itself
     std::int64_t warmup_steps = 40000;  ///< steps of the paper's run before timing (plug flow)
 };
 
 struct BenchRow {
-    const char* system;              ///< "paper" or "tiled"
+    const char* system;  ///< "paper" or "tiled"
     std::int64_t grains = 0;
-    std::int64_t walls = 0;          ///< wall grains
+    std::int64_t walls = 0;  ///< wall grains
     int threads = 1;
-    std::int64_t steps = 0;          ///< timed steps (per repetition)
-    double steps_per_s = 0;          ///< median over repetitions (wall-clock time)
-    double cpu_steps_per_s = 0;      ///< the same per second of process CPU time (all threads)
+    std::int64_t steps = 0;      ///< timed steps (per repetition)
+    double steps_per_s = 0;      ///< median over repetitions (wall-clock time)
+    double cpu_steps_per_s = 0;  ///< the same per second of process CPU time (all threads)
     double grain_steps_per_s = 0;
     double ns_per_grain_step = 0;
-    double peak_rss_bytes = 0;       ///< process peak RSS after the row (getrusage)
-    double bytes_per_particle = 0;   ///< peak RSS / (grains + wall grains)
+    double peak_rss_bytes = 0;      ///< process peak RSS after the row (getrusage)
+    double bytes_per_particle = 0;  ///< peak RSS / (grains + wall grains)
 };
 
 /// The paper's system (Config{}) after `warmup_steps` steps: the plug-flow regime.

@@ -239,8 +239,8 @@ void gather_forces(std::size_t b, std::size_t e, Particles& p, const NeighborLis
         if (params.flat_walls) flat_wall_push(p, i, params, acc.fx, acc.fy, acc.torque);
         const std::uint32_t g = index.ghost_of[i];
         if (g != ContactIndex::kNoGhost) {
-            const Gathered ghost = gather_contacts<kInfiniteWallMass>(
-                p, g, {0.0, 0.0, 0.0}, index, buf, walls, params.law);
+            const Gathered ghost = gather_contacts<kInfiniteWallMass>(p, g, {0.0, 0.0, 0.0}, index,
+                                                                      buf, walls, params.law);
             p.fx[g] = ghost.fx;
             p.fy[g] = ghost.fy;
             p.torque[g] = ghost.torque;

@@ -10,12 +10,12 @@ namespace granpipe {
 
 struct ForceFieldParams {
     ContactLaw law;
-    double gravity_x = 9.81;       ///< m/s^2, along the pipe axis (docs/model.md: +x)
-    double gravity_y = 0.0;        ///< m/s^2, across (0 in the pipe; tests use it)
-    bool wall_mass_infinite = true;///< grain-wall m_eff = m_grain (docs/model.md default)
-    bool flat_walls = false;       ///< walls are the lines y = flat_wall_lo, y = flat_wall_hi
-    double flat_wall_lo = 0.0;     ///< m
-    double flat_wall_hi = 0.05;    ///< m
+    double gravity_x = 9.81;         ///< m/s^2, along the pipe axis (docs/model.md: +x)
+    double gravity_y = 0.0;          ///< m/s^2, across (0 in the pipe; tests use it)
+    bool wall_mass_infinite = true;  ///< grain-wall m_eff = m_grain (docs/model.md default)
+    bool flat_walls = false;         ///< walls are the lines y = flat_wall_lo, y = flat_wall_hi
+    double flat_wall_lo = 0.0;       ///< m
+    double flat_wall_hi = 0.05;      ///< m
 };
 
 /// Zeroes and fills fx, fy, torque of every owned grain (ghost forces are folded in) and

@@ -81,8 +81,8 @@ void Simulation::step() {
     // The store takes the prediction; staged_ keeps the corrected velocities of the last
     // step (the angle's predictor needs omega) and receives the next prediction.
     Particles& p = particles_;
-    for (std::vector<double>* a : {&staged_.x, &staged_.y, &staged_.vx, &staged_.vy,
-                                   &staged_.omega}) {
+    for (std::vector<double>* a :
+         {&staged_.x, &staged_.y, &staged_.vx, &staged_.vy, &staged_.omega}) {
         a->resize(p.x.size());  // the last rebuild may have changed the ghost count
     }
     p.x.swap(staged_.x);

@@ -25,14 +25,14 @@ namespace granpipe {
 
 struct SimulationParams {
     double dt_s = 1e-5;
-    double length_m = 6.66;    ///< periodic length L
-    double skin_m = 0.002;     ///< Verlet skin
+    double length_m = 6.66;  ///< periodic length L
+    double skin_m = 0.002;   ///< Verlet skin
     IntegratorKind integrator = IntegratorKind::Gear;
     ForceFieldParams forces;
 };
 
 class Simulation {
-public:
+  public:
     /// Takes the particles (grains and walls, no ghosts), builds lists, evaluates the
     /// initial forces and primes the integrator.
     Simulation(Particles particles, const SimulationParams& params);
@@ -64,7 +64,7 @@ public:
     /// and re-evaluate forces; the motion history restarts from the new forces.
     void reinitialise();
 
-private:
+  private:
     Particles particles_;
     SimulationParams params_;
     NeighborList neighbors_;
@@ -72,9 +72,9 @@ private:
 
     std::unique_ptr<Integrator> integrator_;
     std::int64_t step_ = 0;
-    StagedMotion staged_;          // next step's predicted x, y, vx, vy, omega (fused Gear)
-    bool staged_valid_ = false;    // staged_ holds the prediction from the current store
-    bool wall_forces_zero_ = false;// wall entries of fx, fy, torque are zero (force_field)
+    StagedMotion staged_;            // next step's predicted x, y, vx, vy, omega (fused Gear)
+    bool staged_valid_ = false;      // staged_ holds the prediction from the current store
+    bool wall_forces_zero_ = false;  // wall entries of fx, fy, torque are zero (force_field)
 };
 
 }  // namespace granpipe

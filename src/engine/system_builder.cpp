@@ -19,7 +19,9 @@ double sphere_mass(double radius, double density) {
     return 4.0 / 3.0 * std::numbers::pi * radius * radius * radius * density;
 }
 
-double inertia_factor(InertiaShape shape) { return shape == InertiaShape::Disc ? 0.5 : 0.4; }
+double inertia_factor(InertiaShape shape) {
+    return shape == InertiaShape::Disc ? 0.5 : 0.4;
+}
 
 /// Radii of the mobile grains: all R, or Gaussian (mean R, sigma) truncated to 3 sigma
 /// by redrawing.
@@ -69,7 +71,7 @@ SimulationParams simulation_params(const Config& c) {
     s.skin_m = c.integration.skin_rel * c.grains.radius_m;
     s.integrator = c.integration.integrator;
     s.forces.law = {c.contact.k_n, c.contact.gamma_n_per_s, c.contact.gamma_s_per_s,
-                    c.contact.mu, c.contact.clamp_normal, c.contact.contact_point_arm};
+                    c.contact.mu,  c.contact.clamp_normal,  c.contact.contact_point_arm};
     s.forces.gravity_x = c.integration.gravity_m_s2;
     s.forces.gravity_y = 0.0;
     s.forces.wall_mass_infinite = c.pipe.wall_mass == WallMass::Infinite;

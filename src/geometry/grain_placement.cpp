@@ -20,9 +20,10 @@ Placement place_grains(const std::vector<double>& radii, const Channel& channel)
     const double r_max = *std::max_element(radii.begin(), radii.end());
     const double width = channel.y_hi_m - channel.y_lo_m;
     if (width < 2.0 * r_max) {
-        throw InputError(fmt::format(
-            "the pipe is too narrow: free width {} m between the walls, largest grain diameter {} m",
-            width, 2.0 * r_max));
+        throw InputError(
+            fmt::format("the pipe is too narrow: free width {} m between the walls, largest grain "
+                        "diameter {} m",
+                        width, 2.0 * r_max));
     }
     const double gap = 0.01 * r_mean;  // clearance between grains and from the walls
     const int lanes = std::max(1, static_cast<int>(std::floor(width / (2.0 * r_mean))));

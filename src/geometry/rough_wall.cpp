@@ -26,9 +26,9 @@ std::vector<double> rough_wall_positions(double length_m, double spacing_min_m,
         const double closing = length_m - xs.back();
         if (closing >= spacing_min_m && closing <= spacing_max_m) return xs;
     }
-    throw InputError(fmt::format(
-        "no rough wall with spacings in [{}, {}] m closes over pipe.length_m = {} m",
-        spacing_min_m, spacing_max_m, length_m));
+    throw InputError(
+        fmt::format("no rough wall with spacings in [{}, {}] m closes over pipe.length_m = {} m",
+                    spacing_min_m, spacing_max_m, length_m));
 }
 
 }  // namespace granpipe

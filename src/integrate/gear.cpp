@@ -16,7 +16,9 @@ namespace {
 /// positions and velocities, unchanged bit for bit (tests/perf/golden_test.cpp).
 constexpr double kNegligible = 1e-200;
 
-inline double flush_negligible(double v) { return std::fabs(v) < kNegligible ? 0.0 : v; }
+inline double flush_negligible(double v) {
+    return std::fabs(v) < kNegligible ? 0.0 : v;
+}
 
 }  // namespace
 
@@ -55,9 +57,9 @@ void taylor_step(std::size_t b, std::size_t e, const double t[6], double* __rest
     }
 }
 
-void taylor_step_rotation(std::size_t b, std::size_t e, const double t[6],
-                          double* __restrict angle, double* __restrict omega,
-                          double* __restrict alpha, const double* __restrict angle3) {
+void taylor_step_rotation(std::size_t b, std::size_t e, const double t[6], double* __restrict angle,
+                          double* __restrict omega, double* __restrict alpha,
+                          const double* __restrict angle3) {
     const double t1 = t[1], t2 = t[2], t3 = t[3];
     for (std::size_t i = b; i < e; ++i) {
         angle[i] += t1 * omega[i] + t2 * alpha[i] + t3 * angle3[i];
@@ -108,9 +110,9 @@ void gear_correct_rotation(std::size_t b, std::size_t e, const double* c,
 // Taylor step of x and v only, into separate outputs.
 GRANPIPE_VECTOR_CLONES
 void taylor_xv(std::size_t b, std::size_t e, const double t[6], const double* __restrict x,
-               const double* __restrict v, const double* __restrict a,
-               const double* __restrict d3, const double* __restrict d4,
-               const double* __restrict d5, double* __restrict x_out, double* __restrict v_out) {
+               const double* __restrict v, const double* __restrict a, const double* __restrict d3,
+               const double* __restrict d4, const double* __restrict d5, double* __restrict x_out,
+               double* __restrict v_out) {
     const double t1 = t[1], t2 = t[2], t3 = t[3], t4 = t[4], t5 = t[5];
     for (std::size_t i = b; i < e; ++i) {
         x_out[i] = x[i] + (t1 * v[i] + t2 * a[i] + t3 * d3[i] + t4 * d4[i] + t5 * d5[i]);
@@ -214,9 +216,8 @@ void GearIntegrator::correct_and_predict(Particles& p, StagedMotion& history) co
         fused_coordinate(b, e, t, cp_.data(), p.fy.data(), p.inv_mass.data(), p.y.data(),
                          p.vy.data(), p.ay.data(), p.y3.data(), p.y4.data(), p.y5.data(),
                          history.y.data(), history.vy.data());
-        fused_rotation(b, e, t, cr_.data(), p.torque.data(), p.inv_inertia.data(),
-                       p.angle.data(), p.omega.data(), p.alpha.data(), p.angle3.data(),
-                       history.omega.data());
+        fused_rotation(b, e, t, cr_.data(), p.torque.data(), p.inv_inertia.data(), p.angle.data(),
+                       p.omega.data(), p.alpha.data(), p.angle3.data(), history.omega.data());
     });
 }
 

@@ -12,8 +12,8 @@
 namespace granpipe {
 
 struct GearCoefficients {
-    std::array<double, 6> position{3.0 / 16.0, 251.0 / 360.0, 1.0, 11.0 / 18.0, 1.0 / 6.0,
-                                   1.0 / 60.0};
+    std::array<double, 6> position{3.0 / 16.0,  251.0 / 360.0, 1.0,
+                                   11.0 / 18.0, 1.0 / 6.0,     1.0 / 60.0};
     std::array<double, 4> rotation{1.0 / 6.0, 5.0 / 6.0, 1.0, 1.0 / 3.0};
     /// The set for forces that depend on positions only (first coefficient 3/20).
     static GearCoefficients position_only() {
@@ -24,7 +24,7 @@ struct GearCoefficients {
 };
 
 class GearIntegrator final : public Integrator {
-public:
+  public:
     explicit GearIntegrator(double dt_s, GearCoefficients c = {});
     void predict(Particles& p) const override;
     void correct(Particles& p) const override;
@@ -34,7 +34,7 @@ public:
     void predict_staged(const Particles& p, StagedMotion& out) const override;
     void correct_and_predict(Particles& p, StagedMotion& history) const override;
 
-private:
+  private:
     double dt_;
     // Taylor factors dt^k / k! and corrector factors c_k k! dt^(2-k) / 2.
     double t1_, t2_, t3_, t4_, t5_;

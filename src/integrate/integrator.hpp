@@ -21,7 +21,7 @@ struct StagedMotion {
 };
 
 class Integrator {
-public:
+  public:
     virtual ~Integrator() = default;
     /// Moves owned grains to the time t + dt at which forces will be evaluated.
     virtual void predict(Particles& p) const = 0;

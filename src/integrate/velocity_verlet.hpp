@@ -8,14 +8,14 @@
 namespace granpipe {
 
 class VelocityVerletIntegrator final : public Integrator {
-public:
+  public:
     explicit VelocityVerletIntegrator(double dt_s) : dt_(dt_s) {}
     void predict(Particles& p) const override;
     void correct(Particles& p) const override;
     void initialise(Particles& p) const override;
     const char* name() const override { return "verlet"; }
 
-private:
+  private:
     double dt_;
 };
 

@@ -208,8 +208,8 @@ LammpsData Parser::parse(std::istream& in) {
                         at_.source));
     }
     if (atom_count_ && *atom_count_ != static_cast<std::int64_t>(atoms_.size()))
-        throw InputError(fmt::format("{}: header says {} atoms, the Atoms section has {}", at_.source,
-                                     *atom_count_, atoms_.size()));
+        throw InputError(fmt::format("{}: header says {} atoms, the Atoms section has {}",
+                                     at_.source, *atom_count_, atoms_.size()));
     if (atoms_.empty()) throw InputError(fmt::format("{}: no atoms", at_.source));
 
     LammpsData data;

@@ -10,11 +10,11 @@
 namespace granpipe {
 
 class CellGrid {
-public:
+  public:
     /// Bins points (x[k], y[k]) for k < count into cells at least min_cell wide, covering
     /// [x_lo, x_hi) x [y_lo, y_hi). Points outside are clamped to the border cells.
-    void build(std::span<const double> x, std::span<const double> y, std::size_t count,
-               double x_lo, double x_hi, double y_lo, double y_hi, double min_cell);
+    void build(std::span<const double> x, std::span<const double> y, std::size_t count, double x_lo,
+               double x_hi, double y_lo, double y_hi, double min_cell);
     /// The same for the points with index in [first.begin, first.end) or
     /// [second.begin, second.end) (first before second, not overlapping): a grid of one
     /// kind of particle only (mobile grains and their ghosts, or the static walls).
@@ -34,7 +34,7 @@ public:
         return {members_.data() + start_[c], members_.data() + start_[c + 1]};
     }
 
-private:
+  private:
     int nx_ = 1, ny_ = 1;
     double x_lo_ = 0, y_lo_ = 0, inv_wx_ = 1, inv_wy_ = 1;
     std::vector<std::uint32_t> start_;    // nx*ny + 1 offsets into members_

@@ -50,8 +50,7 @@ bool any_moved_beyond(const double* __restrict x, const double* __restrict y,
 /// Positions and velocities of the grain ghosts [b, e) from their originals.
 GRANPIPE_VECTOR_CLONES
 void copy_to_ghosts(std::size_t b, std::size_t e, const std::uint32_t* __restrict owner,
-                    double length, double* x, double* y, double* vx, double* vy,
-                    double* omega) {
+                    double length, double* x, double* y, double* vx, double* vy, double* omega) {
     for (std::size_t g = b; g < e; ++g) {
         const std::size_t o = owner[g];
         x[g] = x[o] + length;
@@ -241,7 +240,8 @@ const ContactIndex& NeighborList::contact_index(const Particles& p) const {
 void NeighborList::build_contact_index(const Particles& p) const {
     const std::size_t n = p.n_total();
     // Offsets of rows in a list grouped by increasing i: counting, then a prefix sum.
-    auto row_offsets = [n](const std::vector<std::uint32_t>& keys, std::vector<std::uint32_t>& begin) {
+    auto row_offsets = [n](const std::vector<std::uint32_t>& keys,
+                           std::vector<std::uint32_t>& begin) {
         begin.assign(n + 1, 0);
         for (std::uint32_t k : keys) ++begin[k + 1];
         for (std::size_t m = 0; m < n; ++m) begin[m + 1] += begin[m];

@@ -23,8 +23,14 @@ namespace granpipe {
 struct PairList {
     std::vector<std::uint32_t> i, j;
     std::size_t size() const { return i.size(); }
-    void clear() { i.clear(); j.clear(); }
-    void push(std::uint32_t a, std::uint32_t b) { i.push_back(a); j.push_back(b); }
+    void clear() {
+        i.clear();
+        j.clear();
+    }
+    void push(std::uint32_t a, std::uint32_t b) {
+        i.push_back(a);
+        j.push_back(b);
+    }
 };
 
 /// The pair lists indexed per particle, for the deterministic gather of contact forces
@@ -39,7 +45,7 @@ struct ContactIndex {
 };
 
 class NeighborList {
-public:
+  public:
     /// length_m: periodic length L; skin_m: Verlet skin; max_radius_m: largest radius of
     /// any particle, which sets the ghost reach and the cell size.
     NeighborList(double length_m, double skin_m, double max_radius_m);
@@ -73,7 +79,7 @@ public:
     double reach() const { return reach_; }
     double skin() const { return skin_; }
 
-private:
+  private:
     bool needs_rebuild(const Particles& p) const;
     void wrap_grains(Particles& p) const;
     void make_grain_ghosts(Particles& p) const;
@@ -82,14 +88,14 @@ private:
 
     double length_, skin_, reach_;
     PairList grain_pairs_, wall_pairs_;
-    mutable ContactIndex index_;      // lazily built from the lists (contact_index)
+    mutable ContactIndex index_;  // lazily built from the lists (contact_index)
     mutable bool index_valid_ = false;
     mutable std::vector<std::uint32_t> index_fill_;  // scratch of the index build
     CellGrid grid_;       // mobile grains and grain ghosts, rebuilt with the lists
     CellGrid wall_grid_;  // wall grains and wall ghosts: static, built once
     bool wall_grid_valid_ = false;
     std::pair<std::size_t, std::size_t> wall_grid_key_{0, 0};  // (n_local, ghost begin)
-    std::vector<double> x_ref_, y_ref_;  // owned-grain positions at the last rebuild
+    std::vector<double> x_ref_, y_ref_;   // owned-grain positions at the last rebuild
     std::vector<std::uint32_t> scratch_;  // partners of one particle during a build
     std::int64_t rebuilds_ = 0;
 };

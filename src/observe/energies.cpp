@@ -20,7 +20,8 @@ Momenta compute_momenta(const Particles& p) {
     for (std::size_t i = 0; i < p.n_grains; ++i) {
         m.px += p.mass[i] * p.vx[i];
         m.py += p.mass[i] * p.vy[i];
-        m.angular += p.mass[i] * (p.x[i] * p.vy[i] - p.y[i] * p.vx[i]) + p.omega[i] / p.inv_inertia[i];
+        m.angular +=
+            p.mass[i] * (p.x[i] * p.vy[i] - p.y[i] * p.vx[i]) + p.omega[i] / p.inv_inertia[i];
     }
     return m;
 }

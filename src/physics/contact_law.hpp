@@ -16,11 +16,11 @@ namespace granpipe {
 
 /// Parameters of the law (docs/model.md, "Default parameters").
 struct ContactLaw {
-    double k_n = 1e5;          ///< Hertz constant (N/m^1.5)
-    double gamma_n = 3e3;      ///< normal damping rate (1/s), multiplied by m_eff
-    double gamma_s = 3e3;      ///< tangential damping rate (1/s), multiplied by m_eff
-    double mu = 0.5;           ///< Coulomb coefficient
-    bool clamp_normal = false; ///< clamp F_N >= 0
+    double k_n = 1e5;           ///< Hertz constant (N/m^1.5)
+    double gamma_n = 3e3;       ///< normal damping rate (1/s), multiplied by m_eff
+    double gamma_s = 3e3;       ///< tangential damping rate (1/s), multiplied by m_eff
+    double mu = 0.5;            ///< Coulomb coefficient
+    bool clamp_normal = false;  ///< clamp F_N >= 0
     /// Lever arm of the tangential force. false (docs/model.md, the paper): r_i. true: the
     /// distance from the centre to the middle of the overlap, r_i - xi/2, which makes
     /// the total angular momentum (orbital + spin) exactly conserved in grain-grain
@@ -31,10 +31,10 @@ struct ContactLaw {
 
 /// What the law needs to know of one contact, in its own frame.
 struct ContactFrame {
-    double overlap;      ///< xi (m), > 0
-    double normal_speed; ///< v_n = (v_i - v_j).n (m/s); negative while approaching
-    double slip_speed;   ///< v_t at the contact point (m/s)
-    double m_eff;        ///< effective mass (kg)
+    double overlap;       ///< xi (m), > 0
+    double normal_speed;  ///< v_n = (v_i - v_j).n (m/s); negative while approaching
+    double slip_speed;    ///< v_t at the contact point (m/s)
+    double m_eff;         ///< effective mass (kg)
 };
 
 /// Scalar forces in the contact frame: F = normal n + tangential t on grain i.
@@ -44,7 +44,9 @@ struct ContactForces {
 };
 
 /// Hertz elastic repulsion k_N xi^1.5 (N).
-inline double hertz_elastic(double overlap, double k_n) { return k_n * overlap * std::sqrt(overlap); }
+inline double hertz_elastic(double overlap, double k_n) {
+    return k_n * overlap * std::sqrt(overlap);
+}
 
 /// Linear dashpot -gamma m_eff v (N), the seed's damping.
 inline double viscous_damping(double gamma, double m_eff, double speed) {
@@ -62,8 +64,8 @@ inline double coulomb_capped_viscous(double gamma_s, double m_eff, double slip, 
 
 /// The full law: normal = Hertz + dashpot (optionally clamped), tangential capped.
 inline ContactForces contact_forces(const ContactFrame& c, const ContactLaw& law) {
-    double normal = hertz_elastic(c.overlap, law.k_n) +
-                    viscous_damping(law.gamma_n, c.m_eff, c.normal_speed);
+    double normal =
+        hertz_elastic(c.overlap, law.k_n) + viscous_damping(law.gamma_n, c.m_eff, c.normal_speed);
     if (law.clamp_normal) normal = std::max(normal, 0.0);
     const double tangential =
         coulomb_capped_viscous(law.gamma_s, c.m_eff, c.slip_speed, law.mu, normal);
@@ -71,6 +73,8 @@ inline ContactForces contact_forces(const ContactFrame& c, const ContactLaw& law
 }
 
 /// Effective mass of two bodies (kg).
-inline double effective_mass(double m_i, double m_j) { return m_i * m_j / (m_i + m_j); }
+inline double effective_mass(double m_i, double m_j) {
+    return m_i * m_j / (m_i + m_j);
+}
 
 }  // namespace granpipe

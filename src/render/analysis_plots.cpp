@@ -19,11 +19,16 @@ using internal::PlotStream;
 
 PLINT colour_index(SeriesColour c) {
     switch (c) {
-        case SeriesColour::Black: return internal::kBlack;
-        case SeriesColour::Blue: return internal::kBlue;
-        case SeriesColour::Red: return internal::kRed;
-        case SeriesColour::Grey: return internal::kGrey;
-        case SeriesColour::Green: return internal::kGreen;
+        case SeriesColour::Black:
+            return internal::kBlack;
+        case SeriesColour::Blue:
+            return internal::kBlue;
+        case SeriesColour::Red:
+            return internal::kRed;
+        case SeriesColour::Grey:
+            return internal::kGrey;
+        case SeriesColour::Green:
+            return internal::kGreen;
     }
     return internal::kBlack;
 }
@@ -34,7 +39,9 @@ PLINT line_style(SeriesStyle s) {
     return 1;
 }
 
-bool is_points(SeriesStyle s) { return s == SeriesStyle::Points || s == SeriesStyle::PointsWithErrors; }
+bool is_points(SeriesStyle s) {
+    return s == SeriesStyle::Points || s == SeriesStyle::PointsWithErrors;
+}
 
 struct Mapped {
     std::vector<PLFLT> x, y, lo, hi;
@@ -64,7 +71,8 @@ void render_chart(const Chart& c, const std::filesystem::path& path) {
     std::vector<Mapped> mapped;
     double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0, y1 = -x0;
     for (const auto& s : c.series) {
-        if (s.x.size() != s.y.size()) throw std::invalid_argument("chart '" + c.title + "': x and y differ in length");
+        if (s.x.size() != s.y.size())
+            throw std::invalid_argument("chart '" + c.title + "': x and y differ in length");
         mapped.push_back(map_series(c, s));
         const Mapped& m = mapped.back();
         for (std::size_t i = 0; i < m.x.size(); ++i) {
@@ -84,7 +92,8 @@ void render_chart(const Chart& c, const std::filesystem::path& path) {
     {
         PlotStream ps(canvas, {0.0, 0.0, c.width_pt, c.height_pt}, 0.8);
         plstream& pls = *ps;
-        const double top = 40.0 + 13.0 * static_cast<double>(c.notes.size());  // title, then the notes
+        const double top =
+            40.0 + 13.0 * static_cast<double>(c.notes.size());  // title, then the notes
         const CanvasBox frame{72.0, top, c.width_pt - 72.0 - 24.0, c.height_pt - top - 52.0};
         const auto vp = ps.viewport_of(frame);
         pls.vpor(vp.xmin, vp.xmax, vp.ymin, vp.ymax);
@@ -146,17 +155,18 @@ void render_chart(const Chart& c, const std::filesystem::path& path) {
         }
         pls.col0(internal::kBlack);
         for (std::size_t i = 0; i < c.notes.size(); ++i) {
-            pls.mtex("t", 0.6 + 1.6 * static_cast<double>(c.notes.size() - 1 - i), 0.0, 0.0, c.notes[i].c_str());
+            pls.mtex("t", 0.6 + 1.6 * static_cast<double>(c.notes.size() - 1 - i), 0.0, 0.0,
+                     c.notes[i].c_str());
         }
         if (!text.empty()) {
             PLFLT lw = 0.0, lh = 0.0;
             const auto n = static_cast<PLINT>(text.size());
             pls.legend(&lw, &lh, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
                        PL_POSITION_RIGHT | PL_POSITION_TOP | PL_POSITION_INSIDE, 0.02, 0.03, 0.08,
-                       internal::kBackground, internal::kBlack, 1, 0, 0, n, opts.data(), 1.0, 0.85, 2.0, 0.0,
-                       colours.data(), text.data(), nullptr, nullptr, nullptr, nullptr, colours.data(),
-                       styles.data(), widths.data(), colours.data(), scales.data(), symbol_numbers.data(),
-                       symbols.data());
+                       internal::kBackground, internal::kBlack, 1, 0, 0, n, opts.data(), 1.0, 0.85,
+                       2.0, 0.0, colours.data(), text.data(), nullptr, nullptr, nullptr, nullptr,
+                       colours.data(), styles.data(), widths.data(), colours.data(), scales.data(),
+                       symbol_numbers.data(), symbols.data());
         }
     }
     canvas.finish();

@@ -17,15 +17,15 @@ enum class SeriesStyle { Line, Dashed, Dotted, Points, PointsWithErrors };
 enum class SeriesColour { Black, Blue, Red, Grey, Green };
 
 struct ChartSeries {
-    std::string label;             ///< legend text ("" = not in the legend)
+    std::string label;  ///< legend text ("" = not in the legend)
     std::vector<double> x, y;
-    std::vector<double> y_error;   ///< PointsWithErrors only: half-widths
+    std::vector<double> y_error;  ///< PointsWithErrors only: half-widths
     SeriesStyle style = SeriesStyle::Line;
     SeriesColour colour = SeriesColour::Blue;
 };
 
 struct ChartMarker {
-    double x = 0.0;                ///< vertical line at x (data units)
+    double x = 0.0;  ///< vertical line at x (data units)
     std::string label;
 };
 
@@ -35,7 +35,7 @@ struct Chart {
     bool log_x = false, log_y = false;  ///< non-positive values are left out on log axes
     std::vector<ChartSeries> series;
     std::vector<ChartMarker> markers;
-    std::vector<std::string> notes;     ///< lines of text in the top left corner
+    std::vector<std::string> notes;  ///< lines of text in the top left corner
     double width_pt = 640.0;
     double height_pt = 420.0;
     double png_pixels_per_point = 2.0;

@@ -1,14 +1,14 @@
 #include "render/canvas.hpp"
 
+#include <cairo-pdf.h>
+#include <cairo-svg.h>
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <stdexcept>
 #include <string>
-
-#include <cairo-pdf.h>
-#include <cairo-svg.h>
-#include <fmt/format.h>
 
 #include "core/error.hpp"
 #include "render/internal_temp_output.hpp"
@@ -17,15 +17,21 @@ namespace granpipe::render {
 
 ImageFormat image_format_for(const std::filesystem::path& path) {
     std::string ext = path.extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return std::tolower(c); });
     if (ext.empty() || ext == ".png") return ImageFormat::png;
     if (ext == ".svg") return ImageFormat::svg;
     if (ext == ".pdf") return ImageFormat::pdf;
-    throw InputError(fmt::format("figure {}: unknown extension '{}'; use .png, .svg or .pdf", path.string(), ext));
+    throw InputError(fmt::format("figure {}: unknown extension '{}'; use .png, .svg or .pdf",
+                                 path.string(), ext));
 }
 
-Canvas::Canvas(std::filesystem::path path, double width_pt, double height_pt, double png_pixels_per_point)
-    : path_(std::move(path)), width_pt_(width_pt), height_pt_(height_pt), format_(image_format_for(path_)) {
+Canvas::Canvas(std::filesystem::path path, double width_pt, double height_pt,
+               double png_pixels_per_point)
+    : path_(std::move(path)),
+      width_pt_(width_pt),
+      height_pt_(height_pt),
+      format_(image_format_for(path_)) {
     if (!(width_pt > 0.0 && height_pt > 0.0 && png_pixels_per_point > 0.0)) {
         throw std::invalid_argument("Canvas: sizes and pixels per point must be positive");
     }
@@ -87,7 +93,8 @@ void Canvas::finish() {
         }
     }
     if (status != CAIRO_STATUS_SUCCESS) {
-        throw std::runtime_error(fmt::format("cannot write {}: {}", path_.string(), cairo_status_to_string(status)));
+        throw std::runtime_error(
+            fmt::format("cannot write {}: {}", path_.string(), cairo_status_to_string(status)));
     }
     output_->commit();
     finished_ = true;

@@ -4,10 +4,10 @@
 // proportions (fonts included) at any resolution.
 #pragma once
 
+#include <cairo.h>
+
 #include <filesystem>
 #include <memory>
-
-#include <cairo.h>
 
 namespace granpipe::render {
 
@@ -22,7 +22,7 @@ enum class ImageFormat { png, svg, pdf };
 ImageFormat image_format_for(const std::filesystem::path& path);
 
 class Canvas {
-public:
+  public:
     /// width_pt x height_pt drawing area for `path`; the file appears (atomically)
     /// only on finish().
     Canvas(std::filesystem::path path, double width_pt, double height_pt,
@@ -42,7 +42,7 @@ public:
     /// Writes the file under a temporary name and renames it into place.
     void finish();
 
-private:
+  private:
     std::filesystem::path path_;
     double width_pt_;
     double height_pt_;

@@ -34,9 +34,15 @@ Rgb ColourMap::at(double t) const {
     return {a.r + f * (b.r - a.r), a.g + f * (b.g - a.g), a.b + f * (b.b - a.b)};
 }
 
-ColourMap speed_colour_map() { return ColourMap{kViridis}; }
-ColourMap density_grey_map() { return ColourMap{kGrey}; }
+ColourMap speed_colour_map() {
+    return ColourMap{kViridis};
+}
+ColourMap density_grey_map() {
+    return ColourMap{kGrey};
+}
 
-double luminance(Rgb c) { return 0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b; }
+double luminance(Rgb c) {
+    return 0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b;
+}
 
 }  // namespace granpipe::render

@@ -1,9 +1,9 @@
 #include "render/density_field.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <stdexcept>
-
-#include <fmt/format.h>
 
 namespace granpipe::render {
 
@@ -13,8 +13,8 @@ void validate(const DensityField& field) {
     }
     if (field.phi.empty()) throw std::invalid_argument("density field: no rows");
     if (field.step.size() != field.phi.size()) {
-        throw std::invalid_argument(fmt::format("density field: {} steps for {} rows", field.step.size(),
-                                                field.phi.size()));
+        throw std::invalid_argument(fmt::format("density field: {} steps for {} rows",
+                                                field.step.size(), field.phi.size()));
     }
     if (!field.time_s.empty() && field.time_s.size() != field.phi.size()) {
         throw std::invalid_argument(fmt::format("density field: {} times for {} rows",
@@ -28,22 +28,24 @@ void validate(const DensityField& field) {
     if (bins == 0) throw std::invalid_argument("density field: rows have no bins");
     for (std::size_t r = 0; r < field.phi.size(); ++r) {
         if (field.phi[r].size() != bins) {
-            throw std::invalid_argument(fmt::format("density field: row {} has {} bins, row 0 has {}", r,
-                                                    field.phi[r].size(), bins));
+            throw std::invalid_argument(fmt::format(
+                "density field: row {} has {} bins, row 0 has {}", r, field.phi[r].size(), bins));
         }
     }
 }
 
 DensityField to_comoving_frame(const DensityField& field) {
     validate(field);
-    if (field.x_com_m.empty()) throw std::invalid_argument("co-moving frame: the field has no x_com_m");
+    if (field.x_com_m.empty())
+        throw std::invalid_argument("co-moving frame: the field has no x_com_m");
     DensityField out = field;
     out.x_com_m.clear();
     const auto bins = static_cast<long long>(field.phi.front().size());
     for (std::size_t r = 0; r < field.phi.size(); ++r) {
         // Output bin j is centred at xi_j = -L/2 + (j + 1/2) w; it reads the lab bin
         // containing x = xi_j + x_com, i.e. index j + (x_com - L/2) / w, rounded.
-        const double offset_bins = (field.x_com_m[r] - 0.5 * field.pipe_length_m()) / field.bin_width_m;
+        const double offset_bins =
+            (field.x_com_m[r] - 0.5 * field.pipe_length_m()) / field.bin_width_m;
         const auto shift = static_cast<long long>(std::llround(offset_bins));
         const auto& in = field.phi[r];
         auto& row = out.phi[r];

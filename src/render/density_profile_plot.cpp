@@ -1,22 +1,23 @@
 #include "render/density_profile_plot.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <numeric>
 #include <stdexcept>
 #include <vector>
-
-#include <fmt/format.h>
 
 #include "render/canvas.hpp"
 #include "render/internal_plot_stream.hpp"
 
 namespace granpipe::render {
 
-void render_density_profile(const DensityField& field, std::size_t row, const std::filesystem::path& path,
-                            const DensityProfileOptions& o) {
+void render_density_profile(const DensityField& field, std::size_t row,
+                            const std::filesystem::path& path, const DensityProfileOptions& o) {
     validate(field);
     if (row >= field.phi.size()) {
-        throw std::out_of_range(fmt::format("density profile: row {} of {}", row, field.phi.size()));
+        throw std::out_of_range(
+            fmt::format("density profile: row {} of {}", row, field.phi.size()));
     }
     const std::vector<double>& phi = field.phi[row];
     // A step curve: each bin is flat over its width.
@@ -28,7 +29,8 @@ void render_density_profile(const DensityField& field, std::size_t row, const st
         y.push_back(phi[k]);
         y.push_back(phi[k]);
     }
-    const double mean = std::accumulate(phi.begin(), phi.end(), 0.0) / static_cast<double>(phi.size());
+    const double mean =
+        std::accumulate(phi.begin(), phi.end(), 0.0) / static_cast<double>(phi.size());
     const double x_end = static_cast<double>(phi.size()) * field.bin_width_m;
     const double y_top = std::max(o.phi_max, 1.05 * *std::max_element(phi.begin(), phi.end()));
 
@@ -36,7 +38,8 @@ void render_density_profile(const DensityField& field, std::size_t row, const st
     {
         internal::PlotStream ps(canvas, {0.0, 0.0, o.width_pt, o.height_pt}, 0.8);
         plstream& pls = *ps;
-        const auto vp = ps.viewport_of({64.0, 36.0, o.width_pt - 64.0 - 24.0, o.height_pt - 36.0 - 50.0});
+        const auto vp =
+            ps.viewport_of({64.0, 36.0, o.width_pt - 64.0 - 24.0, o.height_pt - 36.0 - 50.0});
         pls.vpor(vp.xmin, vp.xmax, vp.ymin, vp.ymax);
         pls.wind(0.0, x_end, 0.0, y_top);
         pls.col0(internal::kLightGrey);
@@ -44,7 +47,8 @@ void render_density_profile(const DensityField& field, std::size_t row, const st
         pls.col0(internal::kBlack);
         pls.box("bcnst", 0.0, 0, "bcnstv", 0.0, 0);
         pls.lab("x (m)      gravity →", "area fraction #gf", "");
-        pls.mtex("t", 1.2, 0.5, 0.5, fmt::format("Density profile at step {}", field.step[row]).c_str());
+        pls.mtex("t", 1.2, 0.5, 0.5,
+                 fmt::format("Density profile at step {}", field.step[row]).c_str());
         pls.col0(internal::kBlue);
         pls.width(1.5);
         pls.line(static_cast<PLINT>(x.size()), x.data(), y.data());
@@ -56,7 +60,8 @@ void render_density_profile(const DensityField& field, std::size_t row, const st
         pls.line(2, mx, my);
         pls.lsty(1);
         pls.col0(internal::kBlack);
-        pls.ptex(0.99 * x_end, mean + 0.02 * y_top, 1.0, 0.0, 1.0, fmt::format("mean {:.3f}", mean).c_str());
+        pls.ptex(0.99 * x_end, mean + 0.02 * y_top, 1.0, 0.0, 1.0,
+                 fmt::format("mean {:.3f}", mean).c_str());
     }
     canvas.finish();
 }

@@ -17,7 +17,8 @@ struct DensityProfileOptions {
 };
 
 /// Plots row `row` of `field`; throws std::out_of_range for a row past the end.
-void render_density_profile(const DensityField& field, std::size_t row, const std::filesystem::path& path,
+void render_density_profile(const DensityField& field, std::size_t row,
+                            const std::filesystem::path& path,
                             const DensityProfileOptions& options = {});
 
 }  // namespace granpipe::render

@@ -1,12 +1,12 @@
 #include "render/energy_history_plot.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <string>
-
-#include <fmt/format.h>
 
 #include "render/canvas.hpp"
 #include "render/internal_plot_stream.hpp"
@@ -51,10 +51,12 @@ struct Curve {
 
 // Draws y(x) in the current window; on a log panel the non-positive samples are left
 // out and the line is broken there rather than joined across the gap.
-void draw_curve(plstream& pls, const std::vector<PLFLT>& x, const std::vector<double>& y, bool log_y) {
+void draw_curve(plstream& pls, const std::vector<PLFLT>& x, const std::vector<double>& y,
+                bool log_y) {
     Curve run;
     auto flush = [&] {
-        if (run.x.size() >= 2) pls.line(static_cast<PLINT>(run.x.size()), run.x.data(), run.y.data());
+        if (run.x.size() >= 2)
+            pls.line(static_cast<PLINT>(run.x.size()), run.x.data(), run.y.data());
         run.x.clear();
         run.y.clear();
     };
@@ -115,7 +117,8 @@ void draw_panel(PlotStream& ps, const EnergyHistory& h, const Panel& panel, bool
     pls.box("bcnst", 0.0, 0, panel.log_y ? "bcnstvl" : "bcnstv", 0.0, 0);
 
     if (h.transition_step) {
-        const PLFLT xs[2] = {static_cast<PLFLT>(*h.transition_step), static_cast<PLFLT>(*h.transition_step)};
+        const PLFLT xs[2] = {static_cast<PLFLT>(*h.transition_step),
+                             static_cast<PLFLT>(*h.transition_step)};
         const PLFLT ys[2] = {y0, y1};
         pls.col0(internal::kGreen);
         pls.lsty(3);
@@ -152,10 +155,12 @@ void draw_panel(PlotStream& ps, const EnergyHistory& h, const Panel& panel, bool
     // Secondary axis on top: physical time t = step dt.
     pls.wind(s0 * h.dt_s, s1 * h.dt_s, y0, y1);
     pls.box("cmst", 0.0, 0, "", 0.0, 0);
-    pls.mtex("t", 3.0, 0.5, 0.5, fmt::format("t (s)    [t = step × dt, dt = {} s]", plplot_number(h.dt_s)).c_str());
+    pls.mtex("t", 3.0, 0.5, 0.5,
+             fmt::format("t (s)    [t = step × dt, dt = {} s]", plplot_number(h.dt_s)).c_str());
 
     if (!with_legend) return;
-    std::vector<const char*> text{"E#dk#u  translational", "E#dr#u  rotational", "M (g t)#u2#d/2  free fall"};
+    std::vector<const char*> text{"E#dk#u  translational", "E#dr#u  rotational",
+                                  "M (g t)#u2#d/2  free fall"};
     std::vector<PLINT> colours{internal::kBlue, internal::kRed, internal::kBlack};
     std::vector<PLINT> styles{1, 1, 2};
     std::vector<PLFLT> widths{1.8, 1.8, 1.2};
@@ -171,10 +176,11 @@ void draw_panel(PlotStream& ps, const EnergyHistory& h, const Panel& panel, bool
     std::vector<PLINT> opts(static_cast<std::size_t>(n), PL_LEGEND_LINE);
     PLFLT lw = 0.0;
     PLFLT lh = 0.0;
-    pls.legend(&lw, &lh, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX, PL_POSITION_RIGHT | PL_POSITION_TOP | PL_POSITION_INSIDE,
-               0.02, 0.03, 0.08, internal::kBackground, internal::kBlack, 1, 0, 0, n, opts.data(), 1.0, 0.85, 2.0, 0.0,
-               colours.data(), text.data(), nullptr, nullptr, nullptr, nullptr, colours.data(), styles.data(),
-               widths.data(), nullptr, nullptr, nullptr, nullptr);
+    pls.legend(&lw, &lh, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
+               PL_POSITION_RIGHT | PL_POSITION_TOP | PL_POSITION_INSIDE, 0.02, 0.03, 0.08,
+               internal::kBackground, internal::kBlack, 1, 0, 0, n, opts.data(), 1.0, 0.85, 2.0,
+               0.0, colours.data(), text.data(), nullptr, nullptr, nullptr, nullptr, colours.data(),
+               styles.data(), widths.data(), nullptr, nullptr, nullptr, nullptr);
 }
 
 }  // namespace
@@ -189,11 +195,12 @@ void render_energy_history(const EnergyHistory& history, const std::filesystem::
 
     const double width = options.width_pt;
     const double panel_height = 0.42 * width;
-    const double top = 30.0;           // title
-    const double margin_top = 48.0;    // secondary axis labels
-    const double margin_bottom = 44.0; // step labels
+    const double top = 30.0;            // title
+    const double margin_top = 48.0;     // secondary axis labels
+    const double margin_bottom = 44.0;  // step labels
     const double height =
-        top + static_cast<double>(panels.size()) * (margin_top + panel_height + margin_bottom) + 8.0;
+        top + static_cast<double>(panels.size()) * (margin_top + panel_height + margin_bottom) +
+        8.0;
 
     Canvas canvas(path, width, height, options.png_pixels_per_point);
     {

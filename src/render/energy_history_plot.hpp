@@ -12,12 +12,12 @@
 namespace granpipe::render {
 
 struct EnergyHistory {
-    std::vector<std::int64_t> step;   ///< time steps of the samples, increasing
-    std::vector<double> kinetic_J;    ///< E_k = sum 1/2 m v^2 of the grains, J
-    std::vector<double> rotational_J; ///< E_r = sum 1/2 I omega^2, J (may be empty)
-    double total_grain_mass_kg = 0.0; ///< M, for the free-fall curve (0: no curve)
-    double gravity_m_s2 = 9.81;       ///< g
-    double dt_s = 1e-5;               ///< time step, s (for the time axis in s)
+    std::vector<std::int64_t> step;               ///< time steps of the samples, increasing
+    std::vector<double> kinetic_J;                ///< E_k = sum 1/2 m v^2 of the grains, J
+    std::vector<double> rotational_J;             ///< E_r = sum 1/2 I omega^2, J (may be empty)
+    double total_grain_mass_kg = 0.0;             ///< M, for the free-fall curve (0: no curve)
+    double gravity_m_s2 = 9.81;                   ///< g
+    double dt_s = 1e-5;                           ///< time step, s (for the time axis in s)
     std::optional<std::int64_t> transition_step;  ///< marked by a vertical line
 };
 

@@ -6,8 +6,8 @@
 
 namespace granpipe::render::internal {
 
-void paint_grains(cairo_t* cr, const ParticleTable& particles, double pipe_length_m, const PipeWindow& w,
-                  SpeedScale speed) {
+void paint_grains(cairo_t* cr, const ParticleTable& particles, double pipe_length_m,
+                  const PipeWindow& w, SpeedScale speed) {
     const double scale = w.box.width / (w.x1 - w.x0);  // points per m (same for y)
     const ColourMap map = speed_colour_map();
     const double span = speed.max_m_s - speed.min_m_s;

@@ -19,8 +19,8 @@ struct PipeWindow {
 
 /// Draws the grains overlapping the window, periodic images along x (period L)
 /// included, clipped to the box.
-void paint_grains(cairo_t* cr, const ParticleTable& particles, double pipe_length_m, const PipeWindow& window,
-                  SpeedScale speed);
+void paint_grains(cairo_t* cr, const ParticleTable& particles, double pipe_length_m,
+                  const PipeWindow& window, SpeedScale speed);
 
 /// A labelled arrow "g" pointing in +x, starting at (x, y) in canvas points.
 void paint_gravity_arrow(cairo_t* cr, double x, double y, double length, double font_size);

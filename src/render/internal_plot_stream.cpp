@@ -5,14 +5,16 @@
 
 namespace granpipe::render::internal {
 
-PlotStream::PlotStream(Canvas& canvas, CanvasBox box, double font_scale) : canvas_(canvas), box_(box) {
+PlotStream::PlotStream(Canvas& canvas, CanvasBox box, double font_scale)
+    : canvas_(canvas), box_(box) {
     cairo_t* cr = canvas_.context();
     cairo_save(cr);
     cairo_translate(cr, box.x, box.y);
     stream_ = std::make_unique<plstream>();
     plstream& pls = *stream_;
     pls.sdev("extcairo");
-    pls.spage(72.0, 72.0, static_cast<PLINT>(std::lround(box.width)), static_cast<PLINT>(std::lround(box.height)), 0, 0);
+    pls.spage(72.0, 72.0, static_cast<PLINT>(std::lround(box.width)),
+              static_cast<PLINT>(std::lround(box.height)), 0, 0);
     // cmap0: white background, then black and a few distinguishable line colours.
     pls.scol0(kBackground, 255, 255, 255);
     pls.scol0(kBlack, 0, 0, 0);

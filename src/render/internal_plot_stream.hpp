@@ -3,9 +3,9 @@
 // axes, ticks, labels, legends and colour bars; everything else is plain Cairo.
 #pragma once
 
-#include <memory>
-
 #include <plplot/plstream.h>
+
+#include <memory>
 
 #include "render/canvas.hpp"
 #include "render/colour_map.hpp"
@@ -32,7 +32,7 @@ enum PlotColour : int {
 };
 
 class PlotStream {
-public:
+  public:
     /// The PLplot page covers `box`; one PLplot length unit is one point, so
     /// normalised viewport coordinates map onto `box` with y pointing up.
     /// font_scale multiplies PLplot's default character height.
@@ -53,7 +53,7 @@ public:
     /// Loads `map` as PLplot's cmap1 (used by plimage and plcolorbar).
     void use_colour_map(const ColourMap& map);
 
-private:
+  private:
     Canvas& canvas_;
     CanvasBox box_;
     std::unique_ptr<plstream> stream_;

@@ -1,11 +1,11 @@
 #include "render/internal_temp_output.hpp"
 
+#include <fmt/format.h>
+#include <unistd.h>
+
 #include <atomic>
 #include <stdexcept>
 #include <system_error>
-
-#include <fmt/format.h>
-#include <unistd.h>
 
 namespace granpipe::render::internal {
 
@@ -30,8 +30,9 @@ void TempOutput::commit() {
     std::error_code ec;
     std::filesystem::rename(temp_path_, final_path_, ec);
     if (ec) {
-        throw std::runtime_error(fmt::format("cannot move {} into place as {}: {}", temp_path_.string(),
-                                             final_path_.string(), ec.message()));
+        throw std::runtime_error(fmt::format("cannot move {} into place as {}: {}",
+                                             temp_path_.string(), final_path_.string(),
+                                             ec.message()));
     }
     committed_ = true;
 }

@@ -8,7 +8,7 @@
 namespace granpipe::render::internal {
 
 class TempOutput {
-public:
+  public:
     /// Chooses a hidden temporary name next to final_path that keeps its extension
     /// (tools such as ffmpeg pick the container from it).
     explicit TempOutput(std::filesystem::path final_path);
@@ -24,7 +24,7 @@ public:
     /// the temporary file is missing or the rename fails.
     void commit();
 
-private:
+  private:
     std::filesystem::path final_path_;
     std::filesystem::path temp_path_;
     bool committed_ = false;

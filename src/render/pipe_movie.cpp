@@ -1,21 +1,20 @@
 #include "render/pipe_movie.hpp"
 
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cerrno>
 #include <cmath>
-#include <cstring>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <iterator>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
-
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <fmt/format.h>
 
 #include "render/internal_temp_output.hpp"
 
@@ -35,7 +34,8 @@ std::filesystem::path find_program(const std::string& program) {
     std::stringstream dirs(path != nullptr ? path : "/usr/bin:/bin");
     std::string dir;
     while (std::getline(dirs, dir, ':')) {
-        const std::filesystem::path candidate = std::filesystem::path(dir.empty() ? "." : dir) / program;
+        const std::filesystem::path candidate =
+            std::filesystem::path(dir.empty() ? "." : dir) / program;
         if (::access(candidate.c_str(), X_OK) == 0) return candidate;
     }
     return {};
@@ -49,12 +49,14 @@ int run(const std::vector<std::string>& args, const std::filesystem::path& log) 
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
     posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(),
+                                     O_WRONLY | O_CREAT | O_TRUNC, 0644);
     posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
     pid_t pid = 0;
     const int err = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
     posix_spawn_file_actions_destroy(&actions);
-    if (err != 0) throw std::runtime_error(fmt::format("cannot start {}: {}", args[0], std::strerror(err)));
+    if (err != 0)
+        throw std::runtime_error(fmt::format("cannot start {}: {}", args[0], std::strerror(err)));
     int status = 0;
     while (::waitpid(pid, &status, 0) < 0) {
         if (errno != EINTR) throw std::runtime_error(fmt::format("waiting for {} failed", args[0]));
@@ -71,8 +73,10 @@ std::string read_text(const std::filesystem::path& p) {
 struct ScratchDir {
     std::filesystem::path path;
     ScratchDir() {
-        std::string templ = (std::filesystem::temp_directory_path() / "granpipe-movie-XXXXXX").string();
-        if (::mkdtemp(templ.data()) == nullptr) throw std::runtime_error("cannot create a scratch directory");
+        std::string templ =
+            (std::filesystem::temp_directory_path() / "granpipe-movie-XXXXXX").string();
+        if (::mkdtemp(templ.data()) == nullptr)
+            throw std::runtime_error("cannot create a scratch directory");
         path = templ;
     }
     ~ScratchDir() {
@@ -88,16 +92,18 @@ void render_pipe_movie(std::span<const MovieFrame> frames, const PipeGeometry& p
     if (frames.empty()) throw std::invalid_argument("movie: no frames");
     const std::filesystem::path ffmpeg = find_program(options.ffmpeg_program);
     if (ffmpeg.empty()) {
-        throw std::runtime_error(fmt::format(
-            "movie {}: the ffmpeg program '{}' was not found (install ffmpeg, e.g. apt-get install ffmpeg)",
-            mp4_path.string(), options.ffmpeg_program));
+        throw std::runtime_error(
+            fmt::format("movie {}: the ffmpeg program '{}' was not found (install ffmpeg, e.g. "
+                        "apt-get install ffmpeg)",
+                        mp4_path.string(), options.ffmpeg_program));
     }
 
     // One colour scale for the whole movie, so a colour means the same speed in every frame.
     SnapshotOptions snapshot = options.snapshot;
     if (std::isnan(snapshot.speed.min_m_s) || std::isnan(snapshot.speed.max_m_s)) {
         ParticleTable all;
-        for (const MovieFrame& f : frames) all.insert(all.end(), f.particles.begin(), f.particles.end());
+        for (const MovieFrame& f : frames)
+            all.insert(all.end(), f.particles.begin(), f.particles.end());
         snapshot.speed = speed_scale_of(all, snapshot.speed);
     }
 
@@ -112,11 +118,12 @@ void render_pipe_movie(std::span<const MovieFrame> frames, const PipeGeometry& p
     const bool have_x264 = read_text(log).find("libx264") != std::string::npos;
 
     internal::TempOutput out(mp4_path);
-    std::vector<std::string> args{ffmpeg.string(), "-hide_banner", "-loglevel", "error", "-y", "-framerate",
-                                  fmt::format("{:g}", options.frames_per_second), "-i",
-                                  (scratch.path / "frame_%06d.png").string(),
+    std::vector<std::string> args{ffmpeg.string(), "-hide_banner", "-loglevel", "error", "-y",
+                                  "-framerate", fmt::format("{:g}", options.frames_per_second),
+                                  "-i", (scratch.path / "frame_%06d.png").string(),
                                   // H.264 in yuv420p needs even dimensions.
-                                  "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2:color=white", "-pix_fmt", "yuv420p"};
+                                  "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2:color=white", "-pix_fmt",
+                                  "yuv420p"};
     if (have_x264) {
         args.insert(args.end(), {"-c:v", "libx264", "-crf", "20", "-preset", "medium"});
     } else {
@@ -125,8 +132,8 @@ void render_pipe_movie(std::span<const MovieFrame> frames, const PipeGeometry& p
     args.insert(args.end(), {"-movflags", "+faststart", out.temp_path().string()});
     const int status = run(args, log);
     if (status != 0) {
-        throw std::runtime_error(fmt::format("movie {}: ffmpeg failed with status {}: {}", mp4_path.string(), status,
-                                             read_text(log)));
+        throw std::runtime_error(fmt::format("movie {}: ffmpeg failed with status {}: {}",
+                                             mp4_path.string(), status, read_text(log)));
     }
     out.commit();
 }

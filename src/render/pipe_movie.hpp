@@ -20,7 +20,8 @@ struct MovieFrame {
 
 struct MovieOptions {
     double frames_per_second = 10.0;
-    SnapshotOptions snapshot{.strip_length_m = 0.0, .speed = {}, .width_pt = 900.0, .png_pixels_per_point = 1.0};
+    SnapshotOptions snapshot{
+        .strip_length_m = 0.0, .speed = {}, .width_pt = 900.0, .png_pixels_per_point = 1.0};
     std::string ffmpeg_program = "ffmpeg";  ///< a name looked up in PATH, or a path
 };
 

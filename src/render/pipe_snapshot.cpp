@@ -1,11 +1,11 @@
 #include "render/pipe_snapshot.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
-
-#include <fmt/format.h>
 
 #include "render/canvas.hpp"
 #include "render/colour_map.hpp"
@@ -56,9 +56,11 @@ void speed_colour_bar(PlotStream& ps, CanvasBox beside, SpeedScale speed, double
     const PLFLT* values[] = {range};
     PLFLT w = 0.0;
     PLFLT h = 0.0;
-    pls.colorbar(&w, &h, PL_COLORBAR_GRADIENT, PL_POSITION_RIGHT | PL_POSITION_OUTSIDE | PL_POSITION_VIEWPORT,
-                 12.0 / beside.width, 0.0, bar_width_pt / beside.width, 1.0, internal::kBackground, internal::kBlack,
-                 1, 0.0, 0.0, 0, 0.0, 1, label_opts, labels, 1, axis_opts, ticks, sub_ticks, n_values, values);
+    pls.colorbar(&w, &h, PL_COLORBAR_GRADIENT,
+                 PL_POSITION_RIGHT | PL_POSITION_OUTSIDE | PL_POSITION_VIEWPORT,
+                 12.0 / beside.width, 0.0, bar_width_pt / beside.width, 1.0, internal::kBackground,
+                 internal::kBlack, 1, 0.0, 0.0, 0, 0.0, 1, label_opts, labels, 1, axis_opts, ticks,
+                 sub_ticks, n_values, values);
 }
 
 }  // namespace
@@ -85,10 +87,12 @@ SpeedScale speed_scale_of(const ParticleTable& particles, SpeedScale requested) 
     return s;
 }
 
-void render_pipe_snapshot(const ParticleTable& particles, std::int64_t step, const PipeGeometry& pipe,
-                          const std::filesystem::path& path, const SnapshotOptions& options) {
+void render_pipe_snapshot(const ParticleTable& particles, std::int64_t step,
+                          const PipeGeometry& pipe, const std::filesystem::path& path,
+                          const SnapshotOptions& options) {
     check_pipe(pipe);
-    const double strip_m = options.strip_length_m > 0.0 ? options.strip_length_m : pipe.length_m / 6.0;
+    const double strip_m =
+        options.strip_length_m > 0.0 ? options.strip_length_m : pipe.length_m / 6.0;
     const int strips = std::max(1, static_cast<int>(std::ceil(pipe.length_m / strip_m - 1e-9)));
     const SpeedScale speed = speed_scale_of(particles, options.speed);
     const auto [y0, y1] = y_extent(particles, pipe);
@@ -127,8 +131,8 @@ void render_pipe_snapshot(const ParticleTable& particles, std::int64_t step, con
         pls.vpor(0.0, 1.0, 0.0, 1.0);
         pls.wind(0.0, 1.0, 0.0, 1.0);
         const std::string title = fmt::format(
-            "Pipe at step {}:  L = {:g} m, D = {:g} m, folded into {} strips of {:.3g} m (x in m)", step,
-            pipe.length_m, pipe.diameter_m, strips, strip_m);
+            "Pipe at step {}:  L = {:g} m, D = {:g} m, folded into {} strips of {:.3g} m (x in m)",
+            step, pipe.length_m, pipe.diameter_m, strips, strip_m);
         pls.mtex("t", -1.8, 0.5, 0.5, title.c_str());
         const CanvasBox all_strips{left, header, strip_w, strips * (strip_h + gap) - gap};
         speed_colour_bar(ps, all_strips, speed, 14.0);
@@ -136,11 +140,12 @@ void render_pipe_snapshot(const ParticleTable& particles, std::int64_t step, con
     canvas.finish();
 }
 
-void render_pipe_enlargement(const ParticleTable& particles, std::int64_t step, const PipeGeometry& pipe,
-                             double x_min_m, double x_max_m, const std::filesystem::path& path,
-                             const EnlargementOptions& options) {
+void render_pipe_enlargement(const ParticleTable& particles, std::int64_t step,
+                             const PipeGeometry& pipe, double x_min_m, double x_max_m,
+                             const std::filesystem::path& path, const EnlargementOptions& options) {
     check_pipe(pipe);
-    if (!(x_max_m > x_min_m)) throw std::invalid_argument("pipe enlargement: x_max_m must exceed x_min_m");
+    if (!(x_max_m > x_min_m))
+        throw std::invalid_argument("pipe enlargement: x_max_m must exceed x_min_m");
     const SpeedScale speed = speed_scale_of(particles, options.speed);
     const auto [y0, y1] = y_extent(particles, pipe);
 

@@ -42,12 +42,14 @@ struct EnlargementOptions {
 SpeedScale speed_scale_of(const ParticleTable& particles, SpeedScale requested = {});
 
 /// The whole pipe at `step`, folded into strips of options.strip_length_m.
-void render_pipe_snapshot(const ParticleTable& particles, std::int64_t step, const PipeGeometry& pipe,
-                          const std::filesystem::path& path, const SnapshotOptions& options = {});
+void render_pipe_snapshot(const ParticleTable& particles, std::int64_t step,
+                          const PipeGeometry& pipe, const std::filesystem::path& path,
+                          const SnapshotOptions& options = {});
 
 /// The section x_min_m <= x <= x_max_m (periodic images included) at `step`.
-void render_pipe_enlargement(const ParticleTable& particles, std::int64_t step, const PipeGeometry& pipe,
-                             double x_min_m, double x_max_m, const std::filesystem::path& path,
+void render_pipe_enlargement(const ParticleTable& particles, std::int64_t step,
+                             const PipeGeometry& pipe, double x_min_m, double x_max_m,
+                             const std::filesystem::path& path,
                              const EnlargementOptions& options = {});
 
 }  // namespace granpipe::render

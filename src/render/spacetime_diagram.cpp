@@ -1,9 +1,9 @@
 #include "render/spacetime_diagram.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <vector>
-
-#include <fmt/format.h>
 
 #include "render/canvas.hpp"
 #include "render/colour_map.hpp"
@@ -20,7 +20,6 @@ double seconds_per_step(const DensityField& f) {
     return steps > 0.0 ? (f.time_s.back() - f.time_s.front()) / steps : 0.0;
 }
 
-
 using internal::CanvasBox;
 using internal::PlotStream;
 
@@ -33,8 +32,10 @@ struct ImageGrid {
 
 void grid_transform(PLFLT i, PLFLT j, PLFLT* tx, PLFLT* ty, PLPointer data) {
     const auto* grid = static_cast<const ImageGrid*>(data);
-    const auto ii = std::clamp<std::size_t>(static_cast<std::size_t>(i + 0.5), 0, grid->x_edges.size() - 1);
-    const auto jj = std::clamp<std::size_t>(static_cast<std::size_t>(j + 0.5), 0, grid->y_edges.size() - 1);
+    const auto ii =
+        std::clamp<std::size_t>(static_cast<std::size_t>(i + 0.5), 0, grid->x_edges.size() - 1);
+    const auto jj =
+        std::clamp<std::size_t>(static_cast<std::size_t>(j + 0.5), 0, grid->y_edges.size() - 1);
     *tx = grid->x_edges[ii];
     *ty = grid->y_edges[jj];
 }
@@ -48,9 +49,11 @@ std::vector<double> row_edges(const std::vector<std::int64_t>& steps) {
         edges[1] = static_cast<double>(steps[0]) + 0.5;
         return edges;
     }
-    for (std::size_t r = 1; r < n; ++r) edges[r] = 0.5 * static_cast<double>(steps[r - 1] + steps[r]);
+    for (std::size_t r = 1; r < n; ++r)
+        edges[r] = 0.5 * static_cast<double>(steps[r - 1] + steps[r]);
     edges[0] = static_cast<double>(steps[0]) - (edges[1] - static_cast<double>(steps[0]));
-    edges[n] = static_cast<double>(steps[n - 1]) + (static_cast<double>(steps[n - 1]) - edges[n - 1]);
+    edges[n] =
+        static_cast<double>(steps[n - 1]) + (static_cast<double>(steps[n - 1]) - edges[n - 1]);
     return edges;
 }
 
@@ -104,8 +107,8 @@ void render_diagram(const DensityField& field, const FrameAxis& axis, const std:
         const double yb = grid.y_edges.back();
         pls.wind(xa, xb, ya, yb);
         // Everything is drawn: values outside [0, phi_max] are clamped to white/black.
-        pls.imagefr(columns.data(), static_cast<PLINT>(bins), static_cast<PLINT>(rows), xa, xb, ya, yb, zmin,
-                    zmax, 0.0, o.phi_max, grid_transform, &grid);
+        pls.imagefr(columns.data(), static_cast<PLINT>(bins), static_cast<PLINT>(rows), xa, xb, ya,
+                    yb, zmin, zmax, 0.0, o.phi_max, grid_transform, &grid);
         pls.sxax(6, 0);
         pls.syax(7, 0);
         pls.col0(internal::kBlack);
@@ -132,16 +135,18 @@ void render_diagram(const DensityField& field, const FrameAxis& axis, const std:
         PLFLT bar_w = 0.0;
         PLFLT bar_h = 0.0;
         pls.colorbar(&bar_w, &bar_h, PL_COLORBAR_GRADIENT,
-                     PL_POSITION_RIGHT | PL_POSITION_OUTSIDE | PL_POSITION_VIEWPORT, time_axis ? 0.11 : 0.03, 0.0,
-                     0.025, 1.0, internal::kBackground, internal::kBlack, 1, 0.0, 0.0, 0, 0.0, 1, label_opts,
-                     labels, 1, axis_opts, ticks, sub_ticks, n_values, values);
+                     PL_POSITION_RIGHT | PL_POSITION_OUTSIDE | PL_POSITION_VIEWPORT,
+                     time_axis ? 0.11 : 0.03, 0.0, 0.025, 1.0, internal::kBackground,
+                     internal::kBlack, 1, 0.0, 0.0, 0, 0.0, 1, label_opts, labels, 1, axis_opts,
+                     ticks, sub_ticks, n_values, values);
     }
     canvas.finish();
 }
 
 std::string x_label(const SpaceTimeOptions& o, const char* quantity) {
-    const std::string unit = o.length_unit_m > 0.0 ? fmt::format("{} / {}", quantity, o.length_unit_name)
-                                                   : fmt::format("{} (m)", quantity);
+    const std::string unit = o.length_unit_m > 0.0
+                                 ? fmt::format("{} / {}", quantity, o.length_unit_name)
+                                 : fmt::format("{} (m)", quantity);
     return unit + "      gravity →";
 }
 
@@ -150,7 +155,8 @@ std::string x_label(const SpaceTimeOptions& o, const char* quantity) {
 void render_spacetime_lab(const DensityField& field, const std::filesystem::path& path,
                           const SpaceTimeOptions& options) {
     validate(field);
-    const std::string title = options.title.empty() ? "Density along the pipe, lab frame" : options.title;
+    const std::string title =
+        options.title.empty() ? "Density along the pipe, lab frame" : options.title;
     render_diagram(field, {0.0, x_label(options, "x")}, title, path, options);
 }
 
@@ -158,9 +164,10 @@ void render_spacetime_comoving(const DensityField& field, const std::filesystem:
                                const SpaceTimeOptions& options) {
     const DensityField comoving = to_comoving_frame(field);
     const std::string title =
-        options.title.empty() ? "Density along the pipe, frame co-moving with the centre of mass" : options.title;
-    render_diagram(comoving, {-0.5 * field.pipe_length_m(), x_label(options, "(x − x#dcom#u)")}, title, path,
-                   options);
+        options.title.empty() ? "Density along the pipe, frame co-moving with the centre of mass"
+                              : options.title;
+    render_diagram(comoving, {-0.5 * field.pipe_length_m(), x_label(options, "(x − x#dcom#u)")},
+                   title, path, options);
 }
 
 }  // namespace granpipe::render

@@ -12,10 +12,10 @@
 namespace granpipe::render {
 
 struct SpaceTimeOptions {
-    double phi_max = 0.9;        ///< area fraction drawn black (fixed scale, from 0)
-    double length_unit_m = 0.0;  ///< > 0: x axis in units of this length (e.g. R)
+    double phi_max = 0.9;                ///< area fraction drawn black (fixed scale, from 0)
+    double length_unit_m = 0.0;          ///< > 0: x axis in units of this length (e.g. R)
     std::string length_unit_name = "R";  ///< label of that unit
-    std::string title;           ///< empty: a default naming the frame
+    std::string title;                   ///< empty: a default naming the frame
     double width_pt = 760.0;
     double height_pt = 520.0;
     double png_pixels_per_point = 2.0;

@@ -37,8 +37,8 @@ std::vector<double> geometric(double lo, double hi, int n) {
     return x;
 }
 
-ChartSeries model(const std::string& label, const std::vector<double>& x, SeriesStyle style, SeriesColour colour,
-                  auto&& pdf) {
+ChartSeries model(const std::string& label, const std::vector<double>& x, SeriesStyle style,
+                  SeriesColour colour, auto&& pdf) {
     ChartSeries s{label, x, {}, {}, style, colour};
     for (double v : x) s.y.push_back(pdf(v));
     return s;
@@ -57,7 +57,8 @@ void draw_velocity_profile(const json& v, double radius_m, const fs::path& path)
     const double y1 = y.back() + 0.5 * (y.size() > 1 ? y[1] - y[0] : 0.0);
     std::vector<double> yr;
     for (double q : y) yr.push_back((q - y0) / radius_m);
-    c.series.push_back({"bin means ± SE", yr, m, e, SeriesStyle::PointsWithErrors, SeriesColour::Blue});
+    c.series.push_back(
+        {"bin means ± SE", yr, m, e, SeriesStyle::PointsWithErrors, SeriesColour::Blue});
     const double a = v.value("a", 0.0), b = v.value("b", 0.0), cc = v.value("c", 0.0);
     const double yc = 0.5 * (y0 + y1), half = 0.5 * (y1 - y0);
     std::vector<double> xs, ps, ks;
@@ -67,10 +68,13 @@ void draw_velocity_profile(const json& v, double radius_m, const fs::path& path)
         ps.push_back(a + b * s + cc * s * s);
         ks.push_back(v.value("constant_m_s", 0.0));
     }
-    c.series.push_back({"parabola a + b s + c s#u2#d", xs, ps, {}, SeriesStyle::Line, SeriesColour::Red});
-    c.series.push_back({"constant (plug flow)", xs, ks, {}, SeriesStyle::Dashed, SeriesColour::Black});
-    c.notes.push_back(fmt::format("|c|/|a| = {:.3g}, flatness = {:.3g}: {}", v.value("relative_curvature", 0.0),
-                                  v.value("flatness", 0.0), v.value("flat", false) ? "flat" : "not flat"));
+    c.series.push_back(
+        {"parabola a + b s + c s#u2#d", xs, ps, {}, SeriesStyle::Line, SeriesColour::Red});
+    c.series.push_back(
+        {"constant (plug flow)", xs, ks, {}, SeriesStyle::Dashed, SeriesColour::Black});
+    c.notes.push_back(fmt::format("|c|/|a| = {:.3g}, flatness = {:.3g}: {}",
+                                  v.value("relative_curvature", 0.0), v.value("flatness", 0.0),
+                                  v.value("flat", false) ? "flat" : "not flat"));
     render::render_chart(c, path);
 }
 
@@ -88,9 +92,10 @@ void draw_spatial_spectrum(const json& s, const fs::path& path) {
     c.series.push_back({"averaged periodogram", q, p, {}, SeriesStyle::Line, SeriesColour::Blue});
     const double L = s.value("pipe_length_m", 1.0);
     c.markers.push_back({static_cast<double>(s.value("peak_mode", 1)) / L, "largest peak"});
-    c.notes.push_back(fmt::format("peak wavelength {:.3g} m, prominence {:.3g}, p_global {:.3g}: {}",
-                                  s.value("peak_wavelength_m", 0.0), s.value("prominence", 0.0),
-                                  s.value("p_global", 1.0), s.value("dominant", false) ? "dominant" : "not dominant"));
+    c.notes.push_back(fmt::format(
+        "peak wavelength {:.3g} m, prominence {:.3g}, p_global {:.3g}: {}",
+        s.value("peak_wavelength_m", 0.0), s.value("prominence", 0.0), s.value("p_global", 1.0),
+        s.value("dominant", false) ? "dominant" : "not dominant"));
     render::render_chart(c, path);
 }
 
@@ -104,37 +109,52 @@ void draw_distance_figure(const json& d, const std::string& title, const fs::pat
     c.x_label = "distance between neighbouring plugs (m)";
     c.y_label = "probability density (1/m)";
     c.log_x = c.log_y = true;
-    c.series.push_back({"log-binned histogram", numbers(h, "centres"), numbers(h, "density"), {}, SeriesStyle::Points,
+    c.series.push_back({"log-binned histogram",
+                        numbers(h, "centres"),
+                        numbers(h, "density"),
+                        {},
+                        SeriesStyle::Points,
                         SeriesColour::Black});
     if (d.contains("fit") && d["fit"].value("available", false)) {
         const json& f = d["fit"];
         const json& pl = f["power_law"];
         const double xmin = pl.value("xmin", 0.0), alpha = pl.value("alpha", 0.0);
-        const double frac = pl.value("n_total", 0) > 0 ? pl.value("n_tail", 0) / static_cast<double>(pl.value("n_total", 1)) : 1.0;
+        const double frac =
+            pl.value("n_total", 0) > 0
+                ? pl.value("n_tail", 0) / static_cast<double>(pl.value("n_total", 1))
+                : 1.0;
         const auto edges = numbers(h, "edges");
         const double xmax = edges.empty() ? xmin * 10 : edges.back();
         if (xmin > 0 && xmax > xmin) {
             const auto x = geometric(xmin, xmax, 80);
-            c.series.push_back(model(fmt::format("power law α = {:.2f}", alpha), x, SeriesStyle::Line, SeriesColour::Red,
-                                     [&](double v) { return frac * (alpha - 1) / xmin * std::pow(v / xmin, -alpha); }));
+            c.series.push_back(model(
+                fmt::format("power law α = {:.2f}", alpha), x, SeriesStyle::Line, SeriesColour::Red,
+                [&](double v) { return frac * (alpha - 1) / xmin * std::pow(v / xmin, -alpha); }));
             const json& t = f["truncated_power_law"];
             const double ta = t.value("alpha", 0.0), txmax = t.value("xmax", xmax);
-            const double z = std::fabs(1.0 - ta) < 1e-9 ? std::log(txmax / xmin)
-                                                        : (std::pow(txmax, 1 - ta) - std::pow(xmin, 1 - ta)) / (1 - ta);
-            c.series.push_back(model(fmt::format("truncated power law α = {:.2f}", ta), x, SeriesStyle::Dashed,
-                                     SeriesColour::Red, [&](double v) { return frac * std::pow(v, -ta) / z; }));
+            const double z = std::fabs(1.0 - ta) < 1e-9
+                                 ? std::log(txmax / xmin)
+                                 : (std::pow(txmax, 1 - ta) - std::pow(xmin, 1 - ta)) / (1 - ta);
+            c.series.push_back(model(fmt::format("truncated power law α = {:.2f}", ta), x,
+                                     SeriesStyle::Dashed, SeriesColour::Red,
+                                     [&](double v) { return frac * std::pow(v, -ta) / z; }));
             const double lam = f["exponential"].value("rate", 0.0);
-            c.series.push_back(model("exponential", x, SeriesStyle::Dashed, SeriesColour::Blue,
-                                     [&](double v) { return frac * lam * std::exp(-lam * (v - xmin)); }));
-            const double mu = f["lognormal"].value("mu", 0.0), sg = f["lognormal"].value("sigma", 1.0);
+            c.series.push_back(
+                model("exponential", x, SeriesStyle::Dashed, SeriesColour::Blue,
+                      [&](double v) { return frac * lam * std::exp(-lam * (v - xmin)); }));
+            const double mu = f["lognormal"].value("mu", 0.0),
+                         sg = f["lognormal"].value("sigma", 1.0);
             const double surv = 0.5 * std::erfc((std::log(xmin) - mu) / (sg * std::numbers::sqrt2));
-            c.series.push_back(model("log-normal", x, SeriesStyle::Dotted, SeriesColour::Green, [&](double v) {
-                const double u = (std::log(v) - mu) / sg;
-                return frac * std::exp(-0.5 * u * u) / (v * sg * std::sqrt(2 * std::numbers::pi) * surv);
-            }));
+            c.series.push_back(
+                model("log-normal", x, SeriesStyle::Dotted, SeriesColour::Green, [&](double v) {
+                    const double u = (std::log(v) - mu) / sg;
+                    return frac * std::exp(-0.5 * u * u) /
+                           (v * sg * std::sqrt(2 * std::numbers::pi) * surv);
+                }));
             c.markers.push_back({xmin, "x#dmin#u"});
-            c.notes.push_back(fmt::format("n = {}, tail {}; bootstrap p = {:.3g}; verdict: {}", d.value("n", 0),
-                                          pl.value("n_tail", 0), f["goodness_of_fit"].value("p_value", 0.0),
+            c.notes.push_back(fmt::format("n = {}, tail {}; bootstrap p = {:.3g}; verdict: {}",
+                                          d.value("n", 0), pl.value("n_tail", 0),
+                                          f["goodness_of_fit"].value("p_value", 0.0),
                                           f.value("verdict", std::string())));
             c.notes.push_back(fmt::format("LR vs exponential: {}, vs log-normal: {}",
                                           f["vs_exponential"].value("favoured", std::string()),
@@ -146,7 +166,8 @@ void draw_distance_figure(const json& d, const std::string& title, const fs::pat
     render::render_chart(c, path);
 }
 
-void draw_time_spectrum_figure(const json& psd, const json& slope, const std::string& title, const fs::path& path) {
+void draw_time_spectrum_figure(const json& psd, const json& slope, const std::string& title,
+                               const fs::path& path) {
     Chart c;
     c.title = title;
     c.x_label = "frequency f (Hz)";
@@ -172,7 +193,8 @@ void draw_time_spectrum_figure(const json& psd, const json& slope, const std::st
     render::render_chart(c, path);
 }
 
-std::vector<fs::path> make_analysis_figures(const fs::path& run_dir, const json& a, const std::string& format) {
+std::vector<fs::path> make_analysis_figures(const fs::path& run_dir, const json& a,
+                                            const std::string& format) {
     const fs::path out = run_dir / run_files::kFigures;
     fs::create_directories(out);
     std::vector<fs::path> written;
@@ -186,7 +208,9 @@ std::vector<fs::path> make_analysis_figures(const fs::path& run_dir, const json&
         }
     };
     if (available(a, "distances")) {
-        attempt("plug_distances", [&](const fs::path& p) { draw_distance_figure(a["distances"], "Distances between neighbouring plugs", p); });
+        attempt("plug_distances", [&](const fs::path& p) {
+            draw_distance_figure(a["distances"], "Distances between neighbouring plugs", p);
+        });
     }
     if (available(a, "time_spectrum")) {
         attempt("time_spectrum", [&](const fs::path& p) {
@@ -194,10 +218,13 @@ std::vector<fs::path> make_analysis_figures(const fs::path& run_dir, const json&
                                       "Grains in a fixed window: spectrum in time", p);
         });
     }
-    if (available(a, "spatial_spectrum")) attempt("spatial_spectrum", [&](const fs::path& p) { draw_spatial_spectrum(a["spatial_spectrum"], p); });
+    if (available(a, "spatial_spectrum"))
+        attempt("spatial_spectrum",
+                [&](const fs::path& p) { draw_spatial_spectrum(a["spatial_spectrum"], p); });
     if (available(a, "velocity_profile")) {
         const double R = a["run"].value("grain_radius_m", 0.01);
-        attempt("velocity_profile", [&](const fs::path& p) { draw_velocity_profile(a["velocity_profile"], R, p); });
+        attempt("velocity_profile",
+                [&](const fs::path& p) { draw_velocity_profile(a["velocity_profile"], R, p); });
     }
     return written;
 }

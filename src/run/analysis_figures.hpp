@@ -21,7 +21,7 @@ void draw_distance_figure(const nlohmann::json& distances, const std::string& ti
                           const std::filesystem::path& path);
 
 /// A Welch PSD (json with frequency_hz, power) with its fitted slope (json SpectralSlope).
-void draw_time_spectrum_figure(const nlohmann::json& psd, const nlohmann::json& slope, const std::string& title,
-                               const std::filesystem::path& path);
+void draw_time_spectrum_figure(const nlohmann::json& psd, const nlohmann::json& slope,
+                               const std::string& title, const std::filesystem::path& path);
 
 }  // namespace granpipe

@@ -18,7 +18,8 @@ namespace {
 
 std::size_t column(const NumericTable& t, const std::string& name, const fs::path& file) {
     const auto it = std::find(t.header.begin(), t.header.end(), name);
-    if (it == t.header.end()) throw InputError(fmt::format("{}: missing column '{}'", file.string(), name));
+    if (it == t.header.end())
+        throw InputError(fmt::format("{}: missing column '{}'", file.string(), name));
     return static_cast<std::size_t>(it - t.header.begin());
 }
 
@@ -57,7 +58,8 @@ WindowSeries read_windows(const RunData& run) {
     const std::size_t cs = column(t, "step", file), ct = column(t, "time", file);
     WindowSeries w;
     std::vector<std::size_t> cc;
-    for (int k = 0; k < Samplers::kWindows; ++k) cc.push_back(column(t, fmt::format("count_{}", k), file));
+    for (int k = 0; k < Samplers::kWindows; ++k)
+        cc.push_back(column(t, fmt::format("count_{}", k), file));
     w.count.resize(cc.size());
     for (const auto& row : t.rows) {
         w.step.push_back(static_cast<std::int64_t>(std::llround(row[cs])));

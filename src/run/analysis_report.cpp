@@ -46,8 +46,11 @@ json section(Fn&& fn) {
 
 json summary_of(std::span<const double> x) {
     if (x.empty()) return json{{"n", 0}};
-    return json{{"n", x.size()}, {"mean", ga::mean(x)}, {"std", x.size() > 1 ? ga::stddev(x) : 0.0},
-                {"median", ga::median(x)}, {"min", *std::min_element(x.begin(), x.end())},
+    return json{{"n", x.size()},
+                {"mean", ga::mean(x)},
+                {"std", x.size() > 1 ? ga::stddev(x) : 0.0},
+                {"median", ga::median(x)},
+                {"min", *std::min_element(x.begin(), x.end())},
                 {"max", *std::max_element(x.begin(), x.end())}};
 }
 
@@ -125,7 +128,8 @@ json pattern_velocity(const ga::DensityField& f) {
         for (long k = -max_shift; k <= max_shift; ++k) {
             double c = 0.0;
             for (std::size_t b = 0; b < nb; ++b) {
-                const std::size_t bb = static_cast<std::size_t>((static_cast<long>(b) + k + static_cast<long>(nb)) % static_cast<long>(nb));
+                const std::size_t bb = static_cast<std::size_t>(
+                    (static_cast<long>(b) + k + static_cast<long>(nb)) % static_cast<long>(nb));
                 c += (f.phi[s][b] - ma) * (f.phi[s + 1][bb] - mb);
             }
             if (c > best) best = c, best_shift = k;
@@ -134,7 +138,8 @@ json pattern_velocity(const ga::DensityField& f) {
         if (dt > 0) v.push_back(static_cast<double>(best_shift) * f.bin_width_m / dt);
     }
     json j = summary_of(v);
-    if (v.size() >= 2) j["standard_error"] = ga::stddev(v) / std::sqrt(static_cast<double>(v.size()));
+    if (v.size() >= 2)
+        j["standard_error"] = ga::stddev(v) / std::sqrt(static_cast<double>(v.size()));
     j["method"] = "shift maximising the cross-correlation of successive density profiles";
     return j;
 }
@@ -166,7 +171,8 @@ json plugs_section(const RunData& run, const ga::DensityField& f, const Analysis
     json j;
     j["criterion"] = pp;
     j["criterion"]["text"] = fmt::format(
-        "a bin of width {:.4g} m is dense if phi >= {}; runs of dense bins with gaps of at most {} bin "
+        "a bin of width {:.4g} m is dense if phi >= {}; runs of dense bins with gaps of at most {} "
+        "bin "
         "merged; plugs shorter than {} bins dropped",
         f.bin_width_m, pp.threshold, pp.merge_gap_bins, pp.min_bins);
     j["samples"] = f.n_samples();
@@ -178,11 +184,15 @@ json plugs_section(const RunData& run, const ga::DensityField& f, const Analysis
     const auto last = ga::find_plugs(f.phi.back(), f.bin_width_m, pp);
     json listed = json::array();
     for (const auto& p : last) {
-        json q{{"centre_m", p.centre_m}, {"length_m", p.length_m}, {"grains", p.grains}, {"mean_phi", p.mean_phi}};
+        json q{{"centre_m", p.centre_m},
+               {"length_m", p.length_m},
+               {"grains", p.grains},
+               {"mean_phi", p.mean_phi}};
         double best = std::numeric_limits<double>::infinity();
         for (const auto& t : tr.tracks) {
             if (t.time_s.back() != f.time_s.back()) continue;
-            const double d = std::fabs(ga::minimal_image(t.position_m.back() - p.centre_m, f.pipe_length_m()));
+            const double d =
+                std::fabs(ga::minimal_image(t.position_m.back() - p.centre_m, f.pipe_length_m()));
             if (d < best) {
                 best = d;
                 q["velocity_m_s"] = t.mean_velocity_m_s;
@@ -210,8 +220,10 @@ json plugs_section(const RunData& run, const ga::DensityField& f, const Analysis
                          {"relative_m_s", tr.relative_velocity_m_s},
                          {"plug_over_com", tr.plug_velocity_m_s / tr.com_velocity_m_s},
                          {"pattern_m_s", pattern_velocity(f)}};
-    j["events"] = json{{"merges", tr.n_merges}, {"splits", tr.n_splits},
-                       {"nucleations", tr.n_nucleations}, {"dissolutions", tr.n_dissolutions}};
+    j["events"] = json{{"merges", tr.n_merges},
+                       {"splits", tr.n_splits},
+                       {"nucleations", tr.n_nucleations},
+                       {"dissolutions", tr.n_dissolutions}};
     return j;
 }
 
@@ -233,8 +245,9 @@ json distances_section(const RunData& run, const ga::DensityField& f, const Deco
     const std::int64_t dstep = f.n_samples() >= 2 ? f.step[1] - f.step[0] : 0;
     json j;
     j["decorrelation"] = json{
-        {"method", fmt::format("first lag where the bin-averaged autocorrelation of phi drops below {:.4g}",
-                               o.decorrelation_level)},
+        {"method",
+         fmt::format("first lag where the bin-averaged autocorrelation of phi drops below {:.4g}",
+                     o.decorrelation_level)},
         {"lag_samples", stride},
         {"lag_steps", static_cast<std::int64_t>(stride) * dstep},
         {"reached", dec.reached}};
@@ -251,8 +264,10 @@ json distances_section(const RunData& run, const ga::DensityField& f, const Deco
         p.gof.seed = o.bootstrap_seed;
         p.xmax = f.pipe_length_m();
         if (d.size() < o.min_tail) {
-            throw InputError(fmt::format("{} decorrelated distances, fewer than the {} a power-law fit needs "
-                                         "(pool seeds: granpipe ensemble)", d.size(), o.min_tail));
+            throw InputError(
+                fmt::format("{} decorrelated distances, fewer than the {} a power-law fit needs "
+                            "(pool seeds: granpipe ensemble)",
+                            d.size(), o.min_tail));
         }
         return json(ga::analyze_power_law(d, p));
     });
@@ -263,13 +278,16 @@ json distances_section(const RunData& run, const ga::DensityField& f, const Deco
 
 json spatial_section(const ga::DensityField& f, const Decorrelation& dec) {
     ga::SpatialPeakParams p;
-    const double m = static_cast<double>(f.n_samples()) / static_cast<double>(std::max<std::size_t>(1, dec.lag_samples));
+    const double m = static_cast<double>(f.n_samples()) /
+                     static_cast<double>(std::max<std::size_t>(1, dec.lag_samples));
     p.effective_samples = std::max(1.0, m);
     json j = ga::spatial_power_spectrum(f.phi, f.bin_width_m, p);
     j["effective_samples"] = p.effective_samples;
     j["test"] = fmt::format(
-        "largest ordinate m* against the mean of {} neighbours each side; F(2M, 2 n_nb M) with M = {:.1f} "
-        "decorrelated profiles; global p = 1-(1-p_local)^K over the K candidate modes; dominant if p_global < {}",
+        "largest ordinate m* against the mean of {} neighbours each side; F(2M, 2 n_nb M) with M = "
+        "{:.1f} "
+        "decorrelated profiles; global p = 1-(1-p_local)^K over the K candidate modes; dominant if "
+        "p_global < {}",
         p.neighbours, p.effective_samples, p.significance);
     return j;
 }
@@ -285,7 +303,9 @@ json time_spectrum_section(const RunData& run, std::int64_t first_step) {
         t.push_back(w.time_s[i]);
         for (std::size_t k = 0; k < w.count.size(); ++k) counts[k].push_back(w.count[k][i]);
     }
-    if (t.size() < 64) throw InputError(fmt::format("{} window samples after the transition, fewer than 64", t.size()));
+    if (t.size() < 64)
+        throw InputError(
+            fmt::format("{} window samples after the transition, fewer than 64", t.size()));
     const double dt = (t.back() - t.front()) / static_cast<double>(t.size() - 1);
     ga::Psd avg;
     for (std::size_t k = 0; k < counts.size(); ++k) {
@@ -308,8 +328,11 @@ json time_spectrum_section(const RunData& run, std::int64_t first_step) {
     j["psd"] = avg;
     j["slope"] = s;
     const double z = s.alpha_error > 0 ? (s.alpha - 4.0 / 3.0) / s.alpha_error : 0.0;
-    j["vs_four_thirds"] = json{{"alpha_reference", 4.0 / 3.0}, {"z", z}, {"consistent_2sigma", std::fabs(z) < 2.0},
-                               {"note", "alpha_error is the OLS error of the log-binned fit (optimistic)"}};
+    j["vs_four_thirds"] =
+        json{{"alpha_reference", 4.0 / 3.0},
+             {"z", z},
+             {"consistent_2sigma", std::fabs(z) < 2.0},
+             {"note", "alpha_error is the OLS error of the log-binned fit (optimistic)"}};
     return j;
 }
 
@@ -337,13 +360,16 @@ json profile_section(const RunData& run, std::int64_t first_step) {
     json j = ga::velocity_profile(y, v, vp);
     j["samples"] = samples;
     j["first_step"] = first_step;
-    j["method"] = "per-sample bin means of profile.csv pooled; error bars from their scatter over samples";
+    j["method"] =
+        "per-sample bin means of profile.csv pooled; error bars from their scatter over samples";
     return j;
 }
 
 }  // namespace
 
-json unavailable(const std::string& reason) { return json{{"available", false}, {"reason", reason}}; }
+json unavailable(const std::string& reason) {
+    return json{{"available", false}, {"reason", reason}};
+}
 
 json analyze_run_directory(const fs::path& dir, const AnalysisOptions& o) {
     const RunData run = open_run(dir);
@@ -351,14 +377,24 @@ json analyze_run_directory(const fs::path& dir, const AnalysisOptions& o) {
     json out;
     out["granpipe_version"] = GRANPIPE_VERSION;
     const EnergySeries e = read_energies(run);
-    out["run"] = json{{"directory", dir.string()}, {"scenario", c.scenario.name}, {"seed", c.scenario.seed},
-                      {"steps", e.step.empty() ? 0 : e.step.back()}, {"dt_s", c.integration.dt_s},
-                      {"grains", c.grains.count}, {"grain_radius_m", c.grains.radius_m},
-                      {"radius_distribution", c.grains.distribution == RadiusDistribution::Gaussian ? "gaussian" : "monodisperse"},
-                      {"pipe_length_m", c.pipe.length_m}, {"pipe_width_m", c.pipe.width_m},
-                      {"free_width_m", free_width_m(c)}, {"total_grain_mass_kg", run.total_grain_mass_kg}};
-    out["options"] = json{{"plug_threshold", o.plug_threshold}, {"n_bootstrap", o.n_bootstrap},
-                          {"bootstrap_seed", o.bootstrap_seed}, {"min_tail", o.min_tail},
+    out["run"] =
+        json{{"directory", dir.string()},
+             {"scenario", c.scenario.name},
+             {"seed", c.scenario.seed},
+             {"steps", e.step.empty() ? 0 : e.step.back()},
+             {"dt_s", c.integration.dt_s},
+             {"grains", c.grains.count},
+             {"grain_radius_m", c.grains.radius_m},
+             {"radius_distribution",
+              c.grains.distribution == RadiusDistribution::Gaussian ? "gaussian" : "monodisperse"},
+             {"pipe_length_m", c.pipe.length_m},
+             {"pipe_width_m", c.pipe.width_m},
+             {"free_width_m", free_width_m(c)},
+             {"total_grain_mass_kg", run.total_grain_mass_kg}};
+    out["options"] = json{{"plug_threshold", o.plug_threshold},
+                          {"n_bootstrap", o.n_bootstrap},
+                          {"bootstrap_seed", o.bootstrap_seed},
+                          {"min_tail", o.min_tail},
                           {"decorrelation_level", o.decorrelation_level}};
 
     Regime regime;
@@ -377,7 +413,9 @@ json analyze_run_directory(const fs::path& dir, const AnalysisOptions& o) {
         f = density_field_from(d, regime.start_step);
         dec = density_decorrelation(f, o.decorrelation_level);
         have_density = f.n_samples() >= 2;
-        if (!have_density) density_problem = fmt::format("{} density samples after step {}", f.n_samples(), regime.start_step);
+        if (!have_density)
+            density_problem =
+                fmt::format("{} density samples after step {}", f.n_samples(), regime.start_step);
     } catch (const std::exception& ex) {
         density_problem = ex.what();
     }
@@ -386,7 +424,8 @@ json analyze_run_directory(const fs::path& dir, const AnalysisOptions& o) {
         out["distances"] = section([&] { return distances_section(run, f, dec, o); });
         out["spatial_spectrum"] = section([&] { return spatial_section(f, dec); });
     } else {
-        for (const char* k : {"plugs", "distances", "spatial_spectrum"}) out[k] = unavailable(density_problem);
+        for (const char* k : {"plugs", "distances", "spatial_spectrum"})
+            out[k] = unavailable(density_problem);
     }
     out["time_spectrum"] = section([&] { return time_spectrum_section(run, regime.start_step); });
     out["velocity_profile"] = section([&] { return profile_section(run, regime.start_step); });

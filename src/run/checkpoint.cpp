@@ -25,7 +25,7 @@ std::uint64_t fnv1a(const std::string& bytes) {
 }
 
 class Writer {
-public:
+  public:
     template <typename T>
     void pod(const T& v) {
         buf_.append(reinterpret_cast<const char*>(&v), sizeof(T));
@@ -41,12 +41,12 @@ public:
     }
     const std::string& bytes() const { return buf_; }
 
-private:
+  private:
     std::string buf_;
 };
 
 class Reader {
-public:
+  public:
     Reader(const std::string& bytes, std::string name) : buf_(bytes), name_(std::move(name)) {}
     template <typename T>
     T pod() {
@@ -77,7 +77,7 @@ public:
     }
     bool done() const { return pos_ == buf_.size(); }
 
-private:
+  private:
     void need(std::size_t n) const {
         if (pos_ + n > buf_.size()) {
             throw InputError(fmt::format("{}: corrupt checkpoint (payload ends early)", name_));
@@ -105,7 +105,8 @@ void visit_arrays(Particles& p, Visit&& visit) {
 /// of the same sizes.
 void copy_saved_arrays(const Particles& from, Particles& to) {
     std::vector<void*> sources;
-    visit_arrays(const_cast<Particles&>(from), [&](auto& a, std::size_t) { sources.push_back(&a); });
+    visit_arrays(const_cast<Particles&>(from),
+                 [&](auto& a, std::size_t) { sources.push_back(&a); });
     std::size_t k = 0;
     visit_arrays(to, [&](auto& a, std::size_t n) {
         const auto* src = static_cast<const std::remove_reference_t<decltype(a)>*>(sources[k++]);
@@ -176,7 +177,8 @@ Checkpoint read_checkpoint(const std::filesystem::path& path) {
     std::uint64_t stored;
     std::memcpy(&stored, bytes.data() + head + size, sizeof stored);
     if (stored != fnv1a(payload)) {
-        throw InputError(fmt::format("{}: checkpoint checksum mismatch (the file is corrupt)", name));
+        throw InputError(
+            fmt::format("{}: checkpoint checksum mismatch (the file is corrupt)", name));
     }
 
     Reader r(payload, name);

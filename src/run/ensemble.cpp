@@ -62,7 +62,8 @@ std::vector<double> numbers(const json& j) {
 }
 
 json summary_or_null(const std::vector<double>& v) {
-    if (v.size() < 2) return json{{"n", v.size()}, {"mean", v.empty() ? json(nullptr) : json(v[0])}};
+    if (v.size() < 2)
+        return json{{"n", v.size()}, {"mean", v.empty() ? json(nullptr) : json(v[0])}};
     return json(ga::ensemble_summary(v));
 }
 
@@ -72,13 +73,16 @@ void pooled_figures(const fs::path& dir, const json& e) {
     const json& p = e["pooled"];
     try {
         if (p["distances"].contains("log_histogram")) {
-            draw_distance_figure(p["distances"], fmt::format("Distances between plugs, {} seeds pooled", e.value("n_seeds", 0)),
-                                 out / "plug_distances_pooled.png");
+            draw_distance_figure(
+                p["distances"],
+                fmt::format("Distances between plugs, {} seeds pooled", e.value("n_seeds", 0)),
+                out / "plug_distances_pooled.png");
         }
         if (p["time_spectrum"].value("available", false)) {
-            draw_time_spectrum_figure(p["time_spectrum"]["psd"], p["time_spectrum"]["slope"],
-                                      fmt::format("Spectrum in time, averaged over {} seeds", e.value("n_seeds", 0)),
-                                      out / "time_spectrum_pooled.png");
+            draw_time_spectrum_figure(
+                p["time_spectrum"]["psd"], p["time_spectrum"]["slope"],
+                fmt::format("Spectrum in time, averaged over {} seeds", e.value("n_seeds", 0)),
+                out / "time_spectrum_pooled.png");
         }
     } catch (const std::exception& ex) {
         std::fprintf(stderr, "granpipe: warning: ensemble figures: %s\n", ex.what());
@@ -96,7 +100,8 @@ json pool_analyses(const std::vector<json>& analyses, const AnalysisOptions& o) 
     if (!analyses.empty()) {
         e["scenario"] = analyses.front()["run"].value("scenario", std::string());
         e["steps"] = analyses.front()["run"].value("steps", 0);
-        e["radius_distribution"] = analyses.front()["run"].value("radius_distribution", std::string());
+        e["radius_distribution"] =
+            analyses.front()["run"].value("radius_distribution", std::string());
     }
     json per_seed, summary;
     for (const auto& [name, pointer] : observables()) {
@@ -143,7 +148,8 @@ json pool_analyses(const std::vector<json>& analyses, const AnalysisOptions& o) 
             dj["fit"] = unavailable(ex.what());
         }
     } else {
-        dj["fit"] = unavailable(fmt::format("{} pooled distances, fewer than {}", d.size(), o.min_tail));
+        dj["fit"] =
+            unavailable(fmt::format("{} pooled distances, fewer than {}", d.size(), o.min_tail));
     }
     json pooled;
     pooled["distances"] = dj;
@@ -179,7 +185,8 @@ json pool_analyses(const std::vector<json>& analyses, const AnalysisOptions& o) 
         ts["psd"] = json{{"frequency_hz", f}, {"power", power}};
         ts["slope"] = s;
         const double z = s.alpha_error > 0 ? (s.alpha - 4.0 / 3.0) / s.alpha_error : 0.0;
-        ts["vs_four_thirds"] = json{{"alpha_reference", 4.0 / 3.0}, {"z", z}, {"consistent_2sigma", std::fabs(z) < 2.0}};
+        ts["vs_four_thirds"] = json{
+            {"alpha_reference", 4.0 / 3.0}, {"z", z}, {"consistent_2sigma", std::fabs(z) < 2.0}};
     } else {
         ts = unavailable("no time spectra in the seeds' analyses");
     }
@@ -225,7 +232,8 @@ json run_ensemble(const EnsembleRequest& rq) {
     for (std::size_t j = 0; j < std::min(rq.jobs, rq.seeds); ++j) pool.emplace_back(worker);
     for (auto& t : pool) t.join();
     for (std::size_t k = 0; k < rq.seeds; ++k) {
-        if (!errors[k].empty()) throw InputError(fmt::format("seed {}: {}", rq.first_seed + k, errors[k]));
+        if (!errors[k].empty())
+            throw InputError(fmt::format("seed {}: {}", rq.first_seed + k, errors[k]));
     }
     json e = pool_analyses(analyses, rq.pooled);
     e["directory"] = rq.directory.string();
@@ -237,9 +245,12 @@ json run_ensemble(const EnsembleRequest& rq) {
 json read_ensemble(const fs::path& dir) {
     const fs::path file = fs::is_directory(dir) ? dir / kEnsembleFile : dir;
     std::ifstream in(file);
-    if (!in) throw InputError(fmt::format("{}: no {} (not an ensemble directory?)", dir.string(), kEnsembleFile));
+    if (!in)
+        throw InputError(
+            fmt::format("{}: no {} (not an ensemble directory?)", dir.string(), kEnsembleFile));
     const json j = json::parse(in, nullptr, false);
-    if (j.is_discarded() || !j.contains("per_seed")) throw InputError(fmt::format("{}: not an ensemble.json", file.string()));
+    if (j.is_discarded() || !j.contains("per_seed"))
+        throw InputError(fmt::format("{}: not an ensemble.json", file.string()));
     return j;
 }
 
@@ -261,8 +272,10 @@ json compare_ensembles(const json& a, const json& b, double significance) {
         tests[name] = t;
         ++k;
     }
-    const auto da = a.contains("pooled") ? numbers(a["pooled"]["distances"]["values_m"]) : std::vector<double>{};
-    const auto db = b.contains("pooled") ? numbers(b["pooled"]["distances"]["values_m"]) : std::vector<double>{};
+    const auto da = a.contains("pooled") ? numbers(a["pooled"]["distances"]["values_m"])
+                                         : std::vector<double>{};
+    const auto db = b.contains("pooled") ? numbers(b["pooled"]["distances"]["values_m"])
+                                         : std::vector<double>{};
     if (da.size() >= 2 && db.size() >= 2) {
         json t = ga::ks_two_sample(da, db);
         t["test"] = "ks_two_sample";
@@ -278,16 +291,19 @@ json compare_ensembles(const json& a, const json& b, double significance) {
         if (t["different_bonferroni"].get<bool>()) differing.push_back(name);
     }
     json out;
-    out["a"] = json{{"scenario", a.value("scenario", std::string())}, {"n_seeds", a.value("n_seeds", 0)}};
-    out["b"] = json{{"scenario", b.value("scenario", std::string())}, {"n_seeds", b.value("n_seeds", 0)}};
+    out["a"] =
+        json{{"scenario", a.value("scenario", std::string())}, {"n_seeds", a.value("n_seeds", 0)}};
+    out["b"] =
+        json{{"scenario", b.value("scenario", std::string())}, {"n_seeds", b.value("n_seeds", 0)}};
     out["tests"] = tests;
     out["n_tests"] = k;
     out["family_significance"] = significance;
     out["per_test_significance"] = per_test;
     out["differing"] = differing;
     out["different"] = !differing.empty();
-    out["method"] = "Welch t on per-seed values, two-sample KS on pooled plug distances; Bonferroni: "
-                    "an observable differs if p < family_significance / n_tests";
+    out["method"] =
+        "Welch t on per-seed values, two-sample KS on pooled plug distances; Bonferroni: "
+        "an observable differs if p < family_significance / n_tests";
     return out;
 }
 

@@ -21,11 +21,11 @@ struct EnsembleRequest {
     Config config;                    ///< the scenario; scenario.seed is replaced per run
     std::filesystem::path directory;  ///< created: seed-<S>/ per seed, ensemble.json, figures/
     std::size_t seeds = 16;
-    std::uint64_t first_seed = 1;     ///< seeds first_seed .. first_seed + seeds - 1
-    std::size_t jobs = 2;             ///< runs in parallel
-    AnalysisOptions per_seed;         ///< analysis of each seed (fewer bootstrap replicates)
-    AnalysisOptions pooled;           ///< the pooled power-law fit
-    bool figures = true;              ///< pooled figures in DIR/figures
+    std::uint64_t first_seed = 1;  ///< seeds first_seed .. first_seed + seeds - 1
+    std::size_t jobs = 2;          ///< runs in parallel
+    AnalysisOptions per_seed;      ///< analysis of each seed (fewer bootstrap replicates)
+    AnalysisOptions pooled;        ///< the pooled power-law fit
+    bool figures = true;           ///< pooled figures in DIR/figures
     bool quiet = false;
 };
 
@@ -33,13 +33,15 @@ struct EnsembleRequest {
 nlohmann::json run_ensemble(const EnsembleRequest& request);
 
 /// Pools per-seed analysis.json documents (the part of run_ensemble after the runs).
-nlohmann::json pool_analyses(const std::vector<nlohmann::json>& analyses, const AnalysisOptions& pooled);
+nlohmann::json pool_analyses(const std::vector<nlohmann::json>& analyses,
+                             const AnalysisOptions& pooled);
 
 /// Reads DIR/ensemble.json (InputError if missing or malformed).
 nlohmann::json read_ensemble(const std::filesystem::path& dir);
 
 /// Compares two ensemble.json documents; `significance` is the family-wise level,
 /// split over the tests made (Bonferroni).
-nlohmann::json compare_ensembles(const nlohmann::json& a, const nlohmann::json& b, double significance = 0.05);
+nlohmann::json compare_ensembles(const nlohmann::json& a, const nlohmann::json& b,
+                                 double significance = 0.05);
 
 }  // namespace granpipe

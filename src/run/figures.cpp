@@ -64,11 +64,11 @@ std::vector<fs::path> make_figures(const fs::path& run_dir, const FigureRequest&
     h.total_grain_mass_kg = run.total_grain_mass_kg;
     h.gravity_m_s2 = c.integration.gravity_m_s2;
     h.dt_s = c.integration.dt_s;
-    h.transition_step = request.transition_step ? request.transition_step
-                                                : transition_from_analysis(run_dir);
+    h.transition_step =
+        request.transition_step ? request.transition_step : transition_from_analysis(run_dir);
     render::EnergyPlotOptions eo;
-    eo.title = fmt::format("Energy history: {} (N = {}, seed {})", c.scenario.name,
-                           c.grains.count, c.scenario.seed);
+    eo.title = fmt::format("Energy history: {} (N = {}, seed {})", c.scenario.name, c.grains.count,
+                           c.scenario.seed);
     render::render_energy_history(h, file("energy"), eo);
 
     const DensitySeries d = read_density(run);
@@ -80,14 +80,16 @@ std::vector<fs::path> make_figures(const fs::path& run_dir, const FigureRequest&
         render::render_spacetime_lab(field, file("spacetime_lab"), so);
         render::render_spacetime_comoving(field, file("spacetime_comoving"), so);
         render::DensityProfileOptions po;
-        render::render_density_profile(field, field.step.size() - 1, file("density_profile_final"), po);
+        render::render_density_profile(field, field.step.size() - 1, file("density_profile_final"),
+                                       po);
     }
 
     const render::PipeGeometry pipe{c.pipe.length_m, c.pipe.width_m};
     const std::vector<SnapshotFile> snaps = list_snapshots(run);
     for (const SnapshotFile& s : chosen_snapshots(snaps)) {
         const ParticleTable t = read_state_csv(s.path);
-        render::render_pipe_snapshot(t, s.step, pipe, file(fmt::format("snapshot_{:010d}", s.step)));
+        render::render_pipe_snapshot(t, s.step, pipe,
+                                     file(fmt::format("snapshot_{:010d}", s.step)));
     }
     if (!snaps.empty()) {
         const ParticleTable last = read_state_csv(snaps.back().path);

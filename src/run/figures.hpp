@@ -12,8 +12,8 @@
 namespace granpipe {
 
 struct FigureRequest {
-    std::string format = "png";   ///< "png", "svg" or "pdf"
-    bool movie = false;           ///< also figures/flow.mp4 from snapshots/
+    std::string format = "png";                   ///< "png", "svg" or "pdf"
+    bool movie = false;                           ///< also figures/flow.mp4 from snapshots/
     std::optional<std::int64_t> transition_step;  ///< marked on the energy plot
 };
 

@@ -17,7 +17,8 @@ void post_run(const std::filesystem::path& run_dir, bool figures, bool analysis,
         // so inside analysis.json; anything else is reported but does not fail the run.
         try {
             report = write_run_analysis(run_dir);
-            if (!quiet) std::fprintf(stderr, "granpipe: analysis in %s/analysis.json\n", run_dir.c_str());
+            if (!quiet)
+                std::fprintf(stderr, "granpipe: analysis in %s/analysis.json\n", run_dir.c_str());
         } catch (const std::exception& e) {
             std::fprintf(stderr, "granpipe: warning: analysis failed: %s\n", e.what());
         }
@@ -30,7 +31,9 @@ void post_run(const std::filesystem::path& run_dir, bool figures, bool analysis,
             const auto more = make_analysis_figures(run_dir, report, figure_format);
             files.insert(files.end(), more.begin(), more.end());
         }
-        if (!quiet) std::fprintf(stderr, "granpipe: %zu figures in %s/figures\n", files.size(), run_dir.c_str());
+        if (!quiet)
+            std::fprintf(stderr, "granpipe: %zu figures in %s/figures\n", files.size(),
+                         run_dir.c_str());
     }
 }
 

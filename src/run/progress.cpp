@@ -41,13 +41,16 @@ void Progress::draw(std::int64_t step, double e_kin_J, bool final) {
         constexpr int kWidth = 30;
         const int filled = static_cast<int>(fraction * kWidth + 0.5);
         const std::string bar = std::string(filled, '#') + std::string(kWidth - filled, '.');
-        std::fprintf(stderr, "\r[%s] %5.1f%%  step %lld/%lld  %.0f steps/s  ETA %s  e_kin %.3e J%s",
-                     bar.c_str(), 100.0 * fraction, static_cast<long long>(step),
-                     static_cast<long long>(last_), rate,
-                     fmt::format("{}:{:02d}", static_cast<long>(eta) / 60, static_cast<long>(eta) % 60).c_str(),
-                     e_kin_J, final ? "\n" : "");
+        std::fprintf(
+            stderr, "\r[%s] %5.1f%%  step %lld/%lld  %.0f steps/s  ETA %s  e_kin %.3e J%s",
+            bar.c_str(), 100.0 * fraction, static_cast<long long>(step),
+            static_cast<long long>(last_), rate,
+            fmt::format("{}:{:02d}", static_cast<long>(eta) / 60, static_cast<long>(eta) % 60)
+                .c_str(),
+            e_kin_J, final ? "\n" : "");
     } else {
-        std::fprintf(stderr, "granpipe: step %lld/%lld (%.1f%%), %.0f steps/s, ETA %.0f s, e_kin %.4e J\n",
+        std::fprintf(stderr,
+                     "granpipe: step %lld/%lld (%.1f%%), %.0f steps/s, ETA %.0f s, e_kin %.4e J\n",
                      static_cast<long long>(step), static_cast<long long>(last_), 100.0 * fraction,
                      rate, eta, e_kin_J);
     }

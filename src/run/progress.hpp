@@ -8,13 +8,13 @@
 namespace granpipe {
 
 class Progress {
-public:
+  public:
     Progress(std::int64_t first_step, std::int64_t last_step, bool quiet);
     /// Cheap to call every step; redraws at most a few times per second.
     void update(std::int64_t step, double e_kin_J);
     void finish(std::int64_t step, double e_kin_J);
 
-private:
+  private:
     void draw(std::int64_t step, double e_kin_J, bool final);
     using Clock = std::chrono::steady_clock;
     std::int64_t first_, last_;

@@ -17,7 +17,6 @@ struct EnergySeries {
     std::vector<double> time_s, e_kin, e_rot, e_axial, e_transverse;  ///< J
 };
 
-
 struct SnapshotFile {
     std::int64_t step = 0;
     std::filesystem::path path;

@@ -131,7 +131,8 @@ RunOutcome execute_run(const RunRequest& request) {
             break;
         }
     }
-    outcome.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    outcome.wall_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     outcome.last_step = sim->step_count();
     progress.finish(outcome.last_step, samplers.last_e_kin());
 

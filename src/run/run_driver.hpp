@@ -12,13 +12,13 @@
 namespace granpipe {
 
 struct RunRequest {
-    Config config;                      ///< resolved and validated
-    std::filesystem::path directory;    ///< the run directory
+    Config config;                            ///< resolved and validated
+    std::filesystem::path directory;          ///< the run directory
     std::optional<std::int64_t> total_steps;  ///< override config.scenario.steps
-    bool resume = false;                ///< continue from directory/checkpoint.bin
-    bool quiet = false;                 ///< no progress output
-    bool figures = true;                ///< draw figures at the end
-    bool analysis = true;               ///< run the analysis at the end
+    bool resume = false;                      ///< continue from directory/checkpoint.bin
+    bool quiet = false;                       ///< no progress output
+    bool figures = true;                      ///< draw figures at the end
+    bool analysis = true;                     ///< run the analysis at the end
 };
 
 struct RunOutcome {
@@ -26,7 +26,7 @@ struct RunOutcome {
     std::int64_t first_step = 0;  ///< the step the run started from
     std::int64_t last_step = 0;   ///< the step it reached
     double wall_s = 0.0;          ///< seconds spent stepping
-    Config config;                ///< the configuration the run used (from the checkpoint on resume)
+    Config config;  ///< the configuration the run used (from the checkpoint on resume)
 };
 
 /// Runs the request. Throws InputError for bad input discovered while building.

@@ -75,8 +75,8 @@ void Samplers::sample(const Simulation& sim) {
 void Samplers::sample_energies(const Simulation& sim) {
     const Energies e = compute_energies(sim.particles());
     last_e_kin_ = e.kinetic;
-    energies_.add_row({sim.step_count(), sim.time_s(), e.kinetic, e.rotational, e.axial,
-                       e.transverse});
+    energies_.add_row(
+        {sim.step_count(), sim.time_s(), e.kinetic, e.rotational, e.axial, e.transverse});
 }
 
 void Samplers::sample_density(const Simulation& sim) {

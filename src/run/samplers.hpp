@@ -17,7 +17,7 @@ namespace granpipe {
 double free_width_m(const Config& config);
 
 class Samplers {
-public:
+  public:
     /// New tables in `dir`, or (resume_step set) the tables continued after that step.
     Samplers(const std::filesystem::path& dir, const Config& config,
              std::optional<std::int64_t> resume_step);
@@ -30,11 +30,11 @@ public:
     /// The translational kinetic energy at the last energy row (J), for progress.
     double last_e_kin() const { return last_e_kin_; }
 
-    static constexpr int kProfileBins = 12;   ///< bins across the pipe for profile.csv
-    static constexpr int kWindows = 4;        ///< fixed windows for windows.csv
-    static constexpr int kWindowEvery = 10;   ///< steps between windows.csv rows
+    static constexpr int kProfileBins = 12;  ///< bins across the pipe for profile.csv
+    static constexpr int kWindows = 4;       ///< fixed windows for windows.csv
+    static constexpr int kWindowEvery = 10;  ///< steps between windows.csv rows
 
-private:
+  private:
     void sample_energies(const Simulation& sim);
     void sample_density(const Simulation& sim);
     void sample_profile(const Simulation& sim);

@@ -6,7 +6,9 @@ namespace granpipe {
 
 namespace {
 volatile std::sig_atomic_t g_signal = 0;
-extern "C" void on_stop_signal(int sig) { g_signal = sig; }
+extern "C" void on_stop_signal(int sig) {
+    g_signal = sig;
+}
 }  // namespace
 
 void install_stop_handlers() {
@@ -17,7 +19,11 @@ void install_stop_handlers() {
     sigaction(SIGTERM, &action, nullptr);
 }
 
-int pending_stop_signal() { return g_signal; }
-void clear_stop_signal() { g_signal = 0; }
+int pending_stop_signal() {
+    return g_signal;
+}
+void clear_stop_signal() {
+    g_signal = 0;
+}
 
 }  // namespace granpipe

@@ -14,7 +14,7 @@
 namespace granpipe {
 
 class Trajectories {
-public:
+  public:
     Trajectories(const std::filesystem::path& dir, const Config& config,
                  std::optional<std::int64_t> resume_step);
     ~Trajectories();
@@ -22,7 +22,7 @@ public:
     void flush();
     void finish();
 
-private:
+  private:
     int every_;
     double length_m_, width_m_;
     std::unique_ptr<VtkTrajectoryWriter> vtk_;

@@ -35,7 +35,8 @@ namespace {
 Simulation start(const Config& c) {
     if (c.grains.initial_state.empty()) return make_simulation(c);
     const fs::path p(c.grains.initial_state);
-    const ParticleTable t = p.extension() == ".csv" ? read_state_csv(p) : read_lammps_data(p).particles;
+    const ParticleTable t =
+        p.extension() == ".csv" ? read_state_csv(p) : read_lammps_data(p).particles;
     return make_simulation(c, &t);
 }
 
@@ -58,7 +59,8 @@ Separation separation(const Particles& a, const Particles& b, double L, double R
     for (std::size_t id = 0; id < a.n_grains; ++id) {
         const std::size_t i = ia[id], j = ib[id];
         const double dx = ga::minimal_image(a.x[i] - b.x[j], L), dy = a.y[i] - b.y[j];
-        const double dvx = a.vx[i] - b.vx[j], dvy = a.vy[i] - b.vy[j], dw = R * (a.omega[i] - b.omega[j]);
+        const double dvx = a.vx[i] - b.vx[j], dvy = a.vy[i] - b.vy[j],
+                     dw = R * (a.omega[i] - b.omega[j]);
         pos += (dx * dx + dy * dy) / (R * R);
         vel += (dvx * dvx + dvy * dvy + dw * dw) / v2;
     }
@@ -66,9 +68,14 @@ Separation separation(const Particles& a, const Particles& b, double L, double R
 }
 
 void write_minimal_summary(const fs::path& dir, const Config& c, const Simulation& sim) {
-    json j{{"granpipe_version", GRANPIPE_VERSION}, {"scenario", c.scenario.name}, {"seed", c.scenario.seed},
-           {"steps", sim.step_count()}, {"time_s", sim.time_s()}, {"grains", sim.particles().n_grains},
-           {"total_grain_mass_kg", total_grain_mass(sim.particles())}, {"twin", true}};
+    json j{{"granpipe_version", GRANPIPE_VERSION},
+           {"scenario", c.scenario.name},
+           {"seed", c.scenario.seed},
+           {"steps", sim.step_count()},
+           {"time_s", sim.time_s()},
+           {"grains", sim.particles().n_grains},
+           {"total_grain_mass_kg", total_grain_mass(sim.particles())},
+           {"twin", true}};
     write_file_atomically(dir / run_files::kSummary, j.dump(2) + "\n");
 }
 
@@ -84,9 +91,10 @@ json plateau(const RunData& run) {
     }
 }
 
-void twin_figures(const fs::path& dir, const json& tj, const std::vector<double>& t, const std::vector<double>& d,
-                  const EnergySeries& ea, const EnergySeries& eb, const std::vector<double>& tc,
-                  const std::vector<double>& corr, const std::string& ext) {
+void twin_figures(const fs::path& dir, const json& tj, const std::vector<double>& t,
+                  const std::vector<double>& d, const EnergySeries& ea, const EnergySeries& eb,
+                  const std::vector<double>& tc, const std::vector<double>& corr,
+                  const std::string& ext) {
     using render::Chart;
     using render::SeriesColour;
     using render::SeriesStyle;
@@ -103,13 +111,19 @@ void twin_figures(const fs::path& dir, const json& tj, const std::vector<double>
             const double a = f["fit"].value("intercept", 0.0), b = f["fit"].value("slope", 0.0);
             std::vector<double> x, y;
             for (int i = 0; i <= 20; ++i) {
-                const double q = f.value("t_lo_s", 0.0) + (f.value("t_hi_s", 0.0) - f.value("t_lo_s", 0.0)) * i / 20.0;
+                const double q = f.value("t_lo_s", 0.0) +
+                                 (f.value("t_hi_s", 0.0) - f.value("t_lo_s", 0.0)) * i / 20.0;
                 x.push_back(q);
                 y.push_back(std::exp(a + b * q));
             }
-            c.series.push_back({fmt::format("fit λ = {:.3g} ± {:.2g} /s", f.value("rate_per_s", 0.0),
-                                            f.value("rate_error_per_s", 0.0)),
-                                x, y, {}, SeriesStyle::Dashed, SeriesColour::Red});
+            c.series.push_back(
+                {fmt::format("fit λ = {:.3g} ± {:.2g} /s", f.value("rate_per_s", 0.0),
+                             f.value("rate_error_per_s", 0.0)),
+                 x,
+                 y,
+                 {},
+                 SeriesStyle::Dashed,
+                 SeriesColour::Red});
         }
         c.notes.push_back(fmt::format("ε = {:g} R", tj.value("epsilon", 0.0)));
         render::render_chart(c, dir / run_files::kFigures / ("twin_separation" + ext));
@@ -120,11 +134,21 @@ void twin_figures(const fs::path& dir, const json& tj, const std::vector<double>
         c.x_label = "time step";
         c.y_label = "energy (J)";
         c.log_y = true;
-        auto steps = [](const EnergySeries& e) { return std::vector<double>(e.step.begin(), e.step.end()); };
-        c.series.push_back({"E#dk#u run a", steps(ea), ea.e_kin, {}, SeriesStyle::Line, SeriesColour::Blue});
-        c.series.push_back({"E#dk#u run b (perturbed)", steps(eb), eb.e_kin, {}, SeriesStyle::Dashed, SeriesColour::Red});
-        c.series.push_back({"E#dr#u run a", steps(ea), ea.e_rot, {}, SeriesStyle::Line, SeriesColour::Grey});
-        c.series.push_back({"E#dr#u run b", steps(eb), eb.e_rot, {}, SeriesStyle::Dashed, SeriesColour::Green});
+        auto steps = [](const EnergySeries& e) {
+            return std::vector<double>(e.step.begin(), e.step.end());
+        };
+        c.series.push_back(
+            {"E#dk#u run a", steps(ea), ea.e_kin, {}, SeriesStyle::Line, SeriesColour::Blue});
+        c.series.push_back({"E#dk#u run b (perturbed)",
+                            steps(eb),
+                            eb.e_kin,
+                            {},
+                            SeriesStyle::Dashed,
+                            SeriesColour::Red});
+        c.series.push_back(
+            {"E#dr#u run a", steps(ea), ea.e_rot, {}, SeriesStyle::Line, SeriesColour::Grey});
+        c.series.push_back(
+            {"E#dr#u run b", steps(eb), eb.e_rot, {}, SeriesStyle::Dashed, SeriesColour::Green});
         render::render_chart(c, dir / run_files::kFigures / ("twin_energies" + ext));
     }
     if (!tc.empty()) {
@@ -144,7 +168,8 @@ json run_twin(const TwinRequest& rq) {
     if (!(rq.epsilon > 0.0)) throw InputError("--epsilon must be positive");
     if (rq.sample_every < 1) throw InputError("--sample-every must be at least 1");
     if (rq.grain >= static_cast<std::size_t>(c.grains.count)) {
-        throw InputError(fmt::format("--grain {}: the scenario has {} grains", rq.grain, c.grains.count));
+        throw InputError(
+            fmt::format("--grain {}: the scenario has {} grains", rq.grain, c.grains.count));
     }
     const fs::path da = rq.directory / "a", db = rq.directory / "b";
     fs::create_directories(da);
@@ -186,7 +211,8 @@ json run_twin(const TwinRequest& rq) {
         if (a.step_count() % rq.sample_every == 0) record();
         if (!rq.quiet && a.step_count() % report_every == 0) {
             std::fprintf(stderr, "granpipe twin: step %lld / %lld, separation %.3g\n",
-                         static_cast<long long>(a.step_count()), static_cast<long long>(last), dphase.back());
+                         static_cast<long long>(a.step_count()), static_cast<long long>(last),
+                         dphase.back());
         }
     }
     sa.finish();
@@ -202,7 +228,8 @@ json run_twin(const TwinRequest& rq) {
         }
         write_file_atomically(rq.directory / "separation.csv", csv);
     }
-    for (const fs::path& d : {da, db}) post_run(d, rq.figures && c.output.figures, rq.analysis, true, c.output.figure_format);
+    for (const fs::path& d : {da, db})
+        post_run(d, rq.figures && c.output.figures, rq.analysis, true, c.output.figure_format);
 
     ga::DivergenceParams dp;
     dp.t_lo_s = rq.fit_t_lo_s;
@@ -213,7 +240,8 @@ json run_twin(const TwinRequest& rq) {
     tj["steps"] = last;
     tj["epsilon"] = rq.epsilon;
     tj["perturbed_grain_id"] = rq.grain;
-    tj["perturbation"] = fmt::format("grain {} of run b moved by {:g} R along +x at t = 0", rq.grain, rq.epsilon);
+    tj["perturbation"] =
+        fmt::format("grain {} of run b moved by {:g} R along +x at t = 0", rq.grain, rq.epsilon);
     tj["sample_every_steps"] = rq.sample_every;
     tj["separation_definition"] =
         "d = sqrt(sum_i |dr_i|^2/R^2 + (|dv_i|^2 + R^2 domega_i^2)/(g R)), minimal image along x";
@@ -236,7 +264,8 @@ json run_twin(const TwinRequest& rq) {
     if (energy["a"].contains("plateau_e_kin") && energy["b"].contains("plateau_e_kin")) {
         const json &pa = energy["a"]["plateau_e_kin"], &pb = energy["b"]["plateau_e_kin"];
         const double diff = pa.value("mean", 0.0) - pb.value("mean", 0.0);
-        const double se = std::hypot(pa.value("standard_error", 0.0), pb.value("standard_error", 0.0));
+        const double se =
+            std::hypot(pa.value("standard_error", 0.0), pb.value("standard_error", 0.0));
         energy["plateau_e_kin_difference"] = diff;
         energy["plateau_e_kin_z"] = se > 0 ? diff / se : 0.0;
         energy["same_within_2sigma"] = se > 0 && std::fabs(diff / se) < 2.0;
@@ -276,7 +305,8 @@ json run_twin(const TwinRequest& rq) {
     write_file_atomically(rq.directory / "twin.json", tj.dump(1) + "\n");
     if (rq.figures) {
         try {
-            twin_figures(rq.directory, tj, ts, dphase, ea, eb, tc, corr, "." + c.output.figure_format);
+            twin_figures(rq.directory, tj, ts, dphase, ea, eb, tc, corr,
+                         "." + c.output.figure_format);
         } catch (const std::exception& e) {
             std::fprintf(stderr, "granpipe: warning: twin figures: %s\n", e.what());
         }

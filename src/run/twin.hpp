@@ -23,7 +23,7 @@ struct TwinRequest {
     std::int64_t sample_every = 10;   ///< steps between separation samples
     double fit_t_lo_s = 0.0;          ///< explicit fit range if fit_t_hi_s > fit_t_lo_s
     double fit_t_hi_s = 0.0;
-    bool analysis = true;             ///< analyse a/ and b/ (analysis.json each)
+    bool analysis = true;  ///< analyse a/ and b/ (analysis.json each)
     bool figures = true;
     bool quiet = false;
 };

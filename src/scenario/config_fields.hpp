@@ -157,7 +157,8 @@ void visit_fields(C& c, Visitor&& visit) {
     visit(FieldInfo{"output", "density_bin_m", "density bin length along x (m)"}, o.density_bin_m);
     visit(FieldInfo{"output", "checkpoint_every", "steps between checkpoints (0: only at exit)"},
           o.checkpoint_every);
-    visit(FieldInfo{"output", "snapshot_every", "steps between particle snapshots in snapshots/ (0: off)"},
+    visit(FieldInfo{"output", "snapshot_every",
+                    "steps between particle snapshots in snapshots/ (0: off)"},
           o.snapshot_every);
     visit(FieldInfo{"output", "trajectory_every", "steps between trajectory frames (0: off)"},
           o.trajectory_every);

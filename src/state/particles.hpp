@@ -19,10 +19,10 @@
 namespace granpipe {
 
 struct Particles {
-    std::size_t n_grains = 0;       ///< owned mobile grains
-    std::size_t n_walls = 0;        ///< fixed wall grains
-    std::size_t n_wall_ghosts = 0;  ///< periodic images of wall grains
-    std::size_t n_grain_ghosts = 0; ///< periodic images of grains
+    std::size_t n_grains = 0;        ///< owned mobile grains
+    std::size_t n_walls = 0;         ///< fixed wall grains
+    std::size_t n_wall_ghosts = 0;   ///< periodic images of wall grains
+    std::size_t n_grain_ghosts = 0;  ///< periodic images of grains
 
     std::size_t n_local() const { return n_grains + n_walls; }
     std::size_t ghost_begin() const { return n_local(); }
@@ -30,27 +30,27 @@ struct Particles {
     std::size_t n_total() const { return n_local() + n_wall_ghosts + n_grain_ghosts; }
 
     // --- every particle (grains, walls, ghosts) ---
-    std::vector<double> x, y;          ///< position (m); x along the axis, y across
-    std::vector<double> vx, vy;        ///< velocity (m/s)
-    std::vector<double> omega;         ///< angular velocity (rad/s), counter-clockwise
-    std::vector<double> fx, fy;        ///< accumulated force (N)
-    std::vector<double> torque;        ///< accumulated torque (N m)
-    std::vector<double> radius;        ///< m
-    std::vector<double> mass;          ///< kg
+    std::vector<double> x, y;                ///< position (m); x along the axis, y across
+    std::vector<double> vx, vy;              ///< velocity (m/s)
+    std::vector<double> omega;               ///< angular velocity (rad/s), counter-clockwise
+    std::vector<double> fx, fy;              ///< accumulated force (N)
+    std::vector<double> torque;              ///< accumulated torque (N m)
+    std::vector<double> radius;              ///< m
+    std::vector<double> mass;                ///< kg
     std::vector<std::uint32_t> ghost_owner;  ///< for index >= n_local: the original's index
 
     // --- owned grains only: motion history for the integrators ---
-    std::vector<double> ax, ay;        ///< acceleration (m/s^2)
-    std::vector<double> x3, y3;        ///< third time derivative of position (m/s^3)
-    std::vector<double> x4, y4;        ///< fourth (m/s^4)
-    std::vector<double> x5, y5;        ///< fifth (m/s^5)
-    std::vector<double> angle;         ///< rotation angle since the start (rad)
-    std::vector<double> alpha;         ///< angular acceleration (rad/s^2)
-    std::vector<double> angle3;        ///< third time derivative of the angle (rad/s^3)
-    std::vector<double> inv_mass;      ///< 1/kg
-    std::vector<double> inv_inertia;   ///< 1/(kg m^2)
-    std::vector<std::uint32_t> id;     ///< stable identity (input order), survives reordering
-    std::vector<std::int64_t> image;   ///< times the grain was wrapped across x = L
+    std::vector<double> ax, ay;       ///< acceleration (m/s^2)
+    std::vector<double> x3, y3;       ///< third time derivative of position (m/s^3)
+    std::vector<double> x4, y4;       ///< fourth (m/s^4)
+    std::vector<double> x5, y5;       ///< fifth (m/s^5)
+    std::vector<double> angle;        ///< rotation angle since the start (rad)
+    std::vector<double> alpha;        ///< angular acceleration (rad/s^2)
+    std::vector<double> angle3;       ///< third time derivative of the angle (rad/s^3)
+    std::vector<double> inv_mass;     ///< 1/kg
+    std::vector<double> inv_inertia;  ///< 1/(kg m^2)
+    std::vector<std::uint32_t> id;    ///< stable identity (input order), survives reordering
+    std::vector<std::int64_t> image;  ///< times the grain was wrapped across x = L
 
     /// Sizes the per-grain and per-local arrays; ghosts are added by the neighbour search.
     void resize(std::size_t grains, std::size_t walls);

@@ -21,7 +21,8 @@ constexpr double kL = kW * kNb;
 std::vector<double> profile(const std::vector<std::pair<int, int>>& runs) {
     std::vector<double> phi(kNb, 0.2);
     for (auto [start, len] : runs)
-        for (int i = 0; i < len; ++i) phi[static_cast<std::size_t>(((start + i) % static_cast<int>(kNb) + kNb) % kNb)] = 0.8;
+        for (int i = 0; i < len; ++i)
+            phi[static_cast<std::size_t>(((start + i) % static_cast<int>(kNb) + kNb) % kNb)] = 0.8;
     return phi;
 }
 
@@ -110,7 +111,8 @@ TEST(PlugTracking, OnePlugSplittingIntoTwoIsOneSplit) {
         ga::PlugSample s;
         s.time_s = k;
         s.step = k;
-        s.plugs = ga::find_plugs(k < 5 ? profile({{40, 12}}) : profile({{39 - (k - 5), 5}, {47 + (k - 5), 5}}), kW);
+        s.plugs = ga::find_plugs(
+            k < 5 ? profile({{40, 12}}) : profile({{39 - (k - 5), 5}, {47 + (k - 5), 5}}), kW);
         samples.push_back(s);
     }
     const auto tr = ga::track_plugs(samples, kL, {}, ga::TrackingParams{0.0, 0.0});

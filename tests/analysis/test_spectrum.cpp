@@ -28,7 +28,8 @@ std::vector<double> white(std::size_t n, std::uint64_t seed) {
 std::vector<double> coloured(std::size_t n, double alpha, std::uint64_t seed) {
     auto spec = ga::real_fft(white(n, seed));
     spec[0] = 0.0;
-    for (std::size_t k = 1; k < spec.size(); ++k) spec[k] *= std::pow(static_cast<double>(k), -0.5 * alpha);
+    for (std::size_t k = 1; k < spec.size(); ++k)
+        spec[k] *= std::pow(static_cast<double>(k), -0.5 * alpha);
     return ga::inverse_real_fft(spec, n);
 }
 
@@ -66,7 +67,8 @@ TEST(Welch, AutomaticRangeStopsAtHighFrequencyFloor) {
     auto x = coloured(1 << 16, 2.0, 23);
     const double rms = std::sqrt(ga::variance(x));
     const auto w = white(x.size(), 24);
-    for (std::size_t i = 0; i < x.size(); ++i) x[i] += 0.05 * rms * w[i];  // floor crosses the f^-2 law near 0.055 Hz
+    for (std::size_t i = 0; i < x.size(); ++i)
+        x[i] += 0.05 * rms * w[i];  // floor crosses the f^-2 law near 0.055 Hz
     const auto p = ga::welch_psd(x, 1.0);
     const auto s = ga::fit_spectral_slope_auto(p);
     EXPECT_LT(s.f_hi_hz, 0.2);  // Nyquist 0.5 Hz; the floor dominates above ~0.06 Hz
@@ -83,12 +85,15 @@ TEST(SpatialSpectrum, SinusoidIsDominantWhiteNoiseIsNot) {
     const std::size_t nb = 256, ns = 50;
     const double w = 0.01;
     granpipe::Random rng(25);
-    std::vector<std::vector<double>> sine(ns, std::vector<double>(nb)), noise(ns, std::vector<double>(nb));
+    std::vector<std::vector<double>> sine(ns, std::vector<double>(nb)),
+        noise(ns, std::vector<double>(nb));
     for (std::size_t k = 0; k < ns; ++k) {
         const double phase = rng.uniform(0.0, 2.0 * std::numbers::pi);
         for (std::size_t b = 0; b < nb; ++b) {
-            sine[k][b] = 0.5 + 0.1 * std::sin(2.0 * std::numbers::pi * 8.0 * static_cast<double>(b) / nb + phase) +
-                         0.1 * rng.normal();
+            sine[k][b] =
+                0.5 +
+                0.1 * std::sin(2.0 * std::numbers::pi * 8.0 * static_cast<double>(b) / nb + phase) +
+                0.1 * rng.normal();
             noise[k][b] = 0.5 + 0.1 * rng.normal();
         }
     }

@@ -50,7 +50,8 @@ TEST(CliErrors, MissingScenarioFile) {
 
 TEST(CliErrors, MalformedInitialStateNamesFileAndLineAndLeavesNoDirectory) {
     ScratchDir dir;
-    std::ofstream(dir / "init.csv") << "x,y,radius,vx,vy,omega,fixed\n0.1,0.02,0.01,0,0,0,0\n0.2,abc,0.01,0,0,0,0\n";
+    std::ofstream(dir / "init.csv")
+        << "x,y,radius,vx,vy,omega,fixed\n0.1,0.02,0.01,0,0,0,0\n0.2,abc,0.01,0,0,0,0\n";
     const CliResult r =
         run_cli("run --set grains.initial_state=init.csv --steps 10 --out r", dir.path());
     EXPECT_EQ(r.status, 2);
@@ -76,7 +77,8 @@ TEST(CliErrors, UnknownOptionIsExitTwo) {
 
 TEST(CliErrors, CorruptOrForeignCheckpointIsExitTwo) {
     ScratchDir dir;
-    ASSERT_EQ(run_cli("run --steps 200 --out r -q --no-figures --no-analysis", dir.path()).status, 0);
+    ASSERT_EQ(run_cli("run --steps 200 --out r -q --no-figures --no-analysis", dir.path()).status,
+              0);
     const fs::path ckpt = dir / "r" / "checkpoint.bin";
     std::string bytes = read_text(ckpt);
     ASSERT_GT(bytes.size(), 1000u);

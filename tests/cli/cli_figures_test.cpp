@@ -14,7 +14,7 @@ namespace granpipe::testing {
 namespace {
 
 class PaperRunFigures : public ::testing::Test {
-protected:
+  protected:
     static void SetUpTestSuite() {
         dir_ = new ScratchDir("PaperRunFigures");
         const CliResult r = run_cli("run --steps 60000 --out r -q --no-analysis", dir_->path());
@@ -68,9 +68,9 @@ TEST_F(PaperRunFigures, DensityContrastGrowsAfterTheTransition) {
 }
 
 TEST_F(PaperRunFigures, EveryFigureIsDrawnAsPng) {
-    for (const char* f : {"energy.png", "spacetime_lab.png", "spacetime_comoving.png",
-                          "density_profile_final.png", "enlargement.png",
-                          "snapshot_0000000000.png", "snapshot_0000060000.png"}) {
+    for (const char* f :
+         {"energy.png", "spacetime_lab.png", "spacetime_comoving.png", "density_profile_final.png",
+          "enlargement.png", "snapshot_0000000000.png", "snapshot_0000060000.png"}) {
         const fs::path p = run() / "figures" / f;
         ASSERT_TRUE(fs::exists(p)) << f;
         const std::string bytes = read_text(p);

@@ -21,7 +21,8 @@ namespace {
 
 const std::string kQuick = " -q --no-figures --no-analysis";
 
-void expect_same_files(const fs::path& a, const fs::path& b, const std::vector<std::string>& names) {
+void expect_same_files(const fs::path& a, const fs::path& b,
+                       const std::vector<std::string>& names) {
     for (const auto& n : names) {
         ASSERT_TRUE(fs::exists(a / n)) << a / n;
         ASSERT_TRUE(fs::exists(b / n)) << b / n;
@@ -50,7 +51,8 @@ TEST(CliRun, WritesEveryOutputAndASummaryLast) {
     }
     EXPECT_EQ(s["steps"], 2000);
     EXPECT_EQ(s["scenario"], "poschel1992");
-    EXPECT_EQ(read_state_csv(dir / "r" / "final.csv").size(), 600u + s["wall_grains"].get<std::size_t>());
+    EXPECT_EQ(read_state_csv(dir / "r" / "final.csv").size(),
+              600u + s["wall_grains"].get<std::size_t>());
 }
 
 TEST(CliRun, SameSeedSameBytesOtherSeedOtherBytes) {
@@ -64,17 +66,18 @@ TEST(CliRun, SameSeedSameBytesOtherSeedOtherBytes) {
 
 TEST(CliRun, ResumedRunEqualsUninterruptedRun) {
     ScratchDir dir;
-    const std::string opts = " --set output.checkpoint_every=7000 --set output.trajectory_every=5000"
-                             " --set output.trajectory_format=both --set output.snapshot_every=5000";
+    const std::string opts =
+        " --set output.checkpoint_every=7000 --set output.trajectory_every=5000"
+        " --set output.trajectory_format=both --set output.snapshot_every=5000";
     ASSERT_EQ(run_cli("run --steps 20000 --out full" + opts + kQuick, dir.path()).status, 0);
     ASSERT_EQ(run_cli("run --steps 10000 --out part" + opts + kQuick, dir.path()).status, 0);
     const CliResult r = run_cli("run --resume part --steps 20000" + kQuick, dir.path());
     ASSERT_EQ(r.status, 0) << r.output;
-    expect_same_files(dir / "full", dir / "part",
-                      {"energies.csv", "density.csv", "profile.csv", "windows.csv", "final.csv",
-                       "config.toml", "checkpoint.bin", "snapshots/step_0000020000.csv",
-                       "trajectory/trajectory.lammpstrj", "trajectory/trajectory.pvd",
-                       "trajectory/trajectory_0000020000.vtp"});
+    expect_same_files(
+        dir / "full", dir / "part",
+        {"energies.csv", "density.csv", "profile.csv", "windows.csv", "final.csv", "config.toml",
+         "checkpoint.bin", "snapshots/step_0000020000.csv", "trajectory/trajectory.lammpstrj",
+         "trajectory/trajectory.pvd", "trajectory/trajectory_0000020000.vtp"});
 }
 
 TEST(CliRun, SigintLeavesACheckpointFromWhichTheRunCompletes) {
@@ -139,15 +142,20 @@ TEST(CliRun, LammpsDataFileAsInitialState) {
     ASSERT_EQ(r.status, 0) << r.output;
     // The same state from CSV and from LAMMPS data gives the same run.
     ASSERT_EQ(run_cli("run --steps 500 --out c --set grains.initial_state=a/final.csv" + kQuick,
-                      dir.path()).status, 0);
+                      dir.path())
+                  .status,
+              0);
     EXPECT_EQ(read_text(dir / "b" / "energies.csv"), read_text(dir / "c" / "energies.csv"));
 }
 
 TEST(CliRun, LammpsDumpReimportsTheSnapshotPositions) {
     ScratchDir dir;
     ASSERT_EQ(run_cli("run --steps 2000 --out r --set output.trajectory_every=1000"
-                      " --set output.trajectory_format=lammps --set output.snapshot_every=1000" + kQuick,
-                      dir.path()).status, 0);
+                      " --set output.trajectory_format=lammps --set output.snapshot_every=1000" +
+                          kQuick,
+                      dir.path())
+                  .status,
+              0);
     const auto frames = read_lammps_dump(dir / "r" / "trajectory" / "trajectory.lammpstrj");
     ASSERT_EQ(frames.size(), 3u);
     const ParticleTable snap = read_state_csv(dir / "r" / "snapshots" / "step_0000002000.csv");

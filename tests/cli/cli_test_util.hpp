@@ -35,13 +35,12 @@ struct CliResult {
 
 /// A fresh directory under the system temp dir, removed at the end of the test.
 class ScratchDir {
-public:
+  public:
     /// Named after the running test, or `name` (outside a test, e.g. in SetUpTestSuite).
     explicit ScratchDir(std::string name = {}) {
         const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
         if (name.empty() && info) name = std::string(info->test_suite_name()) + "-" + info->name();
-        path_ = fs::temp_directory_path() /
-                ("granpipe-" + name + "-" + std::to_string(::getpid()));
+        path_ = fs::temp_directory_path() / ("granpipe-" + name + "-" + std::to_string(::getpid()));
         fs::remove_all(path_);
         fs::create_directories(path_);
     }
@@ -49,7 +48,7 @@ public:
     const fs::path& path() const { return path_; }
     fs::path operator/(const std::string& name) const { return path_ / name; }
 
-private:
+  private:
     fs::path path_;
 };
 

@@ -2,8 +2,8 @@
 // section with sane values; `stats powerlaw` recovers a Pareto exponent and rejects bad
 // input with exit status 2; `twin` shows the separation growing; `ensemble` pools seeds;
 // `compare` tells synthetic ensembles apart (and not identical distributions).
-#include <gtest/gtest.h>
 #include <fmt/format.h>
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 
 #include <cmath>
@@ -25,7 +25,8 @@ std::string bin() {
 }
 
 fs::path scratch(const std::string& name) {
-    const fs::path d = fs::temp_directory_path() / fmt::format("granpipe-commands-{}-{}", name, ::getpid());
+    const fs::path d =
+        fs::temp_directory_path() / fmt::format("granpipe-commands-{}-{}", name, ::getpid());
     fs::remove_all(d);
     fs::create_directories(d);
     return d;
@@ -48,7 +49,8 @@ json read_json(const fs::path& p) {
 const fs::path& short_run() {
     static const fs::path dir = [] {
         const fs::path d = scratch("run") / "r";
-        EXPECT_EQ(granpipe(fmt::format("run --steps 60000 --out '{}' -q --no-figures", d.string())), 0);
+        EXPECT_EQ(granpipe(fmt::format("run --steps 60000 --out '{}' -q --no-figures", d.string())),
+                  0);
         return d;
     }();
     return dir;
@@ -58,8 +60,8 @@ const fs::path& short_run() {
 
 TEST(AnalyzeCommand, RunWritesAnalysisWithEverySection) {
     const json j = read_json(short_run() / "analysis.json");  // written by `run` itself
-    for (const char* k : {"run", "transition", "regime", "plugs", "distances", "spatial_spectrum", "time_spectrum",
-                          "velocity_profile"}) {
+    for (const char* k : {"run", "transition", "regime", "plugs", "distances", "spatial_spectrum",
+                          "time_spectrum", "velocity_profile"}) {
         EXPECT_TRUE(j.contains(k)) << k;
     }
     const json& t = j["transition"];
@@ -91,7 +93,8 @@ TEST(AnalyzeCommand, ReanalysisWithOptionsAndFigures) {
     ASSERT_EQ(granpipe(fmt::format("analyze '{}' --bootstrap 50 --threshold 0.7", d.string())), 0);
     const json j = read_json(d / "analysis.json");
     EXPECT_DOUBLE_EQ(j["options"]["plug_threshold"].get<double>(), 0.7);
-    for (const char* f : {"plug_distances.png", "time_spectrum.png", "velocity_profile.png", "spatial_spectrum.png", "energy.png"}) {
+    for (const char* f : {"plug_distances.png", "time_spectrum.png", "velocity_profile.png",
+                          "spatial_spectrum.png", "energy.png"}) {
         EXPECT_TRUE(fs::exists(d / "figures" / f)) << f;
     }
 }
@@ -113,7 +116,9 @@ TEST(AnalyzeCommand, MissingDataIsReportedInsteadOfFailing) {
 
 TEST(AnalyzeCommand, NoAnalysisFlag) {
     const fs::path d = scratch("noanalysis") / "r";
-    ASSERT_EQ(granpipe(fmt::format("run --steps 2000 --out '{}' -q --no-figures --no-analysis", d.string())), 0);
+    ASSERT_EQ(granpipe(fmt::format("run --steps 2000 --out '{}' -q --no-figures --no-analysis",
+                                   d.string())),
+              0);
     EXPECT_FALSE(fs::exists(d / "analysis.json"));
 }
 
@@ -124,9 +129,13 @@ TEST(StatsCommand, PowerlawRecoversParetoExponent) {
     {
         std::ofstream out(d / "pareto.txt");
         out << "# Pareto, alpha = 2.5, x_min = 1\n";
-        for (int i = 0; i < 3000; ++i) out << fmt::format("{:.17g}\n", std::pow(1.0 - u(rng), -1.0 / 1.5));
+        for (int i = 0; i < 3000; ++i)
+            out << fmt::format("{:.17g}\n", std::pow(1.0 - u(rng), -1.0 / 1.5));
     }
-    ASSERT_EQ(granpipe(fmt::format("stats powerlaw '{}' --bootstrap 100", (d / "pareto.txt").string()), d / "fit.json"), 0);
+    ASSERT_EQ(
+        granpipe(fmt::format("stats powerlaw '{}' --bootstrap 100", (d / "pareto.txt").string()),
+                 d / "fit.json"),
+        0);
     const json j = read_json(d / "fit.json");
     EXPECT_NEAR(j["power_law"]["alpha"].get<double>(), 2.5, 0.15);
     EXPECT_GT(j["goodness_of_fit"]["p_value"].get<double>(), 0.1);  // not rejected
@@ -143,7 +152,10 @@ TEST(StatsCommand, PowerlawRecoversParetoExponent) {
 
 TEST(TwinCommand, SeparationGrows) {
     const fs::path d = scratch("twin") / "t";
-    ASSERT_EQ(granpipe(fmt::format("twin --steps 30000 --epsilon 1e-9 --out '{}' -q --no-figures --no-analysis", d.string())), 0);
+    ASSERT_EQ(granpipe(fmt::format(
+                  "twin --steps 30000 --epsilon 1e-9 --out '{}' -q --no-figures --no-analysis",
+                  d.string())),
+              0);
     const json j = read_json(d / "twin.json");
     EXPECT_NEAR(j["initial_separation"].get<double>(), 1e-9, 1e-12);
     EXPECT_GT(j["final_separation"].get<double>(), 1e3 * j["initial_separation"].get<double>());
@@ -152,13 +164,16 @@ TEST(TwinCommand, SeparationGrows) {
     EXPECT_TRUE(fs::exists(d / "separation.csv"));
     EXPECT_TRUE(fs::exists(d / "a" / "energies.csv"));
     EXPECT_TRUE(fs::exists(d / "b" / "density.csv"));
-    EXPECT_EQ(granpipe(fmt::format("twin --steps 100 --epsilon -1 --out '{}'", (d / "x").string())), 2);
+    EXPECT_EQ(granpipe(fmt::format("twin --steps 100 --epsilon -1 --out '{}'", (d / "x").string())),
+              2);
 }
 
 TEST(EnsembleCommand, PoolsSeeds) {
     const fs::path d = scratch("ensemble") / "e";
-    ASSERT_EQ(granpipe(fmt::format("ensemble --seeds 2 --jobs 2 --steps 40000 --seed-bootstrap 20 --bootstrap 50 --out '{}' -q "
-                                   "--no-figures", d.string())),
+    ASSERT_EQ(granpipe(fmt::format("ensemble --seeds 2 --jobs 2 --steps 40000 --seed-bootstrap 20 "
+                                   "--bootstrap 50 --out '{}' -q "
+                                   "--no-figures",
+                                   d.string())),
               0);
     const json j = read_json(d / "ensemble.json");
     EXPECT_EQ(j["n_seeds"].get<int>(), 2);
@@ -194,15 +209,22 @@ TEST(CompareCommand, SyntheticEnsembles) {
     write_synthetic(d / "a", 0.0, 1);
     write_synthetic(d / "a2", 0.0, 2);
     write_synthetic(d / "shifted", 0.5, 3);
-    ASSERT_EQ(granpipe(fmt::format("compare '{}' '{}'", (d / "a").string(), (d / "a2").string()), d / "same.json"), 0);
+    ASSERT_EQ(granpipe(fmt::format("compare '{}' '{}'", (d / "a").string(), (d / "a2").string()),
+                       d / "same.json"),
+              0);
     const json same = read_json(d / "same.json");
     EXPECT_FALSE(same["different"].get<bool>());
     EXPECT_EQ(same["n_tests"].get<int>(), 3);
-    ASSERT_EQ(granpipe(fmt::format("compare '{}' '{}'", (d / "a").string(), (d / "shifted").string()), d / "diff.json"), 0);
+    ASSERT_EQ(
+        granpipe(fmt::format("compare '{}' '{}'", (d / "a").string(), (d / "shifted").string()),
+                 d / "diff.json"),
+        0);
     const json diff = read_json(d / "diff.json");
     EXPECT_TRUE(diff["different"].get<bool>());
     EXPECT_TRUE(diff["tests"]["plateau_e_kin_J"]["different_bonferroni"].get<bool>());
     EXPECT_TRUE(diff["tests"]["distance_distribution"]["different_bonferroni"].get<bool>());
     EXPECT_FALSE(diff["tests"]["peak_step"]["different_bonferroni"].get<bool>());
-    EXPECT_EQ(granpipe(fmt::format("compare '{}' '{}'", (d / "a").string(), (d / "nothing.json").string())), 2);
+    EXPECT_EQ(granpipe(fmt::format("compare '{}' '{}'", (d / "a").string(),
+                                   (d / "nothing.json").string())),
+              2);
 }

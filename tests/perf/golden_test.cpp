@@ -108,7 +108,8 @@ void check_golden(const Config& config, const std::string& name) {
     for (std::size_t k = 0; k < energies.size(); ++k) {
         for (std::size_t c = 1; c < 5; ++c) {
             const double want = energies[k][c], got = r.energies[k][c];
-            worst_energy = std::max(worst_energy, std::fabs(got - want) / std::max(std::fabs(want), 1e-300));
+            worst_energy =
+                std::max(worst_energy, std::fabs(got - want) / std::max(std::fabs(want), 1e-300));
             EXPECT_LE(std::fabs(got - want), kAbsEnergy + kRel * std::fabs(want))
                 << "energy column " << c << " at step " << energies[k][0];
         }
@@ -122,13 +123,16 @@ void check_golden(const Config& config, const std::string& name) {
                 << "grain " << i << " column " << c;
         }
     }
-    std::printf("golden %s: largest relative energy deviation %.3g, largest position deviation %.3g m\n",
-                name.c_str(), worst_energy, worst_position);
+    std::printf(
+        "golden %s: largest relative energy deviation %.3g, largest position deviation %.3g m\n",
+        name.c_str(), worst_energy, worst_position);
 }
 
 // The paper's run as specified. Its first 10,000 steps are free fall between the walls
 // (the first collisions come later), so it pins the integrator and the force set-up.
-TEST(Golden, DefaultScenarioFirst10000Steps) { check_golden(Config{}, "default"); }
+TEST(Golden, DefaultScenarioFirst10000Steps) {
+    check_golden(Config{}, "default");
+}
 
 // The same pipe with fast transverse motion and Gaussian radii: grain-grain and grain-wall
 // contacts from the first steps, so the contact law, the lists and the summation order

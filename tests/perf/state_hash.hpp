@@ -24,8 +24,8 @@ inline std::uint64_t state_hash(const Particles& p) {
     std::uint64_t h = 14695981039346656037ull;
     const std::size_t n = p.n_grains;
     for (const std::vector<double>* a :
-         {&p.x, &p.y, &p.vx, &p.vy, &p.omega, &p.fx, &p.fy, &p.torque, &p.ax, &p.ay, &p.x3,
-          &p.y3, &p.x4, &p.y4, &p.x5, &p.y5, &p.angle, &p.alpha, &p.angle3}) {
+         {&p.x, &p.y, &p.vx, &p.vy, &p.omega, &p.fx, &p.fy, &p.torque, &p.ax, &p.ay, &p.x3, &p.y3,
+          &p.x4, &p.y4, &p.x5, &p.y5, &p.angle, &p.alpha, &p.angle3}) {
         h = fnv1a(h, a->data(), n * sizeof(double));
     }
     h = fnv1a(h, p.image.data(), n * sizeof(std::int64_t));

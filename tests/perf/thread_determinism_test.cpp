@@ -13,8 +13,8 @@ namespace {
 
 Config wide_config() {
     Config c;
-    c.grains.count = 12000;       // 20 x the paper's 600
-    c.pipe.length_m = 6.66 * 10;  // 10 x longer ...
+    c.grains.count = 12000;                            // 20 x the paper's 600
+    c.pipe.length_m = 6.66 * 10;                       // 10 x longer ...
     c.pipe.width_m = 0.05 * 2 - c.pipe.wall_radius_m;  // ... and twice the free width
     c.grains.distribution = RadiusDistribution::Gaussian;
     c.grains.transverse_speed_m_s = 0.3;  // many collisions from the start

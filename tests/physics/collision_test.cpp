@@ -14,9 +14,9 @@
 namespace granpipe::test {
 namespace {
 
-constexpr double kR = 0.01;       // grain radius (m)
-constexpr double kK = 1e5;        // Hertz constant (N/m^1.5)
-constexpr double kLength = 1.0;   // pipe length (m); the collision happens in the middle
+constexpr double kR = 0.01;      // grain radius (m)
+constexpr double kK = 1e5;       // Hertz constant (N/m^1.5)
+constexpr double kLength = 1.0;  // pipe length (m); the collision happens in the middle
 
 struct Measured {
     double duration;     // s, from interpolated start and end of the overlap
@@ -29,9 +29,12 @@ enum class Partner { Grain, WallInfinite, WallDensity };
 double m_eff_of(Partner partner) {
     const double m = sphere_mass(kR), mw = sphere_mass(kR / 3.0);
     switch (partner) {
-        case Partner::Grain: return 0.5 * m;
-        case Partner::WallInfinite: return m;
-        case Partner::WallDensity: return m * mw / (m + mw);
+        case Partner::Grain:
+            return 0.5 * m;
+        case Partner::WallInfinite:
+            return m;
+        case Partner::WallDensity:
+            return m * mw / (m + mw);
     }
     return 0.0;
 }
@@ -39,7 +42,9 @@ double m_eff_of(Partner partner) {
 /// The inertial mass of the relative motion: the wall grain never moves, so a grain
 /// hitting it has m_in = m_grain whatever the WallMass option (which only changes the
 /// dashpot's m_eff).
-double m_in_of(Partner partner) { return partner == Partner::Grain ? 0.5 * sphere_mass(kR) : sphere_mass(kR); }
+double m_in_of(Partner partner) {
+    return partner == Partner::Grain ? 0.5 * sphere_mass(kR) : sphere_mass(kR);
+}
 
 /// Runs one head-on collision at relative speed v with dt = t_c / steps_per_tc.
 Measured collide(Partner partner, double v, double gamma, bool clamp, IntegratorKind kind,
@@ -47,8 +52,8 @@ Measured collide(Partner partner, double v, double gamma, bool clamp, Integrator
     const double dt = hertz_duration(m_in_of(partner), kK, v) / steps_per_tc;
     SimulationParams params = bare_params(dt, kLength);
     params.integrator = kind;
-    params.forces.law = {.k_n = kK, .gamma_n = gamma, .gamma_s = 0.0, .mu = 0.0,
-                         .clamp_normal = clamp};
+    params.forces.law = {
+        .k_n = kK, .gamma_n = gamma, .gamma_s = 0.0, .mu = 0.0, .clamp_normal = clamp};
     params.forces.wall_mass_infinite = partner != Partner::WallDensity;
     const double gap = 20.0 * v * dt;
     const double xc = 0.5 * kLength, y = 0.02;
@@ -96,7 +101,9 @@ Measured collide(Partner partner, double v, double gamma, bool clamp, Integrator
 }
 
 const char* name(Partner p) {
-    return p == Partner::Grain ? "grain-grain" : p == Partner::WallInfinite ? "wall(inf)" : "wall(rho)";
+    return p == Partner::Grain          ? "grain-grain"
+           : p == Partner::WallInfinite ? "wall(inf)"
+                                        : "wall(rho)";
 }
 
 TEST(HeadOnCollision, ElasticDurationMatchesHertz) {
@@ -107,8 +114,8 @@ TEST(HeadOnCollision, ElasticDurationMatchesHertz) {
                 const double tc = hertz_duration(m_in_of(partner), kK, v);
                 const double err = m.duration / tc - 1.0;
                 std::printf("[duration %s v=%.2f %s] t_c %.6e measured %.6e rel %.2e e %.8f\n",
-                            name(partner), v, kind == IntegratorKind::Gear ? "gear" : "verlet",
-                            tc, m.duration, err, m.restitution);
+                            name(partner), v, kind == IntegratorKind::Gear ? "gear" : "verlet", tc,
+                            m.duration, err, m.restitution);
                 EXPECT_LT(std::fabs(err), 5e-3) << name(partner) << " v=" << v;
                 // Elastic: the rebound speed equals the impact speed.
                 EXPECT_NEAR(m.restitution, 1.0, 1e-4) << name(partner) << " v=" << v;
@@ -127,13 +134,14 @@ TEST(HeadOnCollision, WallMassOptionOnlyChangesTheDashpot) {
     EXPECT_NEAR(rho.duration / inf.duration, 1.0, 1e-6);
     const Measured inf_d = collide(Partner::WallInfinite, v, gamma, false, IntegratorKind::Gear);
     const Measured rho_d = collide(Partner::WallDensity, v, gamma, false, IntegratorKind::Gear);
-    const HertzCollision ref_inf = integrate_hertz_collision(m_in_of(Partner::WallInfinite),
-                                                             m_eff_of(Partner::WallInfinite), kK, gamma, v, false);
-    const HertzCollision ref_rho = integrate_hertz_collision(m_in_of(Partner::WallDensity),
-                                                             m_eff_of(Partner::WallDensity), kK, gamma, v, false);
-    std::printf("[wall mass] damped e: inf %.6f (rk4 %.6f), density %.6f (rk4 %.6f); durations %.6e %.6e\n",
-                inf_d.restitution, ref_inf.restitution, rho_d.restitution, ref_rho.restitution,
-                inf_d.duration, rho_d.duration);
+    const HertzCollision ref_inf = integrate_hertz_collision(
+        m_in_of(Partner::WallInfinite), m_eff_of(Partner::WallInfinite), kK, gamma, v, false);
+    const HertzCollision ref_rho = integrate_hertz_collision(
+        m_in_of(Partner::WallDensity), m_eff_of(Partner::WallDensity), kK, gamma, v, false);
+    std::printf(
+        "[wall mass] damped e: inf %.6f (rk4 %.6f), density %.6f (rk4 %.6f); durations %.6e %.6e\n",
+        inf_d.restitution, ref_inf.restitution, rho_d.restitution, ref_rho.restitution,
+        inf_d.duration, rho_d.duration);
     EXPECT_LT(std::fabs(inf_d.restitution / ref_inf.restitution - 1.0), 5e-3);
     EXPECT_LT(std::fabs(rho_d.restitution / ref_rho.restitution - 1.0), 5e-3);
     EXPECT_LT(std::fabs(rho_d.duration / ref_rho.duration - 1.0), 5e-3);
@@ -146,15 +154,18 @@ TEST(HeadOnCollision, DampedRestitutionMatchesFineIntegration) {
             for (double v : {0.05, 0.3, 1.0, 3.0}) {
                 const double gamma = 3e3;
                 const Measured m = collide(partner, v, gamma, clamp, IntegratorKind::Gear);
-                const HertzCollision ref =
-                    integrate_hertz_collision(m_in_of(partner), m_eff_of(partner), kK, gamma, v, clamp);
+                const HertzCollision ref = integrate_hertz_collision(
+                    m_in_of(partner), m_eff_of(partner), kK, gamma, v, clamp);
                 const double err = m.restitution / ref.restitution - 1.0;
-                const double beta = restitution_beta(gamma * m_eff_of(partner) / m_in_of(partner), m_in_of(partner), kK, v);
-                std::printf("[restitution %s clamp=%d v=%.2f beta=%.4f] rk4 %.6f engine %.6f rel %.2e"
-                            " | duration rk4 %.6e engine %.6e\n",
-                            name(partner), clamp, v, beta, ref.restitution, m.restitution, err,
-                            ref.duration, m.duration);
-                EXPECT_LT(std::fabs(err), 5e-3) << name(partner) << " clamp=" << clamp << " v=" << v;
+                const double beta = restitution_beta(gamma * m_eff_of(partner) / m_in_of(partner),
+                                                     m_in_of(partner), kK, v);
+                std::printf(
+                    "[restitution %s clamp=%d v=%.2f beta=%.4f] rk4 %.6f engine %.6f rel %.2e"
+                    " | duration rk4 %.6e engine %.6e\n",
+                    name(partner), clamp, v, beta, ref.restitution, m.restitution, err,
+                    ref.duration, m.duration);
+                EXPECT_LT(std::fabs(err), 5e-3)
+                    << name(partner) << " clamp=" << clamp << " v=" << v;
                 EXPECT_LT(std::fabs(m.duration / ref.duration - 1.0), 5e-3);
             }
         }
@@ -173,15 +184,18 @@ TEST(HeadOnCollision, SlowImpactsAreMoreInelastic) {
 
 TEST(HeadOnCollision, RestitutionTableOfLiterature) {
     // LITERATURE.md e(beta): {beta, unclamped, clamped}.
-    const double table[][3] = {{0.01, 0.9822, 0.9825}, {0.1, 0.8333, 0.8449},
-                               {0.3, 0.5625, 0.6207}, {0.5, 0.3569, 0.4680}};
+    const double table[][3] = {{0.01, 0.9822, 0.9825},
+                               {0.1, 0.8333, 0.8449},
+                               {0.3, 0.5625, 0.6207},
+                               {0.5, 0.3569, 0.4680}};
     const double v = 1.0, m_eff = m_eff_of(Partner::Grain);
     const double T = std::pow(m_eff / kK, 0.4) * std::pow(v, -0.2);
     for (const auto& row : table) {
         const double gamma = row[0] / T;
         for (int clamp = 0; clamp < 2; ++clamp) {
             const double expected = row[1 + clamp];
-            const HertzCollision ref = integrate_hertz_collision(m_eff, m_eff, kK, gamma, v, clamp != 0);
+            const HertzCollision ref =
+                integrate_hertz_collision(m_eff, m_eff, kK, gamma, v, clamp != 0);
             const Measured m = collide(Partner::Grain, v, gamma, clamp != 0, IntegratorKind::Gear);
             std::printf("[table beta=%.2f clamp=%d] table %.4f rk4 %.6f engine %.6f\n", row[0],
                         clamp, expected, ref.restitution, m.restitution);

@@ -33,21 +33,25 @@ Particles cluster(std::uint64_t seed) {
         const double x = kXc + rng.uniform(-8, 8) * kR, y = kYc + rng.uniform(-8, 8) * kR;
         if (std::hypot(x - kXc, y - kYc) > 8 * kR) continue;
         bool free = true;
-        for (const GrainSpec& o : g) free = free && std::hypot(x - o.x, y - o.y) > r + o.radius + 1e-4;
+        for (const GrainSpec& o : g)
+            free = free && std::hypot(x - o.x, y - o.y) > r + o.radius + 1e-4;
         if (!free) continue;
-        g.push_back({.x = x, .y = y, .vx = rng.uniform(-0.3, 0.3) - 5.0 * (x - kXc),
-                     .vy = rng.uniform(-0.3, 0.3) - 5.0 * (y - kYc), .omega = rng.uniform(-50, 50),
+        g.push_back({.x = x,
+                     .y = y,
+                     .vx = rng.uniform(-0.3, 0.3) - 5.0 * (x - kXc),
+                     .vy = rng.uniform(-0.3, 0.3) - 5.0 * (y - kYc),
+                     .omega = rng.uniform(-50, 50),
                      .radius = r});
     }
     return make_particles(g);
 }
 
 struct Invariants {
-    double px, py;        // kg m/s
-    double l_centre;      // orbital about (kXc, kYc) + spin, kg m^2/s
-    double p_scale;       // sum m |v|
-    double l_scale;       // sum m |x - c| |v| + I |w|
-    double energy;        // J: kinetic + rotational + Hertz potential
+    double px, py;    // kg m/s
+    double l_centre;  // orbital about (kXc, kYc) + spin, kg m^2/s
+    double p_scale;   // sum m |v|
+    double l_scale;   // sum m |x - c| |v| + I |w|
+    double energy;    // J: kinetic + rotational + Hertz potential
 };
 
 Invariants invariants(const Particles& p, double k_n) {
@@ -59,13 +63,16 @@ Invariants invariants(const Particles& p, double k_n) {
         s.py += m * p.vy[i];
         s.l_centre += m * (rx * p.vy[i] - ry * p.vx[i]) + inertia * p.omega[i];
         s.p_scale += m * std::hypot(p.vx[i], p.vy[i]);
-        s.l_scale += m * std::hypot(rx, ry) * std::hypot(p.vx[i], p.vy[i]) + inertia * std::fabs(p.omega[i]);
-        s.energy += 0.5 * m * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]) + 0.5 * inertia * p.omega[i] * p.omega[i];
+        s.l_scale +=
+            m * std::hypot(rx, ry) * std::hypot(p.vx[i], p.vy[i]) + inertia * std::fabs(p.omega[i]);
+        s.energy += 0.5 * m * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]) +
+                    0.5 * inertia * p.omega[i] * p.omega[i];
     }
     for (const ContactKey& c : brute_force_contacts(p, kLength)) {
         const std::size_t a = index_of(p, c.a), b = index_of(p, c.b);
-        const double xi = p.radius[a] + p.radius[b] -
-                          std::hypot(unwrapped_x(p, a, kLength) - unwrapped_x(p, b, kLength), p.y[a] - p.y[b]);
+        const double xi =
+            p.radius[a] + p.radius[b] -
+            std::hypot(unwrapped_x(p, a, kLength) - unwrapped_x(p, b, kLength), p.y[a] - p.y[b]);
         s.energy += 0.4 * k_n * std::pow(xi, 2.5);
     }
     return s;
@@ -73,7 +80,7 @@ Invariants invariants(const Particles& p, double k_n) {
 
 struct Drift {
     double momentum = 0, angular = 0, energy = 0;  // max relative deviations
-    int collisions = 0;                             // contacts that began during the run
+    int collisions = 0;                            // contacts that began during the run
 };
 
 Drift run(IntegratorKind kind, bool friction, bool damping, bool contact_point_arm, int steps,
@@ -92,7 +99,8 @@ Drift run(IntegratorKind kind, bool friction, bool damping, bool contact_point_a
         sim.step();
         const Particles& p = sim.particles();
         const Invariants now = invariants(p, params.forces.law.k_n);
-        d.momentum = std::max(d.momentum, std::hypot(now.px - start.px, now.py - start.py) / start.p_scale);
+        d.momentum =
+            std::max(d.momentum, std::hypot(now.px - start.px, now.py - start.py) / start.p_scale);
         d.angular = std::max(d.angular, std::fabs(now.l_centre - start.l_centre) / start.l_scale);
         d.energy = std::max(d.energy, std::fabs(now.energy - start.energy) / start.energy);
         std::set<ContactKey> next;
@@ -102,10 +110,11 @@ Drift run(IntegratorKind kind, bool friction, bool damping, bool contact_point_a
         }
         touching.swap(next);
     }
-    std::printf("[conservation %s friction=%d damping=%d arm=%s] collisions %d, max rel drift: "
-                "momentum %.2e angular %.2e energy %.2e\n",
-                kind == IntegratorKind::Gear ? "gear" : "verlet", friction, damping,
-                contact_point_arm ? "contact" : "r", d.collisions, d.momentum, d.angular, d.energy);
+    std::printf(
+        "[conservation %s friction=%d damping=%d arm=%s] collisions %d, max rel drift: "
+        "momentum %.2e angular %.2e energy %.2e\n",
+        kind == IntegratorKind::Gear ? "gear" : "verlet", friction, damping,
+        contact_point_arm ? "contact" : "r", d.collisions, d.momentum, d.angular, d.energy);
     return d;
 }
 
@@ -156,7 +165,8 @@ TEST(Conservation, ElasticFrictionlessGasKeepsItsEnergy) {
     EXPECT_LT(gear.angular, 1e-6);
     EXPECT_LT(verlet.angular, 1e-12);  // central forces: Verlet conserves L exactly
     const Drift gear_fine = run(IntegratorKind::Gear, false, false, false, 4 * kSteps, 2.5e-6);
-    const Drift verlet_fine = run(IntegratorKind::VelocityVerlet, false, false, false, 4 * kSteps, 2.5e-6);
+    const Drift verlet_fine =
+        run(IntegratorKind::VelocityVerlet, false, false, false, 4 * kSteps, 2.5e-6);
     EXPECT_LT(gear_fine.energy, gear.energy / 4.0);
     EXPECT_LT(verlet_fine.energy, verlet.energy / 10.0);
 }

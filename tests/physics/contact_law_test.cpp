@@ -1,6 +1,8 @@
 // The contact law of docs/model.md, sign by sign: the pure functions of physics/ on random
 // frames, and the force loop (engine/force_field) on hand-built pairs whose forces and
 // torques are computed here by hand from docs/model.md's formulas.
+#include "physics/contact_law.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,7 +10,6 @@
 
 #include "core/random.hpp"
 #include "engine/simulation.hpp"
-#include "physics/contact_law.hpp"
 #include "physics/pair_geometry.hpp"
 #include "support/particle_factory.hpp"
 
@@ -17,7 +18,9 @@ namespace {
 
 constexpr double kR = 0.01;
 
-ContactLaw law_default() { return ContactLaw{}; }
+ContactLaw law_default() {
+    return ContactLaw{};
+}
 
 TEST(ContactLaw, TangentialForceIsCoulombBoundedAndOpposesSlip) {
     Random rng(7);
@@ -37,7 +40,8 @@ TEST(ContactLaw, TangentialForceIsCoulombBoundedAndOpposesSlip) {
         ASSERT_DOUBLE_EQ(std::fabs(f.tangential), std::min(viscous_value, cap));
         (viscous_value < cap ? viscous : capped)++;
         const double fn = l.k_n * std::pow(c.overlap, 1.5) - l.gamma_n * c.m_eff * c.normal_speed;
-        ASSERT_NEAR(f.normal, l.clamp_normal ? std::max(fn, 0.0) : fn, 1e-12 * (std::fabs(fn) + 1e-9));
+        ASSERT_NEAR(f.normal, l.clamp_normal ? std::max(fn, 0.0) : fn,
+                    1e-12 * (std::fabs(fn) + 1e-9));
     }
     EXPECT_GT(capped, 500);
     EXPECT_GT(viscous, 500);
@@ -51,9 +55,11 @@ TEST(ContactLaw, CartesianForcesOnRandomFramesObeyTheBound) {
         const double phi = rng.uniform(0.0, 2.0 * std::numbers::pi);
         const double ri = rng.uniform(0.7, 1.3) * kR, rj = rng.uniform(0.3, 1.3) * kR;
         const double dist = (ri + rj) * (1.0 - rng.uniform(1e-5, 1e-2));
-        const DiscState j{0.1, 0.02, rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-50, 50), rj};
-        const DiscState i{j.x + dist * std::cos(phi), j.y + dist * std::sin(phi), rng.uniform(-1, 1),
-                          rng.uniform(-1, 1), rng.uniform(-50, 50), ri};
+        const DiscState j{0.1, 0.02, rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-50, 50),
+                          rj};
+        const DiscState i{j.x + dist * std::cos(phi), j.y + dist * std::sin(phi),
+                          rng.uniform(-1, 1),         rng.uniform(-1, 1),
+                          rng.uniform(-50, 50),       ri};
         const double dx = i.x - j.x, dy = i.y - j.y;
         const PairFrame pf = pair_frame(i, j, dx, dy, dx * dx + dy * dy, 1e-6, n % 2 == 0);
         const ContactForces cf = contact_forces(pf.frame, law);
@@ -64,7 +70,8 @@ TEST(ContactLaw, CartesianForcesOnRandomFramesObeyTheBound) {
         // Slip by hand: (v_i - v_j).t - (a_i w_i + a_j w_j), t = (-n_y, n_x).
         const double arm_i = n % 2 == 0 ? ri - 0.5 * pf.frame.overlap : ri;
         const double arm_j = n % 2 == 0 ? rj - 0.5 * pf.frame.overlap : rj;
-        const double slip = -(i.vx - j.vx) * pf.ny + (i.vy - j.vy) * pf.nx - (arm_i * i.omega + arm_j * j.omega);
+        const double slip =
+            -(i.vx - j.vx) * pf.ny + (i.vy - j.vy) * pf.nx - (arm_i * i.omega + arm_j * j.omega);
         ASSERT_NEAR(pf.frame.slip_speed, slip, 1e-12 * (std::fabs(slip) + 1.0));
         ASSERT_LE(ft * slip, 0.0);
         ASSERT_NEAR(pf.frame.overlap, ri + rj - dist, 1e-15);
@@ -146,8 +153,12 @@ TEST(ContactLaw, MeshedGearsDoNotSlip) {
     for (double phi : {0.0, 0.7, 2.1, 4.0}) {
         const double ri = 0.01, rj = 0.02, dist = ri + rj - 2e-4;
         const GrainSpec j{.x = 0.5, .y = 0.03, .vx = 0.1, .vy = -0.05, .omega = -1.0, .radius = rj};
-        const GrainSpec i{.x = 0.5 + dist * std::cos(phi), .y = 0.03 + dist * std::sin(phi), .vx = 0.1,
-                          .vy = -0.05, .omega = 2.0, .radius = ri};
+        const GrainSpec i{.x = 0.5 + dist * std::cos(phi),
+                          .y = 0.03 + dist * std::sin(phi),
+                          .vx = 0.1,
+                          .vy = -0.05,
+                          .omega = 2.0,
+                          .radius = ri};
         const PairResult r = evaluate(i, j, law_default());
         const double fn = std::hypot(r.fx_i, r.fy_i);
         ASSERT_GT(fn, 0.0);
@@ -183,11 +194,18 @@ TEST(ContactLaw, NewtonsThirdLawAndTorqueRatio) {
         const double ri = rng.uniform(0.7, 1.3) * kR, rj = rng.uniform(0.7, 1.3) * kR;
         const double phi = rng.uniform(0.0, 2.0 * std::numbers::pi);
         const double dist = (ri + rj) * (1.0 - rng.uniform(1e-4, 1e-2));
-        const GrainSpec j{.x = 0.5, .y = 0.03, .vx = rng.uniform(-1, 1), .vy = rng.uniform(-1, 1),
-                          .omega = rng.uniform(-100, 100), .radius = rj};
-        const GrainSpec i{.x = 0.5 + dist * std::cos(phi), .y = 0.03 + dist * std::sin(phi),
-                          .vx = rng.uniform(-1, 1), .vy = rng.uniform(-1, 1),
-                          .omega = rng.uniform(-100, 100), .radius = ri};
+        const GrainSpec j{.x = 0.5,
+                          .y = 0.03,
+                          .vx = rng.uniform(-1, 1),
+                          .vy = rng.uniform(-1, 1),
+                          .omega = rng.uniform(-100, 100),
+                          .radius = rj};
+        const GrainSpec i{.x = 0.5 + dist * std::cos(phi),
+                          .y = 0.03 + dist * std::sin(phi),
+                          .vx = rng.uniform(-1, 1),
+                          .vy = rng.uniform(-1, 1),
+                          .omega = rng.uniform(-100, 100),
+                          .radius = ri};
         ContactLaw law = law_default();
         law.contact_point_arm = n % 2 == 1;
         const PairResult r = evaluate(i, j, law);
@@ -196,7 +214,8 @@ TEST(ContactLaw, NewtonsThirdLawAndTorqueRatio) {
         // Torques -a_i F_S and -a_j F_S: same sign, ratio a_i / a_j.
         if (r.tq_j != 0.0) {
             const double xi = ri + rj - dist;
-            const double ratio = law.contact_point_arm ? (ri - 0.5 * xi) / (rj - 0.5 * xi) : ri / rj;
+            const double ratio =
+                law.contact_point_arm ? (ri - 0.5 * xi) / (rj - 0.5 * xi) : ri / rj;
             EXPECT_NEAR(r.tq_i / r.tq_j, ratio, 1e-6 * ratio);
         }
         // Angular momentum balance about the origin (contact-point arm: exact):
@@ -214,7 +233,8 @@ TEST(ContactLaw, NoForceWithoutOverlapEvenWhenApproaching) {
     // dashpot pull -gamma m_eff v_n from an approaching pair.
     const GrainSpec j{.x = 0.5, .y = 0.025, .vx = 0.5, .omega = 10.0};
     for (double gap : {1e-9, 1e-6, 1e-4}) {
-        const GrainSpec i{.x = 0.5 + 2 * kR + gap, .y = 0.025, .vx = -0.5, .vy = 0.3, .omega = -4.0};
+        const GrainSpec i{
+            .x = 0.5 + 2 * kR + gap, .y = 0.025, .vx = -0.5, .vy = 0.3, .omega = -4.0};
         const PairResult r = evaluate(i, j, law_default());
         EXPECT_EQ(r.fx_i, 0.0);
         EXPECT_EQ(r.fy_i, 0.0);
@@ -251,8 +271,9 @@ TEST(ContactLaw, WallGrainContactUsesTheSameLaw) {
     // m_eff = m_grain (infinite wall mass), and the wall grain feels nothing.
     const double xi = 1e-4, u = 0.2, rw = kR / 3.0;
     SimulationParams params = bare_params(1e-6, 1.0);
-    Simulation sim(make_particles({{.x = 0.5 + kR + rw - xi, .y = 0.025, .vy = u}}, {{.x = 0.5, .y = 0.025}}),
-                   params);
+    Simulation sim(
+        make_particles({{.x = 0.5 + kR + rw - xi, .y = 0.025, .vy = u}}, {{.x = 0.5, .y = 0.025}}),
+        params);
     const Particles& p = sim.particles();
     const double overlap = kR + rw - (p.x[0] - 0.5);
     const double fn = 1e5 * std::pow(overlap, 1.5);

@@ -18,9 +18,9 @@ bool identical(const Particles& a, const Particles& b) {
     return a.n_grains == b.n_grains && a.n_walls == b.n_walls && same_bits(a.x, b.x) &&
            same_bits(a.y, b.y) && same_bits(a.vx, b.vx) && same_bits(a.vy, b.vy) &&
            same_bits(a.omega, b.omega) && same_bits(a.fx, b.fx) && same_bits(a.fy, b.fy) &&
-           same_bits(a.torque, b.torque) && same_bits(a.radius, b.radius) && same_bits(a.ax, b.ax) &&
-           same_bits(a.x3, b.x3) && same_bits(a.x5, b.x5) && same_bits(a.angle, b.angle) &&
-           same_bits(a.id, b.id) && same_bits(a.image, b.image);
+           same_bits(a.torque, b.torque) && same_bits(a.radius, b.radius) &&
+           same_bits(a.ax, b.ax) && same_bits(a.x3, b.x3) && same_bits(a.x5, b.x5) &&
+           same_bits(a.angle, b.angle) && same_bits(a.id, b.id) && same_bits(a.image, b.image);
 }
 
 constexpr int kSteps = 5000;

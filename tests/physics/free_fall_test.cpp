@@ -40,8 +40,12 @@ void check_free_fall(IntegratorKind kind) {
     EXPECT_EQ(p.omega[0], 0.0);
 }
 
-TEST(FreeFall, GearIsExactToRoundOff) { check_free_fall(IntegratorKind::Gear); }
-TEST(FreeFall, VerletIsExactToRoundOff) { check_free_fall(IntegratorKind::VelocityVerlet); }
+TEST(FreeFall, GearIsExactToRoundOff) {
+    check_free_fall(IntegratorKind::Gear);
+}
+TEST(FreeFall, VerletIsExactToRoundOff) {
+    check_free_fall(IntegratorKind::VelocityVerlet);
+}
 
 }  // namespace
 }  // namespace granpipe::test

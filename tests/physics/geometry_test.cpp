@@ -20,8 +20,8 @@ TEST(RoughWall, EveryGapInBoundsIncludingTheWrapGap) {
     struct Case {
         double length, s_min, s_max;
     };
-    for (const Case c : {Case{6.66, 0.0075, 0.013}, Case{0.1, 0.0075, 0.013}, Case{1.0, 0.01, 0.012},
-                         Case{0.5, 0.0075, 0.03}}) {
+    for (const Case c : {Case{6.66, 0.0075, 0.013}, Case{0.1, 0.0075, 0.013},
+                         Case{1.0, 0.01, 0.012}, Case{0.5, 0.0075, 0.03}}) {
         for (std::uint64_t seed = 1; seed <= 200; ++seed) {
             Random rng(seed);
             const std::vector<double> xs = rough_wall_positions(c.length, c.s_min, c.s_max, rng);
@@ -110,7 +110,8 @@ TEST(GrainPlacement, EveryGrainStartsClearOfTheWallsWhateverItsRadius) {
     // wall, so equal and Gaussian radii start their free fall alike.
     for (double sigma : {0.0, 0.1}) {
         Config c;
-        c.grains.distribution = sigma > 0 ? RadiusDistribution::Gaussian : RadiusDistribution::Monodisperse;
+        c.grains.distribution =
+            sigma > 0 ? RadiusDistribution::Gaussian : RadiusDistribution::Monodisperse;
         c.grains.radius_sigma_rel = sigma;
         const Particles p = generate_particles(c);
         const double lo = c.pipe.wall_radius_m, hi = c.pipe.width_m - c.pipe.wall_radius_m;
@@ -129,7 +130,8 @@ TEST(GrainPlacement, GaussianRadiiTruncatedAtThreeSigma) {
     c.grains.distribution = RadiusDistribution::Gaussian;
     const double R = c.grains.radius_m, sigma = c.grains.radius_sigma_rel * R;
     const Particles p = generate_particles(c);
-    std::vector<double> r(p.radius.begin(), p.radius.begin() + static_cast<std::ptrdiff_t>(p.n_grains));
+    std::vector<double> r(p.radius.begin(),
+                          p.radius.begin() + static_cast<std::ptrdiff_t>(p.n_grains));
     const double n = static_cast<double>(r.size());
     const double mean = std::accumulate(r.begin(), r.end(), 0.0) / n;
     double var = 0.0;

@@ -17,7 +17,7 @@
 namespace granpipe::test {
 namespace {
 
-constexpr double kOmega = 1.0;  // rad/s (m = 1 kg equivalent: a = -omega^2 x)
+constexpr double kOmega = 1.0;                       // rad/s (m = 1 kg equivalent: a = -omega^2 x)
 constexpr double kT = 2.0 * std::numbers::pi * 2.3;  // 2.3 periods: x and v both non-zero
 
 enum class Start { Exact, Engine };
@@ -47,7 +47,8 @@ double global_error(const Integrator& integ, double dt, Start start) {
         integ.correct(p);
     }
     const double t = static_cast<double>(steps) * dt;
-    return std::fabs(p.x[0] - std::cos(kOmega * t)) + std::fabs(p.vx[0] + kOmega * std::sin(kOmega * t)) / kOmega;
+    return std::fabs(p.x[0] - std::cos(kOmega * t)) +
+           std::fabs(p.vx[0] + kOmega * std::sin(kOmega * t)) / kOmega;
 }
 
 template <typename Make>
@@ -74,34 +75,40 @@ const std::vector<double> kVerletDts{0.04, 0.02, 0.01, 0.005};
 
 TEST(IntegratorOrder, GearPositionOnlySet) {
     const double slope = measured_order(
-        [](double dt) { return std::make_unique<GearIntegrator>(dt, GearCoefficients::position_only()); },
+        [](double dt) {
+            return std::make_unique<GearIntegrator>(dt, GearCoefficients::position_only());
+        },
         kGearDts, Start::Exact, "gear 3/20");
     EXPECT_GT(slope, 5.0);
     EXPECT_LT(slope, 7.0);
 }
 
 TEST(IntegratorOrder, GearVelocityDependentSet) {
-    const double slope = measured_order([](double dt) { return std::make_unique<GearIntegrator>(dt); },
-                                        kGearDts, Start::Exact, "gear 3/16");
+    const double slope =
+        measured_order([](double dt) { return std::make_unique<GearIntegrator>(dt); }, kGearDts,
+                       Start::Exact, "gear 3/16");
     EXPECT_GT(slope, 4.0);
     EXPECT_LT(slope, 6.0);
 }
 
 TEST(IntegratorOrder, GearWithEngineStart) {
     // GearIntegrator::initialise sets x3 = x4 = x5 = 0: measured, with a weak bound.
-    const double slope = measured_order([](double dt) { return std::make_unique<GearIntegrator>(dt); },
-                                        kGearDts, Start::Engine, "gear 3/16 engine start");
+    const double slope =
+        measured_order([](double dt) { return std::make_unique<GearIntegrator>(dt); }, kGearDts,
+                       Start::Engine, "gear 3/16 engine start");
     const double slope20 = measured_order(
-        [](double dt) { return std::make_unique<GearIntegrator>(dt, GearCoefficients::position_only()); },
+        [](double dt) {
+            return std::make_unique<GearIntegrator>(dt, GearCoefficients::position_only());
+        },
         kGearDts, Start::Engine, "gear 3/20 engine start");
     EXPECT_GT(slope, 3.0);
     EXPECT_GT(slope20, 3.0);
 }
 
 TEST(IntegratorOrder, VelocityVerletIsSecondOrder) {
-    const double slope = measured_order(
-        [](double dt) { return std::make_unique<VelocityVerletIntegrator>(dt); }, kVerletDts,
-        Start::Exact, "verlet");
+    const double slope =
+        measured_order([](double dt) { return std::make_unique<VelocityVerletIntegrator>(dt); },
+                       kVerletDts, Start::Exact, "verlet");
     EXPECT_NEAR(slope, 2.0, 0.1);
 }
 
@@ -129,9 +136,11 @@ TEST(IntegratorOrder, RotationIsIntegratedToo) {
         return std::fabs(p.angle[0] - std::cos(t)) + std::fabs(p.omega[0] + std::sin(t));
     };
     const double g1 = error(GearIntegrator(0.05), 0.05), g2 = error(GearIntegrator(0.025), 0.025);
-    const double v1 = error(VelocityVerletIntegrator(0.02), 0.02), v2 = error(VelocityVerletIntegrator(0.01), 0.01);
-    std::printf("[order rotation] gear %.3e -> %.3e (slope %.2f), verlet %.3e -> %.3e (slope %.2f)\n", g1, g2,
-                std::log2(g1 / g2), v1, v2, std::log2(v1 / v2));
+    const double v1 = error(VelocityVerletIntegrator(0.02), 0.02),
+                 v2 = error(VelocityVerletIntegrator(0.01), 0.01);
+    std::printf(
+        "[order rotation] gear %.3e -> %.3e (slope %.2f), verlet %.3e -> %.3e (slope %.2f)\n", g1,
+        g2, std::log2(g1 / g2), v1, v2, std::log2(v1 / v2));
     EXPECT_GT(std::log2(g1 / g2), 2.5);
     EXPECT_NEAR(std::log2(v1 / v2), 2.0, 0.15);
 }

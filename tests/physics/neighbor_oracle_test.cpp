@@ -39,7 +39,10 @@ Particles dense_pipe(std::uint64_t rng_seed, Radii radii, double max_overlap, in
         {.x = 0.3 * kR, .y = 0.015, .vx = 0.1, .radius = kR},
         {.x = kLength + 0.3 * kR - sep, .y = 0.015, .vx = 0.1, .radius = kR},
         {.x = kLength - 0.5 * kR, .y = 0.034, .vx = -0.1, .radius = kR},
-        {.x = sep * std::cos(0.05) - 0.5 * kR, .y = 0.034 + sep * std::sin(0.05), .vy = -0.1, .radius = kR},
+        {.x = sep * std::cos(0.05) - 0.5 * kR,
+         .y = 0.034 + sep * std::sin(0.05),
+         .vy = -0.1,
+         .radius = kR},
         {.x = kLength - 0.3 * kR, .y = kWidth - dy_wall, .radius = kR},
     };
     std::vector<GrainSpec> grains;
@@ -47,8 +50,9 @@ Particles dense_pipe(std::uint64_t rng_seed, Radii radii, double max_overlap, in
         const bool seed = attempt < static_cast<int>(seeds.size());
         double r = radii == Radii::Mono ? kR : rng.uniform(0.7, 1.3) * kR;
         // Every few grains straddle the seam on purpose.
-        const double x = attempt % 7 == 0 ? rng.uniform(-1.5, 1.5) * kR + (rng.uniform() < 0.5 ? 0.0 : kLength)
-                                          : rng.uniform(0.0, kLength);
+        const double x = attempt % 7 == 0
+                             ? rng.uniform(-1.5, 1.5) * kR + (rng.uniform() < 0.5 ? 0.0 : kLength)
+                             : rng.uniform(0.0, kLength);
         double xw = x - kLength * std::floor(x / kLength);
         double y = rng.uniform(kR / 3.0, kWidth - kR / 3.0);
         if (seed) {
@@ -70,8 +74,12 @@ Particles dense_pipe(std::uint64_t rng_seed, Radii radii, double max_overlap, in
             grains.push_back(seeds[attempt]);
             continue;
         }
-        grains.push_back({.x = xw, .y = y, .vx = rng.uniform(-0.2, 0.2), .vy = rng.uniform(-0.2, 0.2),
-                          .omega = rng.uniform(-20, 20), .radius = r});
+        grains.push_back({.x = xw,
+                          .y = y,
+                          .vx = rng.uniform(-0.2, 0.2),
+                          .vy = rng.uniform(-0.2, 0.2),
+                          .omega = rng.uniform(-20, 20),
+                          .radius = r});
     }
     return make_particles(grains, walls);
 }
@@ -95,19 +103,24 @@ Comparison compare(const Simulation& sim, const char* where, bool* ok = nullptr)
     for (const ContactKey& k : oracle) {
         const auto it = listed.find(k);
         if (ok && (it == listed.end() || it->second != 1)) *ok = false;
-        EXPECT_TRUE(it != listed.end()) << where << ": missed pair wall=" << k.wall << " " << k.a << "-" << k.b;
+        EXPECT_TRUE(it != listed.end())
+            << where << ": missed pair wall=" << k.wall << " " << k.a << "-" << k.b;
         if (it == listed.end() && std::getenv("GRANPIPE_DEBUG_NEIGHBOURS")) {
             const std::size_t a = index_of(p, k.a);
             const std::size_t b = k.wall ? p.n_grains + k.b : index_of(p, k.b);
             const auto& xr = sim.neighbors().x_ref();
             const auto& yr = sim.neighbors().y_ref();
-            std::printf("va %.3f %.3f vb %.3f %.3f rebuilds %lld\n", p.vx[a], p.vy[a], p.vx[b], p.vy[b], static_cast<long long>(sim.neighbors().rebuilds()));
-            std::printf("a: x %.6f y %.6f r %.6f ref %.6f %.6f | b: x %.6f y %.6f r %.6f ref %.6f %.6f | reach %.6f skin %.6f\n",
-                        p.x[a], p.y[a], p.radius[a], xr[a], yr[a], p.x[b], p.y[b], p.radius[b],
-                        b < p.n_grains ? xr[b] : 0.0, b < p.n_grains ? yr[b] : 0.0, sim.neighbors().reach(),
-                        sim.neighbors().skin());
+            std::printf("va %.3f %.3f vb %.3f %.3f rebuilds %lld\n", p.vx[a], p.vy[a], p.vx[b],
+                        p.vy[b], static_cast<long long>(sim.neighbors().rebuilds()));
+            std::printf(
+                "a: x %.6f y %.6f r %.6f ref %.6f %.6f | b: x %.6f y %.6f r %.6f ref %.6f %.6f | "
+                "reach %.6f skin %.6f\n",
+                p.x[a], p.y[a], p.radius[a], xr[a], yr[a], p.x[b], p.y[b], p.radius[b],
+                b < p.n_grains ? xr[b] : 0.0, b < p.n_grains ? yr[b] : 0.0, sim.neighbors().reach(),
+                sim.neighbors().skin());
             for (std::size_t g = p.grain_ghost_begin(); g < p.n_total(); ++g) {
-                if (p.ghost_owner[g] == a || p.ghost_owner[g] == b) std::printf("ghost of %u at %.6f\n", p.ghost_owner[g], p.x[g]);
+                if (p.ghost_owner[g] == a || p.ghost_owner[g] == b)
+                    std::printf("ghost of %u at %.6f\n", p.ghost_owner[g], p.x[g]);
             }
         }
         if (it != listed.end()) {
@@ -120,7 +133,8 @@ Comparison compare(const Simulation& sim, const char* where, bool* ok = nullptr)
         c.seam_pairs += std::fabs(p.x[a] - p.x[b]) > 0.5 * kLength ? 1 : 0;
     }
     if (ok && listed.size() != oracle.size()) *ok = false;
-    EXPECT_EQ(listed.size(), oracle.size()) << where << ": lists hold touching pairs the oracle has not";
+    EXPECT_EQ(listed.size(), oracle.size())
+        << where << ": lists hold touching pairs the oracle has not";
     return c;
 }
 
@@ -129,9 +143,10 @@ TEST(NeighborOracle, ListsMatchBruteForceAtConstruction) {
         for (std::uint64_t seed : {1u, 2u, 3u, 4u}) {
             Simulation sim(dense_pipe(seed, radii, 0.2 * kR), pipe_params(0.0));
             const Comparison c = compare(sim, "construction");
-            std::printf("[neighbours %s seed %lu] grains %zu touching pairs %d (wall %d, across seam %d)\n",
-                        radii == Radii::Mono ? "mono" : "poly", static_cast<unsigned long>(seed),
-                        sim.particles().n_grains, c.pairs, c.wall_pairs, c.seam_pairs);
+            std::printf(
+                "[neighbours %s seed %lu] grains %zu touching pairs %d (wall %d, across seam %d)\n",
+                radii == Radii::Mono ? "mono" : "poly", static_cast<unsigned long>(seed),
+                sim.particles().n_grains, c.pairs, c.wall_pairs, c.seam_pairs);
             EXPECT_GT(c.pairs, 50);
             EXPECT_GT(c.wall_pairs, 5);
             EXPECT_GT(c.seam_pairs, 0);
@@ -158,9 +173,11 @@ TEST(NeighborOracle, ListsMatchBruteForceAlongARun) {
             EXPECT_LT(v_max, 10.0) << "the test run itself must stay sane";
             if (!ok || v_max > 10.0) break;
         }
-        std::printf("[neighbours run %s] rebuilds %lld, pair observations %d (wall %d, across seam %d)\n",
-                    radii == Radii::Mono ? "mono" : "poly", static_cast<long long>(sim.neighbors().rebuilds()),
-                    total.pairs, total.wall_pairs, total.seam_pairs);
+        std::printf(
+            "[neighbours run %s] rebuilds %lld, pair observations %d (wall %d, across seam %d)\n",
+            radii == Radii::Mono ? "mono" : "poly",
+            static_cast<long long>(sim.neighbors().rebuilds()), total.pairs, total.wall_pairs,
+            total.seam_pairs);
         EXPECT_GT(sim.neighbors().rebuilds(), 10);
         EXPECT_GT(total.seam_pairs, 10);
         EXPECT_GT(total.wall_pairs, 100);
@@ -188,7 +205,8 @@ TEST(NeighborOracle, ForcesAreInvariantUnderAxialShift) {
             double worst = 0.0;
             for (std::size_t i = 0; i < q.n_grains; ++i) {
                 const std::size_t j = index_of(p, q.id[i]);
-                worst = std::max({worst, std::fabs(p.fx[j] - q.fx[i]) / f_max, std::fabs(p.fy[j] - q.fy[i]) / f_max,
+                worst = std::max({worst, std::fabs(p.fx[j] - q.fx[i]) / f_max,
+                                  std::fabs(p.fy[j] - q.fy[i]) / f_max,
                                   std::fabs(p.torque[j] - q.torque[i]) / t_max});
             }
             std::printf("[shift %s %.4f m] worst relative force difference %.2e\n",

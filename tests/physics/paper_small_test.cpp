@@ -42,9 +42,10 @@ TEST(PaperInSmall, FreeFallThenBraking) {
     for (std::size_t k = 0; k < kin.size(); ++k) {
         if (step[k] > 10000) rot_ratio = std::max(rot_ratio, rot[k] / kin[k]);
     }
-    std::printf("[paper] free-fall max rel deviation (steps 500-5000) %.3e; peak E_k %.4e J at step %ld; "
-                "last/peak %.3f; max E_r/E_k after 10000 %.3e\n",
-                worst_free_fall, *peak, peak_step, kin.back() / *peak, rot_ratio);
+    std::printf(
+        "[paper] free-fall max rel deviation (steps 500-5000) %.3e; peak E_k %.4e J at step %ld; "
+        "last/peak %.3f; max E_r/E_k after 10000 %.3e\n",
+        worst_free_fall, *peak, peak_step, kin.back() / *peak, rot_ratio);
     EXPECT_LT(worst_free_fall, 0.02);
     EXPECT_GE(peak_step, 15000);
     EXPECT_LE(peak_step, 60000);

@@ -29,7 +29,11 @@ Rolled roll(double inertia_factor, IntegratorKind kind, bool contact_point_arm, 
     // Start at the static overlap k xi^1.5 = m g, so the normal force is steady.
     const double m = sphere_mass(r);
     const double xi = std::pow(m * g / k, 2.0 / 3.0);
-    Simulation sim(make_particles({{.x = 1.0, .y = r - xi, .vx = v0, .omega = 0.0, .radius = r,
+    Simulation sim(make_particles({{.x = 1.0,
+                                    .y = r - xi,
+                                    .vx = v0,
+                                    .omega = 0.0,
+                                    .radius = r,
                                     .inertia_factor = inertia_factor}}),
                    params);
     // Coulomb sliding lasts 2 v0 / (7 mu g) ~ 6 ms (sphere); run 30 ms.
@@ -44,9 +48,11 @@ void check(double inertia_factor, double expected_ratio, const char* label) {
         const Rolled s = roll(inertia_factor, kind, false, v0);
         const double ratio = s.vx / v0;
         const double rolling = s.vx / (-s.radius * s.omega) - 1.0;
-        std::printf("[rolling %s %s] v/v0 %.6f (expected %.6f, rel %.2e), v/(-r w) - 1 = %.2e, omega %.4f\n",
-                    label, kind == IntegratorKind::Gear ? "gear" : "verlet", ratio, expected_ratio,
-                    ratio / expected_ratio - 1.0, rolling, s.omega);
+        std::printf(
+            "[rolling %s %s] v/v0 %.6f (expected %.6f, rel %.2e), v/(-r w) - 1 = %.2e, omega "
+            "%.4f\n",
+            label, kind == IntegratorKind::Gear ? "gear" : "verlet", ratio, expected_ratio,
+            ratio / expected_ratio - 1.0, rolling, s.omega);
         // Brief asks 0.5 %; measured ~1e-13 (m dv = F dt and I dw = -r F dt balance
         // exactly step by step), so hold it to 1e-6.
         EXPECT_LT(std::fabs(ratio / expected_ratio - 1.0), 1e-6);
@@ -55,8 +61,12 @@ void check(double inertia_factor, double expected_ratio, const char* label) {
     }
 }
 
-TEST(SlidingToRolling, SphereEndsAtFiveSeventh) { check(kSphere, 5.0 / 7.0, "sphere"); }
-TEST(SlidingToRolling, DiscEndsAtTwoThirds) { check(kDisc, 2.0 / 3.0, "disc"); }
+TEST(SlidingToRolling, SphereEndsAtFiveSeventh) {
+    check(kSphere, 5.0 / 7.0, "sphere");
+}
+TEST(SlidingToRolling, DiscEndsAtTwoThirds) {
+    check(kDisc, 2.0 / 3.0, "disc");
+}
 
 TEST(SlidingToRolling, ContactPointArmRollsOnTheContactPoint) {
     // With the contact-point arm (r - xi) the final speed is v0 / (1 + I/(m a^2)), a

@@ -1,10 +1,11 @@
 // The energy figure has curves in its plotting area, in the curve colours.
+#include "render/energy_history_plot.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "png_probe.hpp"
-#include "render/energy_history_plot.hpp"
 
 namespace granpipe::render {
 namespace {
@@ -15,7 +16,8 @@ EnergyHistory sample_history() {
     h.transition_step = 35000;
     for (int s = 0; s <= 100000; s += 500) {
         const double t = s * 1e-5;
-        const double ek = s < 35000 ? 0.5 * 0.0025 * std::pow(9.81 * t, 2) : 0.004 + 0.0005 * std::sin(s / 5000.0);
+        const double ek = s < 35000 ? 0.5 * 0.0025 * std::pow(9.81 * t, 2)
+                                    : 0.004 + 0.0005 * std::sin(s / 5000.0);
         h.step.push_back(s);
         h.kinetic_J.push_back(ek);
         h.rotational_J.push_back(0.01 * ek);
@@ -46,7 +48,8 @@ TEST(EnergyHistoryPlot, PlotAreaHoldsTheBlueKineticEnergyCurve) {
 TEST(EnergyHistoryPlot, RejectsMismatchedSeries) {
     EnergyHistory h = sample_history();
     h.kinetic_J.pop_back();
-    EXPECT_THROW(render_energy_history(h, test::scratch_dir("bad") / "x.png"), std::invalid_argument);
+    EXPECT_THROW(render_energy_history(h, test::scratch_dir("bad") / "x.png"),
+                 std::invalid_argument);
 }
 
 }  // namespace

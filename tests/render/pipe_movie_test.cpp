@@ -1,8 +1,9 @@
 // A movie of a few frames is an MP4 that ffmpeg wrote; a missing ffmpeg is a clear error.
+#include "render/pipe_movie.hpp"
+
 #include <gtest/gtest.h>
 
 #include "png_probe.hpp"
-#include "render/pipe_movie.hpp"
 
 namespace granpipe::render {
 namespace {
@@ -12,7 +13,9 @@ std::vector<MovieFrame> frames(int n) {
     for (int k = 0; k < n; ++k) {
         MovieFrame f;
         f.step = 1000 * k;
-        for (int i = 0; i < 20; ++i) f.particles.push_back({0.03 * i + 0.01 * k, 0.025, 0.01, 0.1 * i, 0, 0, 0.2 * k, false});
+        for (int i = 0; i < 20; ++i)
+            f.particles.push_back(
+                {0.03 * i + 0.01 * k, 0.025, 0.01, 0.1 * i, 0, 0, 0.2 * k, false});
         out.push_back(std::move(f));
     }
     return out;

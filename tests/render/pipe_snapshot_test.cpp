@@ -1,12 +1,13 @@
 // Snapshots colour grains by vx: fast and slow grains come out in different
 // colours, wall grains grey, each where it belongs.
+#include "render/pipe_snapshot.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "png_probe.hpp"
 #include "render/colour_map.hpp"
-#include "render/pipe_snapshot.hpp"
 
 namespace granpipe::render {
 namespace {
@@ -55,7 +56,8 @@ TEST(PipeSnapshot, FastAndSlowGrainsDifferInColour) {
     EXPECT_NEAR(fast.r, 255 * fast_expected.r, 12);
     EXPECT_NEAR(fast.g, 255 * fast_expected.g, 12);
     EXPECT_NEAR(fast.b, 255 * fast_expected.b, 12);
-    const double distance = std::abs(slow.r - fast.r) + std::abs(slow.g - fast.g) + std::abs(slow.b - fast.b);
+    const double distance =
+        std::abs(slow.r - fast.r) + std::abs(slow.g - fast.g) + std::abs(slow.b - fast.b);
     EXPECT_GT(distance, 200.0);
     // A wall grain centre is grey.
     const test::Pixel wall = pixel_at(0.2, 0.0, 0.0);
@@ -70,20 +72,23 @@ TEST(PipeSnapshot, FastAndSlowGrainsDifferInColour) {
 TEST(PipeSnapshot, FoldedPipeHasOneStripPerSixthAndColouredGrains) {
     const auto dir = test::scratch_dir("folded");
     ParticleTable t;
-    for (int i = 0; i < 60; ++i) t.push_back({0.01 + 0.02 * i, 0.025, 0.01, i < 30 ? 0.1 : 2.0, 0, 0, 0.3 * i, false});
+    for (int i = 0; i < 60; ++i)
+        t.push_back({0.01 + 0.02 * i, 0.025, 0.01, i < 30 ? 0.1 : 2.0, 0, 0, 0.3 * i, false});
     SnapshotOptions o;
     o.png_pixels_per_point = 1.0;
     render_pipe_snapshot(t, 1000, {1.2, 0.05}, dir / "folded.png", o);
     PngProbe png(dir / "folded.png");
     EXPECT_EQ(png.width(), 900);
-    // Six strips of 0.2 m, 0.052 m high (D plus 2 % margins, no wall grains) + 30 pt gap each, under a 56 pt header.
+    // Six strips of 0.2 m, 0.052 m high (D plus 2 % margins, no wall grains) + 30 pt gap each,
+    // under a 56 pt header.
     const double scale = (900.0 - 40.0 - 100.0) / 0.2;
     const double strip = 0.052 * scale + 30.0;
     EXPECT_NEAR(png.height(), 56.0 + 6 * strip + 16.0, 2.0);
     // Strip 0 holds slow grains (dark), strip 5 fast ones (bright).
     const int y_mid0 = static_cast<int>(56.0 + 0.5 * 0.052 * scale);
     const int y_mid5 = static_cast<int>(56.0 + 5 * strip + 0.5 * 0.052 * scale);
-    const int x = static_cast<int>(40.0 + 0.05 * scale);  // x = 0.05 m into the strip: a grain centre ± line
+    const int x =
+        static_cast<int>(40.0 + 0.05 * scale);  // x = 0.05 m into the strip: a grain centre ± line
     const double slow = png.mean_grey(x - 3, y_mid0 - 8, x + 3, y_mid0 - 4);
     const double fast = png.mean_grey(x - 3, y_mid5 - 8, x + 3, y_mid5 - 4);
     EXPECT_LT(slow, 100.0);
@@ -91,7 +96,9 @@ TEST(PipeSnapshot, FoldedPipeHasOneStripPerSixthAndColouredGrains) {
 }
 
 TEST(PipeSnapshot, SpeedScaleComesFromMovingGrains) {
-    ParticleTable t{{0, 0, 0.01, 9.0, 0, 0, 0, true}, {0, 0, 0.01, 1.0, 0, 0, 0, false}, {0, 0, 0.01, 2.0, 0, 0, 0, false}};
+    ParticleTable t{{0, 0, 0.01, 9.0, 0, 0, 0, true},
+                    {0, 0, 0.01, 1.0, 0, 0, 0, false},
+                    {0, 0, 0.01, 2.0, 0, 0, 0, false}};
     const SpeedScale s = speed_scale_of(t);
     EXPECT_DOUBLE_EQ(s.min_m_s, 1.0);
     EXPECT_DOUBLE_EQ(s.max_m_s, 2.0);

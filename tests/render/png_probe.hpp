@@ -2,14 +2,13 @@
 #pragma once
 
 #include <cairo.h>
+#include <unistd.h>
 
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
 #include <string>
-
-#include <unistd.h>
 
 namespace granpipe::render::test {
 
@@ -19,7 +18,7 @@ struct Pixel {
 };
 
 class PngProbe {
-public:
+  public:
     explicit PngProbe(const std::filesystem::path& path)
         : surface_(cairo_image_surface_create_from_png(path.c_str())) {
         if (cairo_surface_status(surface_) != CAIRO_STATUS_SUCCESS) {
@@ -35,9 +34,11 @@ public:
     int width() const { return cairo_image_surface_get_width(surface_); }
     int height() const { return cairo_image_surface_get_height(surface_); }
     Pixel at(int x, int y) const {
-        const unsigned char* row = cairo_image_surface_get_data(surface_) + y * cairo_image_surface_get_stride(surface_);
+        const unsigned char* row =
+            cairo_image_surface_get_data(surface_) + y * cairo_image_surface_get_stride(surface_);
         const auto v = *reinterpret_cast<const std::uint32_t*>(row + 4 * x);
-        return {static_cast<int>((v >> 16) & 0xff), static_cast<int>((v >> 8) & 0xff), static_cast<int>(v & 0xff)};
+        return {static_cast<int>((v >> 16) & 0xff), static_cast<int>((v >> 8) & 0xff),
+                static_cast<int>(v & 0xff)};
     }
     /// Mean grey level over a rectangle of pixels.
     double mean_grey(int x0, int y0, int x1, int y1) const {
@@ -48,12 +49,13 @@ public:
         return n > 0 ? sum / n : 0.0;
     }
 
-private:
+  private:
     cairo_surface_t* surface_;
 };
 
 inline std::filesystem::path scratch_dir(const std::string& name) {
-    const auto dir = std::filesystem::temp_directory_path() / ("granpipe-render-test-" + name + "-" + std::to_string(::getpid()));
+    const auto dir = std::filesystem::temp_directory_path() /
+                     ("granpipe-render-test-" + name + "-" + std::to_string(::getpid()));
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
     return dir;

@@ -1,9 +1,10 @@
 // The space-time diagram draws dense bins dark where they are, and the co-moving
 // frame makes a streak advected with the centre of mass vertical.
+#include "render/spacetime_diagram.hpp"
+
 #include <gtest/gtest.h>
 
 #include "png_probe.hpp"
-#include "render/spacetime_diagram.hpp"
 
 namespace granpipe::render {
 namespace {
@@ -20,7 +21,8 @@ DensityField field_with_streak(int (*streak_bin)(int), double (*x_com)(int)) {
     f.bin_width_m = 0.01;
     for (int r = 0; r < kRows; ++r) {
         std::vector<double> row(kBins, 0.2);
-        for (int d = -2; d <= 2; ++d) row[static_cast<std::size_t>((streak_bin(r) + d + kBins) % kBins)] = 0.85;
+        for (int d = -2; d <= 2; ++d)
+            row[static_cast<std::size_t>((streak_bin(r) + d + kBins) % kBins)] = 0.85;
         f.step.push_back(1000 * r);
         f.phi.push_back(row);
         f.x_com_m.push_back(x_com(r));
@@ -50,8 +52,8 @@ struct Frame {
 };
 Frame frame_of(const PngProbe& png, const SpaceTimeOptions& o) {
     const double s = o.png_pixels_per_point;
-    return {static_cast<int>(78 * s) + 3, static_cast<int>((o.width_pt - 100) * s) - 3, static_cast<int>(40 * s) + 3,
-            png.height() - static_cast<int>(52 * s) - 3};
+    return {static_cast<int>(78 * s) + 3, static_cast<int>((o.width_pt - 100) * s) - 3,
+            static_cast<int>(40 * s) + 3, png.height() - static_cast<int>(52 * s) - 3};
 }
 
 TEST(SpaceTimeDiagram, DenseStreakIsDarkAndInPlace) {
@@ -63,7 +65,8 @@ TEST(SpaceTimeDiagram, DenseStreakIsDarkAndInPlace) {
     PngProbe png(dir / "lab.png");
     const Frame fr = frame_of(png, o);
     const Column dark = darkest_column(png, fr.y0, fr.y1, fr.x0, fr.x1);
-    const double background = png.mean_grey(fr.x0 + (fr.x1 - fr.x0) * 3 / 4, fr.y0, fr.x0 + (fr.x1 - fr.x0) * 3 / 4 + 5, fr.y1);
+    const double background = png.mean_grey(fr.x0 + (fr.x1 - fr.x0) * 3 / 4, fr.y0,
+                                            fr.x0 + (fr.x1 - fr.x0) * 3 / 4 + 5, fr.y1);
     EXPECT_LT(dark.grey, 0.5 * background);  // 0.85 is near black, 0.2 light grey
     EXPECT_GT(background, 150.0);
     // Bins 28..32 centred at x = 0.305 m of 1 m.
@@ -74,7 +77,8 @@ TEST(SpaceTimeDiagram, DenseStreakIsDarkAndInPlace) {
 TEST(SpaceTimeDiagram, CoMovingFrameStraightensAStreakMovingWithTheCentreOfMass) {
     const auto dir = test::scratch_dir("comoving");
     // The streak moves two bins per row; so does x_com (0.02 m per row).
-    const DensityField f = field_with_streak([](int r) { return 10 + 2 * r; }, [](int r) { return 0.5 + 0.02 * r; });
+    const DensityField f =
+        field_with_streak([](int r) { return 10 + 2 * r; }, [](int r) { return 0.5 + 0.02 * r; });
     SpaceTimeOptions o;
     o.png_pixels_per_point = 1.0;
     render_spacetime_lab(f, dir / "lab.png", o);
@@ -89,11 +93,13 @@ TEST(SpaceTimeDiagram, CoMovingFrameStraightensAStreakMovingWithTheCentreOfMass)
     const auto com_early = darkest_column(com, fr.y1 - band, fr.y1, fr.x0, fr.x1);
     const auto com_late = darkest_column(com, fr.y0, fr.y0 + band, fr.x0, fr.x1);
     const double px_per_bin = static_cast<double>(fr.x1 - fr.x0 + 6) / kBins;
-    EXPECT_GT(lab_late.x - lab_early.x, 40 * px_per_bin);  // tilted: ~65 bins apart
+    EXPECT_GT(lab_late.x - lab_early.x, 40 * px_per_bin);             // tilted: ~65 bins apart
     EXPECT_LT(std::abs(com_late.x - com_early.x), 2.5 * px_per_bin);  // vertical
     EXPECT_LT(com_late.grey, 100.0);
-    // In the co-moving frame the streak sits at xi = x - x_com = 0.105 - 0.5 => bin 10.5 of [-L/2, L/2).
-    const double where = static_cast<double>(com_early.x - (fr.x0 - 3)) / ((fr.x1 + 3) - (fr.x0 - 3));
+    // In the co-moving frame the streak sits at xi = x - x_com = 0.105 - 0.5 => bin 10.5 of [-L/2,
+    // L/2).
+    const double where =
+        static_cast<double>(com_early.x - (fr.x0 - 3)) / ((fr.x1 + 3) - (fr.x0 - 3));
     EXPECT_NEAR(where, 0.105, 0.02);
 }
 

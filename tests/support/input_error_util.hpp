@@ -1,5 +1,5 @@
-// Test helpers shared by the io and scenario tests: expecting an InputError with a given message, and
-// a scratch directory.
+// Test helpers shared by the io and scenario tests: expecting an InputError with a given message,
+// and a scratch directory.
 #pragma once
 
 #include <gtest/gtest.h>

@@ -38,9 +38,10 @@ TEST(PaperClaims, EnsembleOfEightFullRuns) {
 
 TEST(PaperClaims, TinyPerturbationGrowsExponentially) {
     ScratchDir dir;
-    const CliResult r = run_cli("twin poschel1992 --epsilon 1e-9 --steps 100000 --out twin -q "
-                                "--no-figures --no-analysis",
-                                dir.path());
+    const CliResult r = run_cli(
+        "twin poschel1992 --epsilon 1e-9 --steps 100000 --out twin -q "
+        "--no-figures --no-analysis",
+        dir.path());
     ASSERT_EQ(r.status, 0) << r.output;
     const auto t = nlohmann::json::parse(read_text(dir / "twin" / "twin.json"));
     ASSERT_TRUE(t.contains("divergence")) << t.dump(1);

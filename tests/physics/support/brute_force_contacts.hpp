@@ -43,7 +43,8 @@ inline std::vector<ContactKey> brute_force_contacts(const Particles& p, double l
             out.push_back({false, std::min(a, b), std::max(a, b)});
         }
         for (std::size_t w = p.n_grains; w < p.n_local(); ++w) {
-            if (touching(i, w)) out.push_back({true, p.id[i], static_cast<std::uint32_t>(w - p.n_grains)});
+            if (touching(i, w))
+                out.push_back({true, p.id[i], static_cast<std::uint32_t>(w - p.n_grains)});
         }
     }
     return out;
