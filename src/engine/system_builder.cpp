@@ -10,14 +10,11 @@
 #include "core/random.hpp"
 #include "geometry/grain_placement.hpp"
 #include "geometry/rough_wall.hpp"
+#include "physics/grain_mass.hpp"
 
 namespace granpipe {
 
 namespace {
-
-double sphere_mass(double radius, double density) {
-    return 4.0 / 3.0 * std::numbers::pi * radius * radius * radius * density;
-}
 
 double inertia_factor(InertiaShape shape) {
     return shape == InertiaShape::Disc ? 0.5 : 0.4;

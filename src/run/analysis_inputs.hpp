@@ -34,6 +34,6 @@ ProfileSeries read_profile(const RunData& run);
 WindowSeries read_windows(const RunData& run);
 
 /// The density series restricted to samples with step >= first_step.
-analysis::DensityField density_field_from(const DensitySeries& d, std::int64_t first_step = 0);
+analysis::DensityField density_field_from(const DensitySeries& d, std::int64_t first_step);
 
 }  // namespace granpipe

@@ -11,6 +11,7 @@
 #include "core/error.hpp"
 #include "io/csv_state.hpp"
 #include "io/csv_table.hpp"
+#include "physics/grain_mass.hpp"
 #include "run/run_files.hpp"
 #include "scenario/config_loader.hpp"
 
@@ -35,7 +36,7 @@ double mass_from_final(const RunData& run) {
     for (const auto& rec : read_state_csv(final_csv)) {
         if (rec.fixed) continue;
         const double rho = rec.density > 0.0 ? rec.density : run.config.grains.density_kg_m3;
-        m += 4.0 / 3.0 * std::numbers::pi * std::pow(rec.radius, 3) * rho;
+        m += sphere_mass(rec.radius, rho);
     }
     return m;
 }

@@ -279,8 +279,7 @@ json run_twin(const TwinRequest& rq) {
     tj["energy"] = energy;
     std::vector<double> tc, corr;
     try {
-        const DensitySeries a_d = read_density(ra), b_d = read_density(rb);
-        const ga::DensityField fa = density_field_from(a_d), fb = density_field_from(b_d);
+        const DensitySeries fa = read_density(ra), fb = read_density(rb);
         corr = ga::field_correlation(fa, fb);
         tc = fa.time_s;
         json dc;

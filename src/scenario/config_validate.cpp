@@ -10,6 +10,7 @@
 #include <string_view>
 
 #include "core/error.hpp"
+#include "physics/grain_mass.hpp"
 #include "scenario/config_fields.hpp"
 
 namespace granpipe {
@@ -45,10 +46,6 @@ class Checker {
 bool is_name_char(char c) {
     return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' ||
            c == '_' || c == '.';
-}
-
-double sphere_mass(double radius, double density) {
-    return 4.0 / 3.0 * std::numbers::pi * radius * radius * radius * density;
 }
 
 // Mean of r^2 over the distribution (m^2), for the area check; the 3-sigma truncation
