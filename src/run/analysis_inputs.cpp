@@ -66,7 +66,7 @@ WindowSeries read_windows(const RunData& run) {
         w.time_s.push_back(row[ct]);
         for (std::size_t k = 0; k < cc.size(); ++k) w.count[k].push_back(row[cc[k]]);
     }
-    w.window_length_m = 4.0 * run.config.grains.radius_m;  // as in Samplers
+    w.window_length_m = Samplers::window_length_m(run.config);
     return w;
 }
 

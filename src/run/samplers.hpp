@@ -33,6 +33,8 @@ class Samplers {
     static constexpr int kProfileBins = 12;  ///< bins across the pipe for profile.csv
     static constexpr int kWindows = 4;       ///< fixed windows for windows.csv
     static constexpr int kWindowEvery = 10;  ///< steps between windows.csv rows
+    /// Length of each fixed window of windows.csv (m): 4 R.
+    static double window_length_m(const Config& config) { return 4.0 * config.grains.radius_m; }
 
   private:
     void sample_energies(const Simulation& sim);
