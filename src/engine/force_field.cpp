@@ -1,13 +1,13 @@
-// Contact forces in two passes, so that the parallel sum is deterministic:
-//   1. every grain-grain pair's force and torques into a per-pair buffer (parallel over
-//      pairs; each pair written by one thread);
-//   2. every grain gathers its contributions in a fixed order (parallel over grains):
-//      gravity, its pairs as j (increasing pair index), its pairs as i, its wall-grain
-//      pairs, flat walls, then its periodic ghost's total.
-// That order is exactly the order in which the serial reference loop
-// (compute_forces_reference) adds them, so both give the same bits, for any number of
-// threads. Walls gather nothing: they do not move. On one thread, or for small systems,
-// the reference loop itself runs (it is faster serially and gives the same bits).
+// Contact forces, summed slab by slab (neighbor/slab_partition.hpp) so that the parallel
+// sum is deterministic. For each slab, in this order: the weight of its grains, its grain
+// pairs in list order (each added to both partners: directly when the partner is in the
+// slab or a ghost, into a cross slot when it is a front grain of the next slab), its wall
+// pairs (the last slab also takes the ghosts' wall pairs), the flat walls. Then every
+// front grain adds its cross slots, and every ghost's total is added to its original.
+// Each grain's sum thus has one fixed order (own contributions, then cross or ghost), set
+// by the slabs, which depend on the system alone: the same bits for any thread count.
+// A small system is one slab, and then this is exactly the plain serial loop
+// (compute_forces_reference), bit for bit.
 #include "engine/force_field.hpp"
 
 #include <algorithm>
@@ -132,35 +132,32 @@ void flat_walls(Particles& p, const ForceFieldParams& params) {
 }
 
 // ---------------------------------------------------------------------------------------
-// Production path: pair buffer, then gather.
+// Production path: slab by slab.
 
-/// Per-pair results of pass 1: force on i (on j the opposite) and the two torque terms
-/// a_i F_S, a_j F_S. Zero for pairs in the list that do not touch. Per calling thread,
-/// capacity reused from step to step (no allocation once the lists stop growing).
-struct PairForceBuffer {
-    std::vector<double> fx, fy, torque_i, torque_j;
-    void resize(std::size_t n) {
-        fx.resize(n);
-        fy.resize(n);
-        torque_i.resize(n);
-        torque_j.resize(n);
-    }
+/// Contributions of a slab's pairs to the front grains of the next slab. One per calling
+/// thread (shared by its OpenMP team), capacity reused from step to step.
+struct CrossSums {
+    std::vector<double> fx, fy, torque;
 };
 
-PairForceBuffer& pair_buffer() {
-    thread_local PairForceBuffer buffer;
-    return buffer;
+CrossSums& cross_sums() {
+    thread_local CrossSums sums;
+    return sums;
 }
 
-/// Pass 1 over pairs [b, e): the same arithmetic as grain_grain; a listed pair that does
-/// not touch yields zeros. (Most listed pairs are within the skin but apart; a branch-free
-/// version pays the square roots and divisions for all of them and is slower without
-/// AVX-512 gathers: measured, docs/performance.md.)
-void pair_forces(std::size_t b, std::size_t e, const Particles& p, const PairList& pairs,
-                 const ContactLaw& law_in, PairForceBuffer& out) {
-    const ContactLaw law = law_in;  // local: stores below cannot alias it
-    const std::uint32_t* __restrict pi = pairs.i.data();
-    const std::uint32_t* __restrict pj = pairs.j.data();
+/// Everything slab s adds (see the file comment), its cross slots for the next slab
+/// zeroed first.
+template <bool kInfiniteWallMass>
+void slab_contacts(std::size_t s, Particles& p, const NeighborList& neighbors,
+                   const ForceFieldParams& params, CrossSums& cross) {
+    const SlabPartition& sp = neighbors.slabs();
+    const std::size_t slabs = sp.count();
+    const std::uint32_t gb = sp.grain_begin[s], ge = sp.grain_begin[s + 1];
+    const auto n_grains = static_cast<std::uint32_t>(p.n_grains);
+    const ContactLaw law = params.law;  // local: stores below cannot alias it
+    double* __restrict fx = p.fx.data();
+    double* __restrict fy = p.fy.data();
+    double* __restrict torque = p.torque.data();
     const double* __restrict x = p.x.data();
     const double* __restrict y = p.y.data();
     const double* __restrict vx = p.vx.data();
@@ -168,95 +165,126 @@ void pair_forces(std::size_t b, std::size_t e, const Particles& p, const PairLis
     const double* __restrict omega = p.omega.data();
     const double* __restrict radius = p.radius.data();
     const double* __restrict mass = p.mass.data();
-    double* __restrict ofx = out.fx.data();
-    double* __restrict ofy = out.fy.data();
-    double* __restrict oti = out.torque_i.data();
-    double* __restrict otj = out.torque_j.data();
-    for (std::size_t k = b; k < e; ++k) {
+
+    for (std::uint32_t i = gb; i < ge; ++i) {
+        fx[i] = mass[i] * params.gravity_x;
+        fy[i] = mass[i] * params.gravity_y;
+        torque[i] = 0.0;
+    }
+    std::ptrdiff_t shift = 0;
+    if (s + 1 < slabs) {
+        shift = sp.cross_shift(s + 1);
+        const auto cb = static_cast<std::ptrdiff_t>(sp.cross_begin[s + 1]);
+        const auto ce = static_cast<std::ptrdiff_t>(sp.cross_begin[s + 2]);
+        std::fill(cross.fx.begin() + cb, cross.fx.begin() + ce, 0.0);
+        std::fill(cross.fy.begin() + cb, cross.fy.begin() + ce, 0.0);
+        std::fill(cross.torque.begin() + cb, cross.torque.begin() + ce, 0.0);
+    } else {
+        zero_forces(p, p.grain_ghost_begin(), p.n_total());  // the ghosts sum here
+    }
+
+    const PairList& pairs = neighbors.grain_pairs();
+    const std::uint32_t* __restrict pi = pairs.i.data();
+    const std::uint32_t* __restrict pj = pairs.j.data();
+    for (std::uint32_t k = sp.pair_begin[s]; k < sp.pair_begin[s + 1]; ++k) {
         const std::uint32_t i = pi[k], j = pj[k];
         const double dx = x[i] - x[j], dy = y[i] - y[j];
         const double rsum = radius[i] + radius[j];
         const double dist2 = dx * dx + dy * dy;
-        if (dist2 >= rsum * rsum) {
-            ofx[k] = ofy[k] = oti[k] = otj[k] = 0.0;
-            continue;
-        }
+        if (dist2 >= rsum * rsum) continue;
         const double m_eff = effective_mass(mass[i], mass[j]);
         const PairFrame pf = pair_frame({x[i], y[i], vx[i], vy[i], omega[i], radius[i]},
                                         {x[j], y[j], vx[j], vy[j], omega[j], radius[j]}, dx, dy,
                                         dist2, m_eff, law.contact_point_arm);
         const CartesianForce f = to_cartesian(contact_forces(pf.frame, law), pf.nx, pf.ny);
-        ofx[k] = f.fx;
-        ofy[k] = f.fy;
-        oti[k] = pf.arm_i * f.tangential;
-        otj[k] = pf.arm_j * f.tangential;
-    }
-}
-
-/// Sums of one particle's contributions, in the reference order (see the file comment).
-struct Gathered {
-    double fx, fy, torque;
-};
-
-template <bool kInfiniteWallMass>
-inline Gathered gather_contacts(const Particles& p, std::uint32_t m, Gathered acc,
-                                const ContactIndex& index, const PairForceBuffer& buf,
-                                const PairList& walls, const ContactLaw& law) {
-    for (std::uint32_t q = index.incoming_begin[m]; q < index.incoming_begin[m + 1]; ++q) {
-        const std::uint32_t k = index.incoming[q];
-        acc.fx -= buf.fx[k];
-        acc.fy -= buf.fy[k];
-        acc.torque -= buf.torque_j[k];
-    }
-    for (std::uint32_t k = index.own_begin[m]; k < index.own_begin[m + 1]; ++k) {
-        acc.fx += buf.fx[k];
-        acc.fy += buf.fy[k];
-        acc.torque -= buf.torque_i[k];
-    }
-    for (std::uint32_t k = index.wall_begin[m]; k < index.wall_begin[m + 1]; ++k) {
-        const std::uint32_t w = walls.j[k];
-        const double dx = p.x[m] - p.x[w], dy = p.y[m] - p.y[w];
-        const double rsum = p.radius[m] + p.radius[w];
-        if (dx * dx + dy * dy >= rsum * rsum) continue;
-        const WallPush f = wall_push<kInfiniteWallMass>(p, m, w, law);
-        acc.fx += f.fx;
-        acc.fy += f.fy;
-        acc.torque -= f.dtorque;
-    }
-    return acc;
-}
-
-/// Pass 2 over owned grains [b, e): writes fx, fy, torque of each grain and of its ghost.
-template <bool kInfiniteWallMass>
-void gather_forces(std::size_t b, std::size_t e, Particles& p, const NeighborList& neighbors,
-                   const PairForceBuffer& buf, const ForceFieldParams& params) {
-    const ContactIndex& index = neighbors.contact_index(p);  // built by compute_forces
-    const PairList& walls = neighbors.wall_pairs();
-    for (std::size_t i = b; i < e; ++i) {
-        const auto m = static_cast<std::uint32_t>(i);
-        Gathered acc{p.mass[i] * params.gravity_x, p.mass[i] * params.gravity_y, 0.0};
-        acc = gather_contacts<kInfiniteWallMass>(p, m, acc, index, buf, walls, params.law);
-        if (params.flat_walls) flat_wall_push(p, i, params, acc.fx, acc.fy, acc.torque);
-        const std::uint32_t g = index.ghost_of[i];
-        if (g != ContactIndex::kNoGhost) {
-            const Gathered ghost = gather_contacts<kInfiniteWallMass>(p, g, {0.0, 0.0, 0.0}, index,
-                                                                      buf, walls, params.law);
-            p.fx[g] = ghost.fx;
-            p.fy[g] = ghost.fy;
-            p.torque[g] = ghost.torque;
-            acc.fx += ghost.fx;
-            acc.fy += ghost.fy;
-            acc.torque += ghost.torque;
+        fx[i] += f.fx;
+        fy[i] += f.fy;
+        torque[i] -= pf.arm_i * f.tangential;
+        if (j < ge || j >= n_grains) {
+            fx[j] -= f.fx;
+            fy[j] -= f.fy;
+            torque[j] -= pf.arm_j * f.tangential;
+        } else {
+            const auto c = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(j) + shift);
+            cross.fx[c] -= f.fx;
+            cross.fy[c] -= f.fy;
+            cross.torque[c] -= pf.arm_j * f.tangential;
         }
-        p.fx[i] = acc.fx;
-        p.fy[i] = acc.fy;
-        p.torque[i] = acc.torque;
+    }
+
+    const PairList& walls = neighbors.wall_pairs();
+    for (std::uint32_t k = sp.wall_pair_begin[s]; k < sp.wall_pair_begin[s + 1]; ++k) {
+        const std::uint32_t i = walls.i[k], w = walls.j[k];
+        const double dx = x[i] - x[w], dy = y[i] - y[w];
+        const double rsum = radius[i] + radius[w];
+        if (dx * dx + dy * dy >= rsum * rsum) continue;
+        const WallPush f = wall_push<kInfiniteWallMass>(p, i, w, law);
+        fx[i] += f.fx;
+        fy[i] += f.fy;
+        torque[i] -= f.dtorque;
+    }
+    if (params.flat_walls) {
+        for (std::uint32_t i = gb; i < ge; ++i) {
+            flat_wall_push(p, i, params, fx[i], fy[i], torque[i]);
+        }
     }
 }
 
-bool index_matches(const Particles& p, const NeighborList& neighbors) {
-    const ContactIndex& index = neighbors.contact_index(p);  // builds it (serial) if stale
-    return index.own_begin.size() == p.n_total() + 1 && index.ghost_of.size() == p.n_grains;
+/// Completes the sums of slab s: its front grains add their cross slots; slab 0 (whose
+/// grains own all the ghosts: ghosts are images of grains within reach of x = 0, and a
+/// slab is at least reach wide) adds the ghosts' totals.
+void slab_complete(std::size_t s, Particles& p, const NeighborList& neighbors,
+                   const CrossSums& cross) {
+    if (s == 0) {
+        neighbors.fold_ghost_forces(p);
+        return;
+    }
+    const SlabPartition& sp = neighbors.slabs();
+    const std::ptrdiff_t shift = sp.cross_shift(s);
+    for (std::uint32_t j = sp.grain_begin[s]; j < sp.front_end[s]; ++j) {
+        const auto c = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(j) + shift);
+        p.fx[j] += cross.fx[c];
+        p.fy[j] += cross.fy[c];
+        p.torque[j] += cross.torque[c];
+    }
+}
+
+/// The first slab of thread t of `threads`: slabs shared out by their number of grains.
+std::size_t first_slab_of_thread(const SlabPartition& sp, std::size_t t, std::size_t threads) {
+    const std::size_t slabs = sp.count();
+    if (t >= threads) return slabs;
+    const std::uint64_t target = static_cast<std::uint64_t>(sp.grain_begin[slabs]) * t / threads;
+    const auto it = std::lower_bound(sp.grain_begin.begin(), sp.grain_begin.end() - 1, target);
+    return static_cast<std::size_t>(it - sp.grain_begin.begin());
+}
+
+template <bool kInfiniteWallMass>
+void all_slabs(Particles& p, const NeighborList& neighbors, const ForceFieldParams& params) {
+    const SlabPartition& sp = neighbors.slabs();
+    const std::size_t slabs = sp.count();
+    CrossSums& cross = cross_sums();
+    cross.fx.resize(sp.cross_size());
+    cross.fy.resize(sp.cross_size());
+    cross.torque.resize(sp.cross_size());
+    if (slabs == 1 || p.n_grains < kParallelMinElements || omp_get_max_threads() == 1) {
+        for (std::size_t s = 0; s < slabs; ++s) {
+            slab_contacts<kInfiniteWallMass>(s, p, neighbors, params, cross);
+        }
+        for (std::size_t s = 0; s < slabs; ++s) slab_complete(s, p, neighbors, cross);
+        return;
+    }
+#pragma omp parallel
+    {
+        const auto threads = static_cast<std::size_t>(omp_get_num_threads());
+        const auto t = static_cast<std::size_t>(omp_get_thread_num());
+        const std::size_t sb = first_slab_of_thread(sp, t, threads);
+        const std::size_t se = first_slab_of_thread(sp, t + 1, threads);
+        for (std::size_t s = sb; s < se; ++s) {
+            slab_contacts<kInfiniteWallMass>(s, p, neighbors, params, cross);
+        }
+#pragma omp barrier
+        for (std::size_t s = sb; s < se; ++s) slab_complete(s, p, neighbors, cross);
+    }
 }
 
 }  // namespace
@@ -276,28 +304,13 @@ void compute_forces_reference(Particles& p, const NeighborList& neighbors,
 
 void compute_forces(Particles& p, const NeighborList& neighbors, const ForceFieldParams& params,
                     bool walls_zeroed) {
-    // One thread, or too few grains to share: the scatter loops are faster than the two
-    // passes and give the same bits. Also when the lists carry no gather index.
-    if (p.n_grains < kParallelMinElements || omp_get_max_threads() == 1 ||
-        !index_matches(p, neighbors)) {
-        compute_forces_reference(p, neighbors, params, walls_zeroed);
-        return;
-    }
-    const PairList& pairs = neighbors.grain_pairs();
-    PairForceBuffer& buf = pair_buffer();
-    buf.resize(pairs.size());
-    parallel_range(pairs.size(), [&](std::size_t b, std::size_t e) {
-        pair_forces(b, e, p, pairs, params.law, buf);
-    });
-    // Wall grains and their images never move and gather nothing: zero, as in the reference.
+    // Wall grains and their images never move and sum nothing: zero, as in the reference.
     if (!walls_zeroed) zero_forces(p, p.n_grains, p.grain_ghost_begin());
-    parallel_range(p.n_grains, [&](std::size_t b, std::size_t e) {
-        if (params.wall_mass_infinite) {
-            gather_forces<true>(b, e, p, neighbors, buf, params);
-        } else {
-            gather_forces<false>(b, e, p, neighbors, buf, params);
-        }
-    });
+    if (params.wall_mass_infinite) {
+        all_slabs<true>(p, neighbors, params);
+    } else {
+        all_slabs<false>(p, neighbors, params);
+    }
 }
 
 }  // namespace granpipe

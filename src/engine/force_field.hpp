@@ -22,13 +22,15 @@ struct ForceFieldParams {
 /// zeroes those of wall grains and their images. walls_zeroed = true: the caller knows the
 /// wall entries are still zero from the last call (nothing writes them), and they are
 /// left alone (they are two thirds of the particles of a rough pipe).
-/// Parallel (OpenMP) for large systems; the result is bit-identical for any thread count
-/// and to compute_forces_reference.
+/// Summed slab by slab (neighbor/slab_partition.hpp), in parallel (OpenMP) for large
+/// systems; the result is bit-identical for any thread count, and to
+/// compute_forces_reference when the system is a single slab.
 void compute_forces(Particles& p, const NeighborList& neighbors, const ForceFieldParams& params,
                     bool walls_zeroed = false);
 
-/// The plain serial loops (scatter into both partners of a pair): the oracle of
-/// compute_forces in tests and microbenchmarks.
+/// The plain serial loops (scatter into both partners of a pair, in list order): the
+/// oracle of compute_forces in tests and microbenchmarks. Equal to compute_forces to the
+/// last bit for one slab, to round-off for several (another order of the same sums).
 void compute_forces_reference(Particles& p, const NeighborList& neighbors,
                               const ForceFieldParams& params, bool walls_zeroed = false);
 

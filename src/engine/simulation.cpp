@@ -27,6 +27,7 @@ Simulation::Simulation(Particles particles, const SimulationParams& params)
       params_(params),
       neighbors_(params.length_m, params.skin_m, largest_radius(particles_)),
       integrator_(make_integrator(params.integrator, params.dt_s)) {
+    neighbors_.set_grains_per_slab(params.grains_per_slab);
     reinitialise();
 }
 
@@ -91,7 +92,14 @@ void Simulation::step() {
     p.vy.swap(staged_.vy);
     p.omega.swap(staged_.omega);
     staged_valid_ = false;
-    neighbors_.update(p);
+    if (neighbors_.update(p) && !neighbors_.last_order().empty()) {
+        // The rebuild sorted the grains into slabs; the corrected velocities and positions
+        // kept in staged_ follow them.
+        for (std::vector<double>* a :
+             {&staged_.x, &staged_.y, &staged_.vx, &staged_.vy, &staged_.omega}) {
+            reorder_array(*a, neighbors_.last_order(), reorder_scratch_);
+        }
+    }
     compute_forces(p, neighbors_, params_.forces, wall_forces_zero_);
     wall_forces_zero_ = true;
     integrator_->correct_and_predict(p, staged_);

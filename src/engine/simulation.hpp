@@ -29,6 +29,9 @@ struct SimulationParams {
     double skin_m = 0.002;   ///< Verlet skin
     IntegratorKind integrator = IntegratorKind::Gear;
     ForceFieldParams forces;
+    /// Grains per slab of the force sum (neighbor/slab_partition.hpp). It fixes the order
+    /// of the sums, so it is part of the system, never chosen from the thread count.
+    std::size_t grains_per_slab = kGrainsPerSlab;
 };
 
 class Simulation {
@@ -72,7 +75,8 @@ class Simulation {
 
     std::unique_ptr<Integrator> integrator_;
     std::int64_t step_ = 0;
-    StagedMotion staged_;            // next step's predicted x, y, vx, vy, omega (fused Gear)
+    StagedMotion staged_;  // next step's predicted x, y, vx, vy, omega (fused Gear)
+    std::vector<double> reorder_scratch_;
     bool staged_valid_ = false;      // staged_ holds the prediction from the current store
     bool wall_forces_zero_ = false;  // wall entries of fx, fy, torque are zero (force_field)
 };

@@ -136,9 +136,14 @@ Particles particles_from_table(const Config& c, const ParticleTable& table) {
 }
 
 ParticleTable particles_to_table(const Particles& p, double length_m) {
+    // Grains in identity order (the store keeps them in slab order, which changes as they
+    // move), then the walls.
+    std::vector<std::size_t> at(p.n_grains);
+    for (std::size_t k = 0; k < p.n_grains; ++k) at[p.id[k]] = k;
     ParticleTable table;
     table.reserve(p.n_local());
-    for (std::size_t k = 0; k < p.n_local(); ++k) {
+    for (std::size_t r = 0; r < p.n_local(); ++r) {
+        const std::size_t k = r < p.n_grains ? at[r] : r;
         ParticleRecord rec;
         rec.x = p.x[k] - length_m * std::floor(p.x[k] / length_m);
         rec.y = p.y[k];

@@ -20,7 +20,7 @@ Particles generate_particles(const Config& config);
 /// grains. Masses and inertia from the Config's density and inertia shape.
 Particles particles_from_table(const Config& config, const ParticleTable& table);
 
-/// The current state as a table (owned grains first, then wall grains), positions
+/// The current state as a table (owned grains in identity order, then wall grains),
 /// wrapped into [0, L).
 ParticleTable particles_to_table(const Particles& p, double length_m);
 

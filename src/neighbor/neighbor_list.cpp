@@ -1,9 +1,11 @@
 #include "neighbor/neighbor_list.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <span>
 
+#include "integrate/parallel_range.hpp"
 #include "state/vector_clones.hpp"
 
 namespace granpipe {
@@ -66,8 +68,14 @@ void copy_to_ghosts(std::size_t b, std::size_t e, const std::uint32_t* __restric
 bool NeighborList::needs_rebuild(const Particles& p) const {
     if (x_ref_.size() != p.n_grains) return true;
     const double limit2 = 0.25 * skin_ * skin_;
-    return any_moved_beyond(p.x.data(), p.y.data(), x_ref_.data(), y_ref_.data(), p.n_grains,
-                            limit2);
+    std::atomic<bool> moved{false};
+    parallel_range(p.n_grains, [&](std::size_t b, std::size_t e) {
+        if (any_moved_beyond(p.x.data() + b, p.y.data() + b, x_ref_.data() + b, y_ref_.data() + b,
+                             e - b, limit2)) {
+            moved.store(true, std::memory_order_relaxed);
+        }
+    });
+    return moved.load(std::memory_order_relaxed);
 }
 
 bool NeighborList::update(Particles& p) {
@@ -118,8 +126,17 @@ void NeighborList::fold_ghost_forces(Particles& p) const {
     }
 }
 
+void NeighborList::sort_into_slabs(Particles& p) {
+    slab_count_ = slab_count(p.n_grains, length_, reach_, grains_per_slab_);
+    const double width = length_ / static_cast<double>(slab_count_);
+    if (slab_sort_order(p.x, p.n_grains, slab_count_, width, reach_, order_, sort_scratch_)) {
+        reorder_grains(p, order_, reorder_scratch_);
+    }
+}
+
 void NeighborList::rebuild(Particles& p) {
     wrap_grains(p);
+    sort_into_slabs(p);
     make_grain_ghosts(p);
     build_lists(p);
     x_ref_.assign(p.x.begin(), p.x.begin() + static_cast<std::ptrdiff_t>(p.n_grains));
@@ -134,13 +151,21 @@ void NeighborList::rebuild_from_reference(Particles& p, const std::vector<double
     std::vector<double> y_now(p.y.begin(), p.y.begin() + static_cast<std::ptrdiff_t>(p.n_grains));
     std::copy(x_ref.begin(), x_ref.end(), p.x.begin());
     std::copy(y_ref.begin(), y_ref.end(), p.y.begin());
+    // The saved state is in the slab order of its reference positions: no reordering,
+    // unless the state was written by another build (then grains and x_now move together).
+    sort_into_slabs(p);
+    if (!order_.empty()) {
+        std::vector<double> scratch;
+        reorder_array(x_now, order_, scratch);
+        reorder_array(y_now, order_, scratch);
+    }
     make_grain_ghosts(p);
     build_lists(p);
+    x_ref_.assign(p.x.begin(), p.x.begin() + static_cast<std::ptrdiff_t>(p.n_grains));
+    y_ref_.assign(p.y.begin(), p.y.begin() + static_cast<std::ptrdiff_t>(p.n_grains));
     std::copy(x_now.begin(), x_now.end(), p.x.begin());
     std::copy(y_now.begin(), y_now.end(), p.y.begin());
     refresh_ghosts(p);
-    x_ref_ = x_ref;
-    y_ref_ = y_ref;
 }
 
 namespace {
@@ -183,9 +208,6 @@ void NeighborList::build_lists(const Particles& p) {
         wall_grid_key_ = {walls_end, wall_ghosts_end};
         wall_grid_valid_ = true;
     }
-    grain_pairs_.clear();
-    wall_pairs_.clear();
-
     auto close = [&](std::size_t a, std::size_t b) {
         const double dx = p.x[a] - p.x[b], dy = p.y[a] - p.y[b];
         const double reach = p.radius[a] + p.radius[b] + skin_;
@@ -199,66 +221,67 @@ void NeighborList::build_lists(const Particles& p) {
             }
         }
     };
-    // The order of the pairs of one grain must not depend on the cell layout: the partners
-    // of each particle are sorted by index, so a restart (or another grid) rebuilds
+    // The pairs of particles [b, e), appended to `grain` and `wall` (both grouped by
+    // increasing i). The order of the pairs of one particle must not depend on the cell
+    // layout: its partners are sorted by index, so a restart (or another grid) rebuilds
     // identical lists.
-    std::vector<std::uint32_t>& found = scratch_;
-    for (std::size_t i = 0; i < grains_end; ++i) {
-        const auto ii = static_cast<std::uint32_t>(i);
-        found.clear();
-        scan(grid_, i, [&](std::uint32_t b) {
-            if ((b > i || b >= wall_ghosts_end) && close(i, b)) found.push_back(b);
-        });
-        std::sort(found.begin(), found.end());
-        for (std::uint32_t b : found) grain_pairs_.push(ii, b);
-        found.clear();
-        scan(wall_grid_, i, [&](std::uint32_t b) {
-            if (close(i, b)) found.push_back(b);
-        });
-        std::sort(found.begin(), found.end());
-        for (std::uint32_t b : found) wall_pairs_.push(ii, b);
-    }
-    for (std::size_t g = wall_ghosts_end; g < n; ++g) {
-        found.clear();
-        scan(wall_grid_, g, [&](std::uint32_t b) {
-            if (b < walls_end && close(g, b)) found.push_back(b);
-        });
-        std::sort(found.begin(), found.end());
-        for (std::uint32_t b : found) wall_pairs_.push(static_cast<std::uint32_t>(g), b);
-    }
-    index_valid_ = false;  // built on first use: only the parallel force gather needs it
-}
-
-const ContactIndex& NeighborList::contact_index(const Particles& p) const {
-    if (!index_valid_) {
-        build_contact_index(p);
-        index_valid_ = true;
-    }
-    return index_;
-}
-
-void NeighborList::build_contact_index(const Particles& p) const {
-    const std::size_t n = p.n_total();
-    // Offsets of rows in a list grouped by increasing i: counting, then a prefix sum.
-    auto row_offsets = [n](const std::vector<std::uint32_t>& keys,
-                           std::vector<std::uint32_t>& begin) {
-        begin.assign(n + 1, 0);
-        for (std::uint32_t k : keys) ++begin[k + 1];
-        for (std::size_t m = 0; m < n; ++m) begin[m + 1] += begin[m];
+    auto list_range = [&](std::size_t b, std::size_t e, PairList& grain, PairList& wall,
+                          std::vector<std::uint32_t>& found) {
+        for (std::size_t i = b; i < e; ++i) {
+            const auto ii = static_cast<std::uint32_t>(i);
+            if (i < grains_end) {
+                found.clear();
+                scan(grid_, i, [&](std::uint32_t k) {
+                    if ((k > i || k >= wall_ghosts_end) && close(i, k)) found.push_back(k);
+                });
+                std::sort(found.begin(), found.end());
+                for (std::uint32_t k : found) grain.push(ii, k);
+            }
+            found.clear();
+            scan(wall_grid_, i, [&](std::uint32_t k) {
+                // A grain ghost meets wall grains only (wall images meet its original).
+                if ((i < grains_end || k < walls_end) && close(i, k)) found.push_back(k);
+            });
+            std::sort(found.begin(), found.end());
+            for (std::uint32_t k : found) wall.push(ii, k);
+        }
     };
-    row_offsets(grain_pairs_.i, index_.own_begin);
-    row_offsets(wall_pairs_.i, index_.wall_begin);
-    row_offsets(grain_pairs_.j, index_.incoming_begin);
-    // Pairs by partner j, in increasing pair order (a stable counting sort).
-    index_.incoming.resize(grain_pairs_.size());
-    index_fill_.assign(index_.incoming_begin.begin(), index_.incoming_begin.end() - 1);
-    for (std::size_t k = 0; k < grain_pairs_.size(); ++k) {
-        index_.incoming[index_fill_[grain_pairs_.j[k]]++] = static_cast<std::uint32_t>(k);
+    // The owned grains cut into one chunk per thread, the grain ghosts (few: those within
+    // reach of x = 0) appended to the last; the chunks' lists concatenated in order are
+    // the same lists for any thread count.
+    const int max_threads = grains_end < kParallelMinElements ? 1 : omp_get_max_threads();
+    chunks_.resize(static_cast<std::size_t>(max_threads));
+    std::size_t used = 1;
+#pragma omp parallel num_threads(max_threads)
+    {
+        const auto t = static_cast<std::size_t>(omp_get_thread_num());
+        const auto count = static_cast<std::size_t>(omp_get_num_threads());
+        if (t == 0) used = count;
+        Chunk& c = chunks_[t];
+        c.grain.clear();
+        c.wall.clear();
+        list_range(grains_end * t / count, grains_end * (t + 1) / count, c.grain, c.wall, c.found);
+        if (t + 1 == count) list_range(wall_ghosts_end, n, c.grain, c.wall, c.found);
     }
-    index_.ghost_of.assign(p.n_grains, ContactIndex::kNoGhost);
-    for (std::size_t g = p.grain_ghost_begin(); g < n; ++g) {
-        index_.ghost_of[p.ghost_owner[g]] = static_cast<std::uint32_t>(g);
-    }
+    chunks_.resize(used);
+    auto concatenate = [&](PairList& out, PairList Chunk::*part) {
+        std::size_t total = 0;
+        for (const Chunk& c : chunks_) total += (c.*part).size();
+        out.i.resize(total);
+        out.j.resize(total);
+        std::size_t at = 0;
+        for (const Chunk& c : chunks_) {
+            const PairList& l = c.*part;
+            std::copy(l.i.begin(), l.i.end(), out.i.begin() + static_cast<std::ptrdiff_t>(at));
+            std::copy(l.j.begin(), l.j.end(), out.j.begin() + static_cast<std::ptrdiff_t>(at));
+            at += l.size();
+        }
+    };
+    concatenate(grain_pairs_, &Chunk::grain);
+    concatenate(wall_pairs_, &Chunk::wall);
+    build_slab_ranges(slabs_, p.x, p.n_grains, slab_count_,
+                      length_ / static_cast<double>(slab_count_), reach_, grain_pairs_,
+                      wall_pairs_);
 }
 
 }  // namespace granpipe

@@ -1,8 +1,9 @@
 // Verlet lists with a skin over a cell grid, periodic along x through ghost particles.
 //
-// A rebuild (i) wraps the grains into [0, L), (ii) makes a ghost at x + L of every grain
-// with x < reach (reach = largest contact distance + skin), (iii) lists every pair closer
-// than r_i + r_j + skin, each exactly once:
+// A rebuild (i) wraps the grains into [0, L), (ii) sorts them into slabs along the axis
+// (neighbor/slab_partition.hpp; large systems only), (iii) makes a ghost at x + L of every
+// grain with x < reach (reach = largest contact distance + skin), (iv) lists every pair
+// closer than r_i + r_j + skin, each exactly once:
 //   grain pairs: owned grain i with owned grain j > i, or with any grain ghost;
 //   wall pairs:  owned grain with wall grain or wall ghost; grain ghost with wall grain.
 // Between rebuilds, ghosts follow their originals and the lists stay valid until some
@@ -11,38 +12,17 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <utility>
 #include <vector>
 
 #include "neighbor/cell_grid.hpp"
+#include "neighbor/pair_list.hpp"
+#include "neighbor/slab_partition.hpp"
+#include "state/grain_order.hpp"
 #include "state/particles.hpp"
 
 namespace granpipe {
-
-/// A list of index pairs (i, j), grouped by increasing i.
-struct PairList {
-    std::vector<std::uint32_t> i, j;
-    std::size_t size() const { return i.size(); }
-    void clear() {
-        i.clear();
-        j.clear();
-    }
-    void push(std::uint32_t a, std::uint32_t b) {
-        i.push_back(a);
-        j.push_back(b);
-    }
-};
-
-/// The pair lists indexed per particle, for the deterministic gather of contact forces
-/// (engine/force_field.cpp): for particle m, its grain pairs as i are
-/// [own_begin[m], own_begin[m + 1]), its grain pairs as j are incoming[incoming_begin[m] ..
-/// incoming_begin[m + 1]) in increasing pair order, its wall pairs are [wall_begin[m],
-/// wall_begin[m + 1]); ghost_of[i] is the grain ghost of owned grain i, or kNoGhost.
-/// Rebuilt with the lists; indices cover [0, n_total).
-struct ContactIndex {
-    static constexpr std::uint32_t kNoGhost = 0xffffffffu;
-    std::vector<std::uint32_t> own_begin, incoming_begin, incoming, wall_begin, ghost_of;
-};
 
 class NeighborList {
   public:
@@ -69,9 +49,16 @@ class NeighborList {
 
     const PairList& grain_pairs() const { return grain_pairs_; }
     const PairList& wall_pairs() const { return wall_pairs_; }
-    /// The gather index of the current lists (p: the particles they were built for),
-    /// built on the first call after a rebuild (serial; call it outside parallel regions).
-    const ContactIndex& contact_index(const Particles& p) const;
+    /// The slabs of the current lists: grain ranges and pair ranges per slab.
+    const SlabPartition& slabs() const { return slabs_; }
+    /// The reordering of the owned grains done by the last rebuild: the grain now at k was
+    /// at last_order()[k]. Empty when the last rebuild kept the order. A caller keeping
+    /// per-grain arrays outside the store applies it too (engine/simulation.cpp).
+    std::span<const std::uint32_t> last_order() const { return order_; }
+    /// Grains per slab aimed at (default kGrainsPerSlab); takes effect at the next rebuild.
+    /// It sets the sum order of the forces, so it belongs to the system, never to the
+    /// thread count.
+    void set_grains_per_slab(std::size_t n) { grains_per_slab_ = n; }
     const std::vector<double>& x_ref() const { return x_ref_; }
     const std::vector<double>& y_ref() const { return y_ref_; }
     std::int64_t rebuilds() const { return rebuilds_; }
@@ -83,20 +70,27 @@ class NeighborList {
     bool needs_rebuild(const Particles& p) const;
     void wrap_grains(Particles& p) const;
     void make_grain_ghosts(Particles& p) const;
+    void sort_into_slabs(Particles& p);
     void build_lists(const Particles& p);
-    void build_contact_index(const Particles& p) const;
 
     double length_, skin_, reach_;
     PairList grain_pairs_, wall_pairs_;
-    mutable ContactIndex index_;  // lazily built from the lists (contact_index)
-    mutable bool index_valid_ = false;
-    mutable std::vector<std::uint32_t> index_fill_;  // scratch of the index build
+    std::size_t grains_per_slab_ = kGrainsPerSlab;
+    std::size_t slab_count_ = 1;
+    SlabPartition slabs_;
+    std::vector<std::uint32_t> order_;  // reordering of the last rebuild (last_order)
+    std::vector<std::uint32_t> sort_scratch_;
+    ReorderScratch reorder_scratch_;
     CellGrid grid_;       // mobile grains and grain ghosts, rebuilt with the lists
     CellGrid wall_grid_;  // wall grains and wall ghosts: static, built once
     bool wall_grid_valid_ = false;
     std::pair<std::size_t, std::size_t> wall_grid_key_{0, 0};  // (n_local, ghost begin)
-    std::vector<double> x_ref_, y_ref_;   // owned-grain positions at the last rebuild
-    std::vector<std::uint32_t> scratch_;  // partners of one particle during a build
+    std::vector<double> x_ref_, y_ref_;  // owned-grain positions at the last rebuild
+    struct Chunk {                       // one thread's share of a list build
+        PairList grain, wall;
+        std::vector<std::uint32_t> found;  // partners of one particle
+    };
+    std::vector<Chunk> chunks_;
     std::int64_t rebuilds_ = 0;
 };
 

@@ -32,10 +32,8 @@ void Trajectories::record(const Simulation& sim) {
     if (every_ <= 0 || sim.step_count() % every_ != 0) return;
     const Particles& p = sim.particles();
     const ParticleTable table = particles_to_table(p, length_m_);
-    ids_.resize(p.n_local());
-    for (std::size_t k = 0; k < p.n_local(); ++k) {
-        ids_[k] = k < p.n_grains ? p.id[k] : static_cast<std::uint32_t>(k);
-    }
+    ids_.resize(p.n_local());  // the table lists grains by identity, then the walls
+    for (std::size_t k = 0; k < p.n_local(); ++k) ids_[k] = static_cast<std::uint32_t>(k);
     if (vtk_) vtk_->write_frame(sim.step_count(), sim.time_s(), table, ids_);
     if (dump_) dump_->write_frame(sim.step_count(), table, ids_, 0.0, length_m_, 0.0, width_m_);
 }

@@ -1,0 +1,102 @@
+#include "neighbor/slab_partition.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace granpipe {
+
+std::size_t slab_count(std::size_t n_grains, double length_m, double reach_m,
+                       std::size_t grains_per_slab) {
+    const std::size_t by_grains = grains_per_slab == 0 ? 1 : n_grains / grains_per_slab;
+    const auto by_width = static_cast<std::size_t>(std::floor(length_m / reach_m));
+    const std::size_t s = std::min(by_grains, by_width);
+    return s < 2 ? 1 : s;
+}
+
+namespace {
+
+/// Sort key of a grain: 2 * slab, + 1 unless it is a front grain.
+inline std::uint32_t slab_key(double x, std::size_t slabs, double width_m, double reach_m) {
+    const std::size_t s = slab_of(x, width_m, slabs);
+    const bool front = x - static_cast<double>(s) * width_m < reach_m;
+    return static_cast<std::uint32_t>(2 * s + (front ? 0 : 1));
+}
+
+}  // namespace
+
+bool slab_sort_order(std::span<const double> x, std::size_t n, std::size_t slabs, double width_m,
+                     double reach_m, std::vector<std::uint32_t>& order,
+                     std::vector<std::uint32_t>& scratch) {
+    order.clear();
+    if (slabs < 2) return false;
+    // Counting sort over the 2 S keys (stable: increasing index within a key).
+    std::vector<std::uint32_t>& start = scratch;
+    start.assign(2 * slabs + 1, 0);
+    bool sorted = true;
+    std::uint32_t previous = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::uint32_t key = slab_key(x[i], slabs, width_m, reach_m);
+        sorted = sorted && key >= previous;
+        previous = key;
+        ++start[key + 1];
+    }
+    if (sorted) return false;
+    for (std::size_t k = 0; k < 2 * slabs; ++k) start[k + 1] += start[k];
+    order.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        order[start[slab_key(x[i], slabs, width_m, reach_m)]++] = static_cast<std::uint32_t>(i);
+    }
+    return true;
+}
+
+void build_slab_ranges(SlabPartition& sp, std::span<const double> x, std::size_t n_grains,
+                       std::size_t slabs, double width_m, double reach_m,
+                       const PairList& grain_pairs, const PairList& wall_pairs) {
+    sp.width_m = width_m;
+    sp.grain_begin.assign(slabs + 1, 0);
+    sp.front_end.assign(slabs, static_cast<std::uint32_t>(n_grains));
+    if (slabs > 1) {
+        std::size_t i = 0;
+        for (std::size_t s = 0; s < slabs; ++s) {
+            sp.grain_begin[s] = static_cast<std::uint32_t>(i);
+            while (i < n_grains && slab_key(x[i], slabs, width_m, reach_m) == 2 * s) ++i;
+            sp.front_end[s] = static_cast<std::uint32_t>(i);
+            while (i < n_grains && slab_key(x[i], slabs, width_m, reach_m) == 2 * s + 1) ++i;
+        }
+        if (i != n_grains) throw std::logic_error("slab ranges: grains are not in slab order");
+    }
+    sp.grain_begin[slabs] = static_cast<std::uint32_t>(n_grains);
+
+    auto first_pair_of = [](const PairList& list, std::uint32_t grain) {
+        return static_cast<std::uint32_t>(std::lower_bound(list.i.begin(), list.i.end(), grain) -
+                                          list.i.begin());
+    };
+    sp.pair_begin.assign(slabs + 1, 0);
+    sp.wall_pair_begin.assign(slabs + 1, 0);
+    for (std::size_t s = 0; s < slabs; ++s) {
+        sp.pair_begin[s] = first_pair_of(grain_pairs, sp.grain_begin[s]);
+        sp.wall_pair_begin[s] = first_pair_of(wall_pairs, sp.grain_begin[s]);
+    }
+    sp.pair_begin[slabs] = static_cast<std::uint32_t>(grain_pairs.size());
+    sp.wall_pair_begin[slabs] = static_cast<std::uint32_t>(wall_pairs.size());
+
+    sp.cross_begin.assign(slabs + 1, 0);
+    for (std::size_t s = 1; s < slabs; ++s) {
+        sp.cross_begin[s + 1] = sp.cross_begin[s] + (sp.front_end[s] - sp.grain_begin[s]);
+    }
+    // The invariant the force sum relies on.
+    for (std::size_t s = 0; s < slabs; ++s) {
+        const std::uint32_t own_end = sp.grain_begin[s + 1];
+        const std::uint32_t next_front = s + 1 < slabs ? sp.front_end[s + 1] : own_end;
+        for (std::uint32_t k = sp.pair_begin[s]; k < sp.pair_begin[s + 1]; ++k) {
+            const std::uint32_t j = grain_pairs.j[k];
+            const bool ok = j < own_end || j >= n_grains || j < next_front;
+            if (!ok || grain_pairs.i[k] < sp.grain_begin[s]) {
+                throw std::logic_error("slab ranges: a pair reaches beyond the next slab's front");
+            }
+        }
+    }
+}
+
+}  // namespace granpipe
