@@ -80,6 +80,22 @@ TEST(CliRun, ResumedRunEqualsUninterruptedRun) {
          "trajectory/trajectory.pvd", "trajectory/trajectory_0000020000.vtp"});
 }
 
+TEST(CliRun, ResumedLongPipeEqualsUninterruptedRun) {
+    // 12,000 grains in a pipe 20 times the paper's: several slabs, grains sorted into them
+    // at every rebuild and resumed in that order; the outputs list grains by identity.
+    ScratchDir dir;
+    const std::string opts =
+        " --set grains.count=12000 --set pipe.length_m=133.2 --set grains.transverse_speed_m_s=1"
+        " --set output.checkpoint_every=1500 --set output.snapshot_every=3000";
+    ASSERT_EQ(run_cli("run --steps 3000 --out full" + opts + kQuick, dir.path()).status, 0);
+    ASSERT_EQ(run_cli("run --steps 1700 --out part" + opts + kQuick, dir.path()).status, 0);
+    const CliResult r = run_cli("run --resume part --steps 3000" + kQuick, dir.path());
+    ASSERT_EQ(r.status, 0) << r.output;
+    expect_same_files(dir / "full", dir / "part",
+                      {"energies.csv", "density.csv", "final.csv", "checkpoint.bin",
+                       "snapshots/step_0000003000.csv"});
+}
+
 TEST(CliRun, SigintLeavesACheckpointFromWhichTheRunCompletes) {
     ScratchDir dir;
     const pid_t child = fork();

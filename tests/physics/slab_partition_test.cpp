@@ -173,29 +173,53 @@ TEST(SlabPartition, ForcesEqualThePlainLoop) {
 }
 
 TEST(SlabPartition, SlabCountDoesNotChangeThePhysics) {
-    // One slab against six: the same grains (by identity) in the same place to round-off
-    // after 1,000 steps of collisions.
+    // One slab (never sorted) against 30 (sorted at the start and again whenever grains
+    // overtake each other across a slab front): the same grains, by identity, in the same
+    // state to round-off after 1,000 steps of collisions. The grains stream along the axis
+    // at 1 to 3 m/s: those that cross the seam x = L move from the last slab to the first,
+    // so the store is reordered during the run, motion history included.
     const Config c = long_pipe();
-    Simulation one = make(c, std::size_t{1} << 30), six = make(c, 1000, true);
-    one.run(1000);
-    six.run(1000);
+    Particles p = generate_particles(c);
+    Random rng(3);
+    for (std::size_t i = 0; i < p.n_grains; ++i) p.vx[i] = 2.0 + rng.uniform(-1.0, 1.0);
+    SimulationParams params = simulation_params(c);
+    params.grains_per_slab = std::size_t{1} << 30;
+    Simulation one(p, params);
+    params.grains_per_slab = 200;
+    Simulation many(p, params);
+    int reorders = 0;
+    for (int step = 0; step < 1000; ++step) {
+        one.step();
+        const std::int64_t rebuilds = many.neighbors().rebuilds();
+        many.step();
+        reorders +=
+            rebuilds != many.neighbors().rebuilds() && !many.neighbors().last_order().empty();
+    }
     ASSERT_EQ(one.neighbors().slabs().count(), 1u);
-    ASSERT_EQ(six.neighbors().slabs().count(), 6u);
+    ASSERT_EQ(many.neighbors().slabs().count(), 30u);
+    EXPECT_GE(reorders, 2) << "the run should reorder the store during the run";
     const ParticleTable ta = particles_to_table(one.particles(), c.pipe.length_m);
-    const ParticleTable tb = particles_to_table(six.particles(), c.pipe.length_m);
-    double dx = 0.0, dv = 0.0;
+    const ParticleTable tb = particles_to_table(many.particles(), c.pipe.length_m);
+    double dx = 0.0, dv = 0.0, dangle = 0.0;
     for (std::size_t k = 0; k < ta.size(); ++k) {
         ASSERT_EQ(ta[k].radius, tb[k].radius) << "row " << k << " is not the same grain";
         double d = std::abs(ta[k].x - tb[k].x);
         d = std::min(d, c.pipe.length_m - d);
         dx = std::max({dx, d, std::abs(ta[k].y - tb[k].y)});
-        dv = std::max({dv, std::abs(ta[k].vx - tb[k].vx), std::abs(ta[k].vy - tb[k].vy)});
+        dv = std::max({dv, std::abs(ta[k].vx - tb[k].vx), std::abs(ta[k].vy - tb[k].vy),
+                       std::abs(ta[k].omega - tb[k].omega) * ta[k].radius});
+        dangle = std::max(dangle, std::abs(ta[k].angle - tb[k].angle));
     }
-    std::printf("1 vs 6 slabs after 1000 steps: |dx| <= %.3g m, |dv| <= %.3g m/s\n", dx, dv);
+    std::printf(
+        "1 vs 30 slabs after 1000 steps (%d reorders): |dx| <= %.3g m, |dv| <= %.3g m/s, "
+        "|d angle| <= %.3g rad\n",
+        reorders, dx, dv, dangle);
     EXPECT_LT(dx, 1e-10);
     EXPECT_LT(dv, 1e-7);
-    const Energies ea = compute_energies(one.particles()), eb = compute_energies(six.particles());
+    EXPECT_LT(dangle, 1e-7);
+    const Energies ea = compute_energies(one.particles()), eb = compute_energies(many.particles());
     EXPECT_NEAR(ea.kinetic, eb.kinetic, 1e-9 * ea.kinetic);
+    EXPECT_NEAR(ea.rotational, eb.rotational, 1e-9 * ea.rotational);
 }
 
 TEST(SlabPartition, TableListsGrainsByIdentity) {
