@@ -258,19 +258,33 @@ std::size_t first_slab_of_thread(const SlabPartition& sp, std::size_t t, std::si
     return static_cast<std::size_t>(it - sp.grain_begin.begin());
 }
 
+// Slab s's sums are final once slab s - 1 (its cross slots) and s itself are done, and
+// its positions are read by no later slab (slab s - 1 reads s's front grains, the last
+// slab reads ghost copies, not slab 0). So each thread sums its slabs in order and hands
+// each one to `done` right after, except its first slab, which waits for the thread
+// below (a barrier); slab 0 waits for the last slab (the ghosts).
 template <bool kInfiniteWallMass>
-void all_slabs(Particles& p, const NeighborList& neighbors, const ForceFieldParams& params) {
+void all_slabs(Particles& p, const NeighborList& neighbors, const ForceFieldParams& params,
+               const SlabDone& done) {
     const SlabPartition& sp = neighbors.slabs();
     const std::size_t slabs = sp.count();
     CrossSums& cross = cross_sums();
     cross.fx.resize(sp.cross_size());
     cross.fy.resize(sp.cross_size());
     cross.torque.resize(sp.cross_size());
-    if (slabs == 1 || p.n_grains < kParallelMinElements || omp_get_max_threads() == 1) {
-        for (std::size_t s = 0; s < slabs; ++s) {
+    auto finish = [&](std::size_t s) {
+        slab_complete(s, p, neighbors, cross);
+        if (done) done(sp.grain_begin[s], sp.grain_begin[s + 1]);
+    };
+    auto own_slabs = [&](std::size_t sb, std::size_t se) {
+        for (std::size_t s = sb; s < se; ++s) {
             slab_contacts<kInfiniteWallMass>(s, p, neighbors, params, cross);
+            if (s > sb) finish(s);
         }
-        for (std::size_t s = 0; s < slabs; ++s) slab_complete(s, p, neighbors, cross);
+    };
+    if (slabs == 1 || p.n_grains < kParallelMinElements || omp_get_max_threads() == 1) {
+        own_slabs(0, slabs);
+        finish(0);
         return;
     }
 #pragma omp parallel
@@ -279,11 +293,9 @@ void all_slabs(Particles& p, const NeighborList& neighbors, const ForceFieldPara
         const auto t = static_cast<std::size_t>(omp_get_thread_num());
         const std::size_t sb = first_slab_of_thread(sp, t, threads);
         const std::size_t se = first_slab_of_thread(sp, t + 1, threads);
-        for (std::size_t s = sb; s < se; ++s) {
-            slab_contacts<kInfiniteWallMass>(s, p, neighbors, params, cross);
-        }
+        own_slabs(sb, se);
 #pragma omp barrier
-        for (std::size_t s = sb; s < se; ++s) slab_complete(s, p, neighbors, cross);
+        if (sb < se) finish(sb);
     }
 }
 
@@ -303,13 +315,13 @@ void compute_forces_reference(Particles& p, const NeighborList& neighbors,
 }
 
 void compute_forces(Particles& p, const NeighborList& neighbors, const ForceFieldParams& params,
-                    bool walls_zeroed) {
+                    bool walls_zeroed, const SlabDone& done) {
     // Wall grains and their images never move and sum nothing: zero, as in the reference.
     if (!walls_zeroed) zero_forces(p, p.n_grains, p.grain_ghost_begin());
     if (params.wall_mass_infinite) {
-        all_slabs<true>(p, neighbors, params);
+        all_slabs<true>(p, neighbors, params, done);
     } else {
-        all_slabs<false>(p, neighbors, params);
+        all_slabs<false>(p, neighbors, params, done);
     }
 }
 

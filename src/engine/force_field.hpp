@@ -2,6 +2,9 @@
 // grain-wall-grain contacts, flat walls. Evaluated from the current (predicted) state.
 #pragma once
 
+#include <cstddef>
+#include <functional>
+
 #include "neighbor/neighbor_list.hpp"
 #include "physics/contact_law.hpp"
 #include "state/particles.hpp"
@@ -25,8 +28,13 @@ struct ForceFieldParams {
 /// Summed slab by slab (neighbor/slab_partition.hpp), in parallel (OpenMP) for large
 /// systems; the result is bit-identical for any thread count, and to
 /// compute_forces_reference when the system is a single slab.
+/// done, when given, is called once per slab with its owned grains [begin, end), on the
+/// thread that summed the slab, as soon as their forces are final and nothing else of the
+/// call will read them: a step can finish grains slab by slab while they are in cache
+/// (engine/simulation.cpp). It may change those grains' positions and velocities.
+using SlabDone = std::function<void(std::size_t begin, std::size_t end)>;
 void compute_forces(Particles& p, const NeighborList& neighbors, const ForceFieldParams& params,
-                    bool walls_zeroed = false);
+                    bool walls_zeroed = false, const SlabDone& done = {});
 
 /// The plain serial loops (scatter into both partners of a pair, in list order): the
 /// oracle of compute_forces in tests and microbenchmarks. Equal to compute_forces to the

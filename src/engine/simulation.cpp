@@ -1,6 +1,7 @@
 #include "engine/simulation.hpp"
 
 #include <algorithm>
+#include <atomic>
 
 #include "integrate/gear.hpp"
 #include "integrate/velocity_verlet.hpp"
@@ -66,6 +67,7 @@ void Simulation::stage_prediction() {
     copy(p.omega, staged_.omega);
     integrator_->predict_staged(p, staged_);
     staged_valid_ = true;
+    moved_known_ = false;  // the lists check this prediction themselves
 }
 
 void Simulation::step() {
@@ -92,7 +94,8 @@ void Simulation::step() {
     p.vy.swap(staged_.vy);
     p.omega.swap(staged_.omega);
     staged_valid_ = false;
-    if (neighbors_.update(p) && !neighbors_.last_order().empty()) {
+    const bool* moved = moved_known_ ? &moved_ : nullptr;
+    if (neighbors_.update(p, moved) && !neighbors_.last_order().empty()) {
         // The rebuild sorted the grains into slabs; the corrected velocities and positions
         // kept in staged_ follow them.
         for (std::vector<double>* a :
@@ -100,9 +103,19 @@ void Simulation::step() {
             reorder_array(*a, neighbors_.last_order(), reorder_scratch_);
         }
     }
-    compute_forces(p, neighbors_, params_.forces, wall_forces_zero_);
+    // Each slab is corrected and predicted as soon as its forces are final (while it is in
+    // cache), and its prediction checked against the lists' skin for the next step.
+    std::atomic<bool> moved_next{false};
+    compute_forces(p, neighbors_, params_.forces, wall_forces_zero_,
+                   [&](std::size_t b, std::size_t e) {
+                       integrator_->correct_and_predict_range(p, staged_, b, e);
+                       if (neighbors_.moved_beyond_skin(staged_.x.data(), staged_.y.data(), b, e)) {
+                           moved_next.store(true, std::memory_order_relaxed);
+                       }
+                   });
     wall_forces_zero_ = true;
-    integrator_->correct_and_predict(p, staged_);
+    moved_ = moved_next.load(std::memory_order_relaxed);
+    moved_known_ = true;
     staged_valid_ = true;
     ++step_;
 }

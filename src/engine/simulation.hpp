@@ -78,6 +78,8 @@ class Simulation {
     StagedMotion staged_;  // next step's predicted x, y, vx, vy, omega (fused Gear)
     std::vector<double> reorder_scratch_;
     bool staged_valid_ = false;      // staged_ holds the prediction from the current store
+    bool moved_known_ = false;       // moved_ answers moved_beyond_skin for staged_ (the sweep)
+    bool moved_ = false;
     bool wall_forces_zero_ = false;  // wall entries of fx, fy, torque are zero (force_field)
 };
 

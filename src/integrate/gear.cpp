@@ -207,17 +207,22 @@ void GearIntegrator::predict_staged(const Particles& p, StagedMotion& out) const
     });
 }
 
-void GearIntegrator::correct_and_predict(Particles& p, StagedMotion& history) const {
+void GearIntegrator::correct_and_predict_range(Particles& p, StagedMotion& history,
+                                               std::size_t b, std::size_t e) const {
     const double t[6] = {1.0, t1_, t2_, t3_, t4_, t5_};
+    fused_coordinate(b, e, t, cp_.data(), p.fx.data(), p.inv_mass.data(), p.x.data(), p.vx.data(),
+                     p.ax.data(), p.x3.data(), p.x4.data(), p.x5.data(), history.x.data(),
+                     history.vx.data());
+    fused_coordinate(b, e, t, cp_.data(), p.fy.data(), p.inv_mass.data(), p.y.data(), p.vy.data(),
+                     p.ay.data(), p.y3.data(), p.y4.data(), p.y5.data(), history.y.data(),
+                     history.vy.data());
+    fused_rotation(b, e, t, cr_.data(), p.torque.data(), p.inv_inertia.data(), p.angle.data(),
+                   p.omega.data(), p.alpha.data(), p.angle3.data(), history.omega.data());
+}
+
+void GearIntegrator::correct_and_predict(Particles& p, StagedMotion& history) const {
     parallel_range(p.n_grains, [&](std::size_t b, std::size_t e) {
-        fused_coordinate(b, e, t, cp_.data(), p.fx.data(), p.inv_mass.data(), p.x.data(),
-                         p.vx.data(), p.ax.data(), p.x3.data(), p.x4.data(), p.x5.data(),
-                         history.x.data(), history.vx.data());
-        fused_coordinate(b, e, t, cp_.data(), p.fy.data(), p.inv_mass.data(), p.y.data(),
-                         p.vy.data(), p.ay.data(), p.y3.data(), p.y4.data(), p.y5.data(),
-                         history.y.data(), history.vy.data());
-        fused_rotation(b, e, t, cr_.data(), p.torque.data(), p.inv_inertia.data(), p.angle.data(),
-                       p.omega.data(), p.alpha.data(), p.angle3.data(), history.omega.data());
+        correct_and_predict_range(p, history, b, e);
     });
 }
 

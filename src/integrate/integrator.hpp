@@ -7,6 +7,7 @@
 // for observers. engine/simulation.cpp swaps the staged arrays in at the next step.
 #pragma once
 
+#include <cstddef>
 #include <vector>
 
 #include "state/particles.hpp"
@@ -41,6 +42,10 @@ class Integrator {
     /// last corrected state. Finishes the step in p (exactly the bits of predict then
     /// correct) and writes the next step's prediction to `history`.
     virtual void correct_and_predict(Particles& /*p*/, StagedMotion& /*history*/) const {}
+    /// The same for the owned grains [b, e) only, on the calling thread (a sweep that
+    /// finishes the step slab by slab, engine/simulation.cpp).
+    virtual void correct_and_predict_range(Particles& /*p*/, StagedMotion& /*history*/,
+                                           std::size_t /*b*/, std::size_t /*e*/) const {}
 };
 
 }  // namespace granpipe

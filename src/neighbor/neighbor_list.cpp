@@ -65,21 +65,26 @@ void copy_to_ghosts(std::size_t b, std::size_t e, const std::uint32_t* __restric
 
 }  // namespace
 
+bool NeighborList::moved_beyond_skin(const double* x, const double* y, std::size_t b,
+                                     std::size_t e) const {
+    const double limit2 = 0.25 * skin_ * skin_;
+    return any_moved_beyond(x + b, y + b, x_ref_.data() + b, y_ref_.data() + b, e - b, limit2);
+}
+
 bool NeighborList::needs_rebuild(const Particles& p) const {
     if (x_ref_.size() != p.n_grains) return true;
-    const double limit2 = 0.25 * skin_ * skin_;
     std::atomic<bool> moved{false};
     parallel_range(p.n_grains, [&](std::size_t b, std::size_t e) {
-        if (any_moved_beyond(p.x.data() + b, p.y.data() + b, x_ref_.data() + b, y_ref_.data() + b,
-                             e - b, limit2)) {
+        if (moved_beyond_skin(p.x.data(), p.y.data(), b, e)) {
             moved.store(true, std::memory_order_relaxed);
         }
     });
     return moved.load(std::memory_order_relaxed);
 }
 
-bool NeighborList::update(Particles& p) {
-    if (needs_rebuild(p)) {
+bool NeighborList::update(Particles& p, const bool* moved) {
+    const bool stale = x_ref_.size() != p.n_grains || (moved ? *moved : needs_rebuild(p));
+    if (stale) {
         rebuild(p);
         return true;
     }

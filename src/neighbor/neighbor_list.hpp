@@ -34,8 +34,13 @@ class NeighborList {
     void setup_walls(Particles& p);
 
     /// After the particles moved (the predictor): rebuilds if needed, else refreshes the
-    /// ghosts. Returns true when it rebuilt.
-    bool update(Particles& p);
+    /// ghosts. Returns true when it rebuilt. moved, when given, is the caller's answer of
+    /// moved_beyond_skin for every grain at these positions (computed while it wrote
+    /// them), which saves the scan.
+    bool update(Particles& p, const bool* moved = nullptr);
+    /// True when one of the grains [b, e) at (x[i], y[i]) is more than skin / 2 from its
+    /// position at the last rebuild: the lists would be stale.
+    bool moved_beyond_skin(const double* x, const double* y, std::size_t b, std::size_t e) const;
     /// Unconditional rebuild at the current positions.
     void rebuild(Particles& p);
     /// Rebuild from saved reference positions (a restart): the same lists, pair order and
