@@ -1,7 +1,6 @@
 #include "engine/simulation.hpp"
 
 #include <algorithm>
-#include <atomic>
 
 #include "integrate/gear.hpp"
 #include "integrate/velocity_verlet.hpp"
@@ -67,7 +66,7 @@ void Simulation::stage_prediction() {
     copy(p.omega, staged_.omega);
     integrator_->predict_staged(p, staged_);
     staged_valid_ = true;
-    moved_known_ = false;  // the lists check this prediction themselves
+    moves_known_ = false;  // the lists check this prediction themselves
 }
 
 void Simulation::step() {
@@ -94,8 +93,8 @@ void Simulation::step() {
     p.vy.swap(staged_.vy);
     p.omega.swap(staged_.omega);
     staged_valid_ = false;
-    const bool* moved = moved_known_ ? &moved_ : nullptr;
-    if (neighbors_.update(p, moved) && !neighbors_.last_order().empty()) {
+    if (neighbors_.update(p, moves_known_ ? &moves_ : nullptr) &&
+        !neighbors_.last_order().empty()) {
         // The rebuild sorted the grains into slabs; the corrected velocities and positions
         // kept in staged_ follow them.
         for (std::vector<double>* a :
@@ -104,18 +103,22 @@ void Simulation::step() {
         }
     }
     // Each slab is corrected and predicted as soon as its forces are final (while it is in
-    // cache), and its prediction checked against the lists' skin for the next step.
-    std::atomic<bool> moved_next{false};
-    compute_forces(p, neighbors_, params_.forces, wall_forces_zero_,
-                   [&](std::size_t b, std::size_t e) {
-                       integrator_->correct_and_predict_range(p, staged_, b, e);
-                       if (neighbors_.moved_beyond_skin(staged_.x.data(), staged_.y.data(), b, e)) {
-                           moved_next.store(true, std::memory_order_relaxed);
-                       }
-                   });
+    // cache), and the displacement of its prediction bounded for the next step's lists.
+    const std::size_t slabs = neighbors_.slabs().count();
+    slab_moves_.assign(slabs, DisplacementBounds{});
+    const std::uint32_t* slab_begin = neighbors_.slabs().grain_begin.data();
+    compute_forces(
+        p, neighbors_, params_.forces, wall_forces_zero_, [&](std::size_t b, std::size_t e) {
+            integrator_->correct_and_predict_range(p, staged_, b, e);
+            const auto s = static_cast<std::size_t>(
+                std::upper_bound(slab_begin, slab_begin + slabs + 1, b) - slab_begin - 1);
+            slab_moves_[s] =
+                neighbors_.displacement_since_rebuild(staged_.x.data(), staged_.y.data(), b, e);
+        });
     wall_forces_zero_ = true;
-    moved_ = moved_next.load(std::memory_order_relaxed);
-    moved_known_ = true;
+    moves_ = DisplacementBounds{};
+    for (const DisplacementBounds& d : slab_moves_) moves_.merge(d);
+    moves_known_ = true;
     staged_valid_ = true;
     ++step_;
 }

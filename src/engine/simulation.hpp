@@ -77,9 +77,10 @@ class Simulation {
     std::int64_t step_ = 0;
     StagedMotion staged_;  // next step's predicted x, y, vx, vy, omega (fused Gear)
     std::vector<double> reorder_scratch_;
-    bool staged_valid_ = false;      // staged_ holds the prediction from the current store
-    bool moved_known_ = false;       // moved_ answers moved_beyond_skin for staged_ (the sweep)
-    bool moved_ = false;
+    bool staged_valid_ = false;  // staged_ holds the prediction from the current store
+    bool moves_known_ = false;   // moves_ bounds the displacements of staged_ (the sweep)
+    DisplacementBounds moves_;
+    std::vector<DisplacementBounds> slab_moves_;  // per slab, merged into moves_
     bool wall_forces_zero_ = false;  // wall entries of fx, fy, torque are zero (force_field)
 };
 

@@ -207,8 +207,8 @@ void GearIntegrator::predict_staged(const Particles& p, StagedMotion& out) const
     });
 }
 
-void GearIntegrator::correct_and_predict_range(Particles& p, StagedMotion& history,
-                                               std::size_t b, std::size_t e) const {
+void GearIntegrator::correct_and_predict_range(Particles& p, StagedMotion& history, std::size_t b,
+                                               std::size_t e) const {
     const double t[6] = {1.0, t1_, t2_, t3_, t4_, t5_};
     fused_coordinate(b, e, t, cp_.data(), p.fx.data(), p.inv_mass.data(), p.x.data(), p.vx.data(),
                      p.ax.data(), p.x3.data(), p.x4.data(), p.x5.data(), history.x.data(),

@@ -33,22 +33,6 @@ void NeighborList::setup_walls(Particles& p) {
 
 namespace {
 
-/// True when some (x[i] - xr[i])^2 + (y[i] - yr[i])^2 exceeds limit2, i < n: an OR of
-/// comparisons (the same decision as max > limit, NaN included), which the compiler
-/// vectorises; a max reduction it does not.
-GRANPIPE_VECTOR_CLONES
-bool any_moved_beyond(const double* __restrict x, const double* __restrict y,
-                      const double* __restrict xr, const double* __restrict yr, std::size_t n,
-                      double limit2) {
-    int exceeded = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-        const double dx = x[i] - xr[i];
-        const double dy = y[i] - yr[i];
-        exceeded |= dx * dx + dy * dy > limit2 ? 1 : 0;
-    }
-    return exceeded != 0;
-}
-
 /// Positions and velocities of the grain ghosts [b, e) from their originals.
 GRANPIPE_VECTOR_CLONES
 void copy_to_ghosts(std::size_t b, std::size_t e, const std::uint32_t* __restrict owner,
@@ -65,25 +49,26 @@ void copy_to_ghosts(std::size_t b, std::size_t e, const std::uint32_t* __restric
 
 }  // namespace
 
-bool NeighborList::moved_beyond_skin(const double* x, const double* y, std::size_t b,
-                                     std::size_t e) const {
-    const double limit2 = 0.25 * skin_ * skin_;
-    return any_moved_beyond(x + b, y + b, x_ref_.data() + b, y_ref_.data() + b, e - b, limit2);
+DisplacementBounds NeighborList::displacement_since_rebuild(const double* x, const double* y,
+                                                            std::size_t b, std::size_t e) const {
+    return displacement_bounds(x + b, y + b, x_ref_.data() + b, y_ref_.data() + b, e - b);
 }
 
 bool NeighborList::needs_rebuild(const Particles& p) const {
     if (x_ref_.size() != p.n_grains) return true;
-    std::atomic<bool> moved{false};
+    std::vector<DisplacementBounds> part(static_cast<std::size_t>(omp_get_max_threads()));
+    std::atomic<std::size_t> used{0};
     parallel_range(p.n_grains, [&](std::size_t b, std::size_t e) {
-        if (moved_beyond_skin(p.x.data(), p.y.data(), b, e)) {
-            moved.store(true, std::memory_order_relaxed);
-        }
+        part[used.fetch_add(1)] = displacement_since_rebuild(p.x.data(), p.y.data(), b, e);
     });
-    return moved.load(std::memory_order_relaxed);
+    DisplacementBounds all;
+    for (const DisplacementBounds& d : part) all.merge(d);  // exact in any order
+    return all.stale(skin_);
 }
 
-bool NeighborList::update(Particles& p, const bool* moved) {
-    const bool stale = x_ref_.size() != p.n_grains || (moved ? *moved : needs_rebuild(p));
+bool NeighborList::update(Particles& p, const DisplacementBounds* known) {
+    const bool stale =
+        x_ref_.size() != p.n_grains || (known ? known->stale(skin_) : needs_rebuild(p));
     if (stale) {
         rebuild(p);
         return true;

@@ -6,8 +6,9 @@
 // closer than r_i + r_j + skin, each exactly once:
 //   grain pairs: owned grain i with owned grain j > i, or with any grain ghost;
 //   wall pairs:  owned grain with wall grain or wall ghost; grain ghost with wall grain.
-// Between rebuilds, ghosts follow their originals and the lists stay valid until some
-// grain has moved more than skin / 2 since the last rebuild.
+// Between rebuilds, ghosts follow their originals and the lists stay valid while the
+// grains' displacements since the rebuild stay within the bounds of
+// neighbor/displacement_bounds.hpp (relative to the walls and to each other).
 #pragma once
 
 #include <cstddef>
@@ -17,6 +18,7 @@
 #include <vector>
 
 #include "neighbor/cell_grid.hpp"
+#include "neighbor/displacement_bounds.hpp"
 #include "neighbor/pair_list.hpp"
 #include "neighbor/slab_partition.hpp"
 #include "state/grain_order.hpp"
@@ -33,14 +35,15 @@ class NeighborList {
     /// Makes the static ghosts of the wall grains. Call once, before the first rebuild.
     void setup_walls(Particles& p);
 
-    /// After the particles moved (the predictor): rebuilds if needed, else refreshes the
-    /// ghosts. Returns true when it rebuilt. moved, when given, is the caller's answer of
-    /// moved_beyond_skin for every grain at these positions (computed while it wrote
-    /// them), which saves the scan.
-    bool update(Particles& p, const bool* moved = nullptr);
-    /// True when one of the grains [b, e) at (x[i], y[i]) is more than skin / 2 from its
-    /// position at the last rebuild: the lists would be stale.
-    bool moved_beyond_skin(const double* x, const double* y, std::size_t b, std::size_t e) const;
+    /// After the particles moved (the predictor): rebuilds if the lists are stale
+    /// (neighbor/displacement_bounds.hpp), else refreshes the ghosts. Returns true when it
+    /// rebuilt. known, when given, holds the bounds of every grain's displacement at these
+    /// positions (the caller computed them while it wrote the positions), saving the scan.
+    bool update(Particles& p, const DisplacementBounds* known = nullptr);
+    /// Bounds of the displacements of the grains [b, e) at (x[i], y[i]) since the last
+    /// rebuild.
+    DisplacementBounds displacement_since_rebuild(const double* x, const double* y, std::size_t b,
+                                                  std::size_t e) const;
     /// Unconditional rebuild at the current positions.
     void rebuild(Particles& p);
     /// Rebuild from saved reference positions (a restart): the same lists, pair order and

@@ -3,7 +3,8 @@
 # neighbour search). See docs/verification.md for each oracle, tolerance and the
 # numbers measured. Helpers: support/*.hpp (header-only).
 set(physics_unit_tests free_fall collision rolling contact_law conservation
-    integrator_order neighbor_oracle geometry determinism slab_partition)
+    integrator_order neighbor_oracle geometry determinism slab_partition
+    displacement_bounds)
 foreach(t ${physics_unit_tests})
   granpipe_test(physics_${t}_test SOURCES ${t}_test.cpp LIBS granpipe_engine fmt::fmt LABELS unit)
 endforeach()
