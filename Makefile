@@ -6,18 +6,19 @@ ASAN_BUILD ?= build-asan
 JOBS       ?= $(shell nproc)
 STEPS      ?=
 CMAKE_FLAGS ?=
+EXTRA_PACKAGES ?=
 
 # Debian 12 packages the build needs (see README.md, "Dependencies").
 DEB_PACKAGES := g++ cmake make pkg-config libtomlplusplus-dev libcli11-dev libfmt-dev \
   nlohmann-json3-dev libcairo2-dev libplplot-dev plplot-driver-cairo libfftw3-dev \
   libgsl-dev libgtest-dev libgmock-dev libbenchmark-dev ffmpeg
 
-.PHONY: all deps build run test asan validate bench reproduce format clean
+.PHONY: all deps build run test asan validate bench bench-lammps reproduce format clean
 
 all: build
 
 deps:
-	@missing=""; for p in $(DEB_PACKAGES); do \
+	@missing=""; for p in $(DEB_PACKAGES) $(EXTRA_PACKAGES); do \
 	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
 	done; \
 	if [ -n "$$missing" ]; then \
@@ -57,6 +58,12 @@ validate: build
 
 bench: build
 	./$(BUILD)/granpipe bench
+
+# granpipe against LAMMPS (Debian's lammps, GRANULAR package) on the same systems, one
+# core each (docs/performance.md, "Against LAMMPS"); installs lammps if missing.
+bench-lammps:
+	$(MAKE) build EXTRA_PACKAGES=lammps
+	BUILD=$(BUILD) bench/lammps/compare.sh
 
 # The measurements of docs/reproduction.md (about 5 minutes on 2 cores) into repro/.
 REPRO ?= repro
