@@ -249,13 +249,16 @@ void slab_complete(std::size_t s, Particles& p, const NeighborList& neighbors,
     }
 }
 
-/// The first slab of thread t of `threads`: slabs shared out by their number of grains.
+/// The first slab of thread t of `threads`: slabs shared out by their number of grains,
+/// each cut at the slab boundary nearest to an equal share.
 std::size_t first_slab_of_thread(const SlabPartition& sp, std::size_t t, std::size_t threads) {
     const std::size_t slabs = sp.count();
     if (t >= threads) return slabs;
     const std::uint64_t target = static_cast<std::uint64_t>(sp.grain_begin[slabs]) * t / threads;
     const auto it = std::lower_bound(sp.grain_begin.begin(), sp.grain_begin.end() - 1, target);
-    return static_cast<std::size_t>(it - sp.grain_begin.begin());
+    auto s = static_cast<std::size_t>(it - sp.grain_begin.begin());
+    if (s > 0 && (s == slabs || target - sp.grain_begin[s - 1] < sp.grain_begin[s] - target)) --s;
+    return s;
 }
 
 // Slab s's sums are final once slab s - 1 (its cross slots) and s itself are done, and
