@@ -3,8 +3,8 @@
 #pragma once
 
 #include <cstddef>
-#include <functional>
 
+#include "core/function_ref.hpp"
 #include "neighbor/neighbor_list.hpp"
 #include "physics/contact_law.hpp"
 #include "state/particles.hpp"
@@ -32,7 +32,7 @@ struct ForceFieldParams {
 /// thread that summed the slab, as soon as their forces are final and nothing else of the
 /// call will read them: a step can finish grains slab by slab while they are in cache
 /// (engine/simulation.cpp). It may change those grains' positions and velocities.
-using SlabDone = std::function<void(std::size_t begin, std::size_t end)>;
+using SlabDone = FunctionRef<void(std::size_t begin, std::size_t end)>;
 void compute_forces(Particles& p, const NeighborList& neighbors, const ForceFieldParams& params,
                     bool walls_zeroed = false, const SlabDone& done = {});
 

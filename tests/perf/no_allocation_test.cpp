@@ -1,0 +1,77 @@
+// The step loop allocates nothing: a step that does not rebuild the lists makes no call
+// to operator new, on one thread and on two, for the paper's system (one slab) and for a
+// long pipe of several slabs (the slab sweep). Rebuilds reuse their capacity too, but may
+// still grow it when the lists reach a new largest size, so they are not counted.
+// Global operator new is replaced in this executable only (not run under ASan).
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "engine/system_builder.hpp"
+
+namespace {
+std::atomic<long> g_allocations{0};
+}  // namespace
+
+void* operator new(std::size_t n) {
+    g_allocations.fetch_add(1, std::memory_order_relaxed);
+    if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
+    throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept {
+    std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+    std::free(p);
+}
+
+namespace granpipe {
+namespace {
+
+/// Steps `steps` times after `warmup` steps; returns the allocations made by steps that did
+/// not rebuild, and counts those steps in *plain.
+long allocations_outside_rebuilds(Simulation& sim, int warmup, int steps, int* plain) {
+    sim.run(warmup);
+    long total = 0;
+    *plain = 0;
+    for (int s = 0; s < steps; ++s) {
+        const std::int64_t rebuilds = sim.neighbors().rebuilds();
+        const long before = g_allocations.load();
+        sim.step();
+        const long made = g_allocations.load() - before;
+        if (sim.neighbors().rebuilds() == rebuilds) {
+            total += made;
+            ++*plain;
+        }
+    }
+    return total;
+}
+
+Config long_pipe() {
+    Config c;
+    c.grains.count = 12000;  // 5 slabs
+    c.pipe.length_m = 6.66 * 20;
+    c.grains.transverse_speed_m_s = 0.5;
+    return c;
+}
+
+TEST(NoAllocation, StepsWithoutRebuildAllocateNothing) {
+    const int saved = omp_get_max_threads();
+    for (const int threads : {1, 2}) {
+        omp_set_num_threads(threads);
+        for (const Config& c : {Config{}, long_pipe()}) {
+            Simulation sim = make_simulation(c);
+            int plain = 0;
+            const long made = allocations_outside_rebuilds(sim, 300, 600, &plain);
+            EXPECT_GT(plain, 300) << "most steps should not rebuild";
+            EXPECT_EQ(made, 0) << threads << " thread(s), " << c.grains.count << " grains";
+        }
+    }
+    omp_set_num_threads(saved);
+}
+
+}  // namespace
+}  // namespace granpipe
