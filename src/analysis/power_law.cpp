@@ -92,8 +92,15 @@ PowerLawFit fit_power_law(std::span<const double> data, const PowerLawFitParams&
         best.alpha = power_law_alpha_mle(tail, best.xmin);
         best.ks_distance = power_law_ks_distance(tail, best.alpha, best.xmin);
     } else {
+        std::vector<std::size_t> candidates;  // first index of each distinct value
         for (std::size_t k = 0; k + min_tail <= n; ++k) {
-            if (k > 0 && x[k] == x[k - 1]) continue;  // distinct values only
+            if (k == 0 || x[k] != x[k - 1]) candidates.push_back(k);
+        }
+        const std::size_t cap = params.max_xmin_candidates;
+        const std::size_t stride =
+            cap == 0 || candidates.size() <= cap ? 1 : (candidates.size() + cap - 1) / cap;
+        for (std::size_t c = 0; c < candidates.size(); c += stride) {
+            const std::size_t k = candidates[c];
             const double a = alpha_at(k);
             if (!std::isfinite(a)) continue;  // all tail values equal x_min
             const double d = ks_from_logs(lx, k, a, best.ks_distance);

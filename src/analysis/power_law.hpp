@@ -17,6 +17,13 @@ struct PowerLawFitParams {
     std::size_t min_tail = 50;
     /// If > 0, x_min is fixed to this value (no scan).
     double fixed_xmin = 0.0;
+    /// At most this many x_min candidates are scanned (0: all). Each candidate costs a KS
+    /// pass over its tail, so a scan over every distinct value is O(n^2), and the
+    /// bootstrap repeats it n_bootstrap times: 13,000 plug distances (a 60,000-grain run)
+    /// took minutes. Beyond the cap, candidates are every k-th distinct value by rank
+    /// (the smallest always included), so x_min is found to within n / cap ranks. Samples
+    /// with fewer candidates than the cap are scanned exactly as without it.
+    std::size_t max_xmin_candidates = 1000;
 };
 
 struct PowerLawFit {
@@ -31,7 +38,8 @@ struct PowerLawFit {
 
 /// Fits a continuous power law (CSN section 3). Non-positive values are ignored.
 /// x_min is scanned over the distinct data values leaving at least params.min_tail points
-/// in the tail; the one with the smallest KS distance wins (ties: the smaller x_min).
+/// in the tail (thinned to params.max_xmin_candidates); the one with the smallest KS
+/// distance wins (ties: the smaller x_min).
 /// Throws granpipe::InputError if fewer than params.min_tail positive values are given.
 PowerLawFit fit_power_law(std::span<const double> data, const PowerLawFitParams& params = {});
 

@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 #include "analysis/log_histogram.hpp"
+#include "analysis/power_law.hpp"
 #include "analysis/power_law_analysis.hpp"
 #include "core/error.hpp"
 #include "core/random.hpp"
@@ -42,6 +44,37 @@ TEST(PowerLaw, ParetoExponentRecoveredAndNotRejected) {
     EXPECT_NE(a.vs_exponential.favoured, "exponential");
     const nlohmann::json j = a;
     EXPECT_TRUE(j.contains("goodness_of_fit"));
+}
+
+TEST(PowerLaw, CappedXminScanIsExactForSmallSamplesAndCloseForLargeOnes) {
+    // Below the cap the scan is the full one, bit for bit.
+    const auto small = pareto(800, 2.5, 1.0, 5);
+    ga::PowerLawFitParams all, capped;
+    all.max_xmin_candidates = 0;
+    capped.max_xmin_candidates = 1000;
+    const ga::PowerLawFit fs_all = ga::fit_power_law(small, all);
+    const ga::PowerLawFit fs_cap = ga::fit_power_law(small, capped);
+    EXPECT_EQ(fs_all.xmin, fs_cap.xmin);
+    EXPECT_EQ(fs_all.alpha, fs_cap.alpha);
+    // Above it: a power law above x_min = 2 on top of uniform values below. The thinned
+    // scan finds x_min and alpha as well as the full one, within their errors.
+    granpipe::Random rng(9);
+    std::vector<double> big = pareto(12000, 2.5, 2.0, 7);
+    for (int i = 0; i < 8000; ++i) big.push_back(rng.uniform(0.5, 2.0));
+    capped.max_xmin_candidates = 200;
+    const ga::PowerLawFit fb_all = ga::fit_power_law(big, all);
+    const ga::PowerLawFit fb_cap = ga::fit_power_law(big, capped);
+    std::printf(
+        "full scan: x_min %.4g alpha %.4g +- %.2g KS %.4g; 200 candidates: x_min %.4g "
+        "alpha %.4g KS %.4g\n",
+        fb_all.xmin, fb_all.alpha, fb_all.alpha_error, fb_all.ks_distance, fb_cap.xmin,
+        fb_cap.alpha, fb_cap.ks_distance);
+    EXPECT_GE(fb_all.xmin, 1.9);  // near the true x_min = 2 (the KS scan picks a little above)
+    EXPECT_LT(fb_all.xmin, 3.0);
+    EXPECT_NEAR(fb_cap.xmin, fb_all.xmin, 0.25 * fb_all.xmin);
+    EXPECT_NEAR(fb_cap.alpha, fb_all.alpha, 3.0 * fb_all.alpha_error);
+    EXPECT_NEAR(fb_cap.alpha, 2.5, 0.15);
+    EXPECT_LE(fb_all.ks_distance, fb_cap.ks_distance);  // the full scan is the optimum
 }
 
 TEST(PowerLaw, FixedXminMleMatchesClosedForm) {
