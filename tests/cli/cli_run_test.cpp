@@ -64,17 +64,26 @@ TEST(CliRun, SameSeedSameBytesOtherSeedOtherBytes) {
     EXPECT_NE(read_text(dir / "a" / "energies.csv"), read_text(dir / "c" / "energies.csv"));
 }
 
-TEST(CliRun, ResumedRunEqualsUninterruptedRun) {
+/// Runs `steps` steps straight (into full/) and `split` steps then a resume to `steps`
+/// (into part/), with the same options, and expects `files` to be byte-identical.
+void expect_resume_equals_uninterrupted(const std::string& opts, int steps, int split,
+                                        const std::vector<std::string>& files) {
     ScratchDir dir;
-    const std::string opts =
-        " --set output.checkpoint_every=7000 --set output.trajectory_every=5000"
-        " --set output.trajectory_format=both --set output.snapshot_every=5000";
-    ASSERT_EQ(run_cli("run --steps 20000 --out full" + opts + kQuick, dir.path()).status, 0);
-    ASSERT_EQ(run_cli("run --steps 10000 --out part" + opts + kQuick, dir.path()).status, 0);
-    const CliResult r = run_cli("run --resume part --steps 20000" + kQuick, dir.path());
+    const std::string total = " --steps " + std::to_string(steps);
+    ASSERT_EQ(run_cli("run --out full" + total + opts + kQuick, dir.path()).status, 0);
+    ASSERT_EQ(run_cli("run --out part --steps " + std::to_string(split) + opts + kQuick, dir.path())
+                  .status,
+              0);
+    const CliResult r = run_cli("run --resume part" + total + kQuick, dir.path());
     ASSERT_EQ(r.status, 0) << r.output;
-    expect_same_files(
-        dir / "full", dir / "part",
+    expect_same_files(dir / "full", dir / "part", files);
+}
+
+TEST(CliRun, ResumedRunEqualsUninterruptedRun) {
+    expect_resume_equals_uninterrupted(
+        " --set output.checkpoint_every=7000 --set output.trajectory_every=5000"
+        " --set output.trajectory_format=both --set output.snapshot_every=5000",
+        20000, 10000,
         {"energies.csv", "density.csv", "profile.csv", "windows.csv", "final.csv", "config.toml",
          "checkpoint.bin", "snapshots/step_0000020000.csv", "trajectory/trajectory.lammpstrj",
          "trajectory/trajectory.pvd", "trajectory/trajectory_0000020000.vtp"});
@@ -83,17 +92,12 @@ TEST(CliRun, ResumedRunEqualsUninterruptedRun) {
 TEST(CliRun, ResumedLongPipeEqualsUninterruptedRun) {
     // 12,000 grains in a pipe 20 times the paper's: several slabs, grains sorted into them
     // at every rebuild and resumed in that order; the outputs list grains by identity.
-    ScratchDir dir;
-    const std::string opts =
+    expect_resume_equals_uninterrupted(
         " --set grains.count=12000 --set pipe.length_m=133.2 --set grains.transverse_speed_m_s=1"
-        " --set output.checkpoint_every=1500 --set output.snapshot_every=3000";
-    ASSERT_EQ(run_cli("run --steps 3000 --out full" + opts + kQuick, dir.path()).status, 0);
-    ASSERT_EQ(run_cli("run --steps 1700 --out part" + opts + kQuick, dir.path()).status, 0);
-    const CliResult r = run_cli("run --resume part --steps 3000" + kQuick, dir.path());
-    ASSERT_EQ(r.status, 0) << r.output;
-    expect_same_files(dir / "full", dir / "part",
-                      {"energies.csv", "density.csv", "final.csv", "checkpoint.bin",
-                       "snapshots/step_0000003000.csv"});
+        " --set output.checkpoint_every=1500 --set output.snapshot_every=3000",
+        3000, 1700,
+        {"energies.csv", "density.csv", "final.csv", "checkpoint.bin",
+         "snapshots/step_0000003000.csv"});
 }
 
 TEST(CliRun, SigintLeavesACheckpointFromWhichTheRunCompletes) {
