@@ -25,7 +25,7 @@ DiscState disc(const Particles& p, std::size_t k) {
 
 // ---------------------------------------------------------------------------------------
 // Reference implementation: one serial loop per kind of contact, scattering into both
-// partners. The oracle of the gather below (bench and tests compare the two).
+// partners. The oracle of the slab sum below (bench and tests compare the two).
 
 /// Sets fx, fy, torque of the range [b, e) to zero.
 void zero_forces(Particles& p, std::size_t b, std::size_t e) {

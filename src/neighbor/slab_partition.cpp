@@ -91,9 +91,14 @@ void build_slab_ranges(SlabPartition& sp, std::span<const double> x, std::size_t
         const std::uint32_t next_front = s + 1 < slabs ? sp.front_end[s + 1] : own_end;
         for (std::uint32_t k = sp.pair_begin[s]; k < sp.pair_begin[s + 1]; ++k) {
             const std::uint32_t j = grain_pairs.j[k];
-            const bool ok = j < own_end || j >= n_grains || j < next_front;
+            // Ghost partners (images across the seam) belong to the last slab only: it
+            // alone sums into the ghosts' entries.
+            const bool ghost = j >= n_grains;
+            const bool ok = ghost ? s + 1 == slabs : (j < own_end || j < next_front);
             if (!ok || grain_pairs.i[k] < sp.grain_begin[s]) {
-                throw std::logic_error("slab ranges: a pair reaches beyond the next slab's front");
+                throw std::logic_error(
+                    "slab ranges: a pair reaches beyond the next slab's front, or a ghost "
+                    "pairs with a slab other than the last");
             }
         }
     }

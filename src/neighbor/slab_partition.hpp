@@ -71,7 +71,8 @@ bool slab_sort_order(std::span<const double> x, std::size_t n, std::size_t slabs
 
 /// The ranges of `sp` for grains already in slab order (positions x) and the pair lists
 /// built for them (n_grains owned grains). Checks that every pair joins a slab to itself, to
-/// a front grain of the next slab, or to a ghost (std::logic_error otherwise).
+/// a front grain of the next slab, or (last slab only) to a ghost (std::logic_error
+/// otherwise).
 void build_slab_ranges(SlabPartition& sp, std::span<const double> x, std::size_t n_grains,
                        std::size_t slabs, double width_m, double reach_m,
                        const PairList& grain_pairs, const PairList& wall_pairs);
