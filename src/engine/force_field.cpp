@@ -277,7 +277,7 @@ void all_slabs(Particles& p, const NeighborList& neighbors, const ForceFieldPara
     cross.torque.resize(sp.cross_size());
     auto finish = [&](std::size_t s) {
         slab_complete(s, p, neighbors, cross);
-        if (done) done(sp.grain_begin[s], sp.grain_begin[s + 1]);
+        if (done) done(s, sp.grain_begin[s], sp.grain_begin[s + 1]);
     };
     auto own_slabs = [&](std::size_t sb, std::size_t se) {
         for (std::size_t s = sb; s < se; ++s) {

@@ -28,11 +28,11 @@ struct ForceFieldParams {
 /// Summed slab by slab (neighbor/slab_partition.hpp), in parallel (OpenMP) for large
 /// systems; the result is bit-identical for any thread count, and to
 /// compute_forces_reference when the system is a single slab.
-/// done, when given, is called once per slab with its owned grains [begin, end), on the
+/// done, when given, is called once per slab s with its owned grains [begin, end), on the
 /// thread that summed the slab, as soon as their forces are final and nothing else of the
 /// call will read them: a step can finish grains slab by slab while they are in cache
 /// (engine/simulation.cpp). It may change those grains' positions and velocities.
-using SlabDone = FunctionRef<void(std::size_t begin, std::size_t end)>;
+using SlabDone = FunctionRef<void(std::size_t slab, std::size_t begin, std::size_t end)>;
 void compute_forces(Particles& p, const NeighborList& neighbors, const ForceFieldParams& params,
                     bool walls_zeroed = false, const SlabDone& done = {});
 

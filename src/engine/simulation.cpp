@@ -104,17 +104,13 @@ void Simulation::step() {
     }
     // Each slab is corrected and predicted as soon as its forces are final (while it is in
     // cache), and the displacement of its prediction bounded for the next step's lists.
-    const std::size_t slabs = neighbors_.slabs().count();
-    slab_moves_.assign(slabs, DisplacementBounds{});
-    const std::uint32_t* slab_begin = neighbors_.slabs().grain_begin.data();
-    compute_forces(
-        p, neighbors_, params_.forces, wall_forces_zero_, [&](std::size_t b, std::size_t e) {
-            integrator_->correct_and_predict_range(p, staged_, b, e);
-            const auto s = static_cast<std::size_t>(
-                std::upper_bound(slab_begin, slab_begin + slabs + 1, b) - slab_begin - 1);
-            slab_moves_[s] =
-                neighbors_.displacement_since_rebuild(staged_.x.data(), staged_.y.data(), b, e);
-        });
+    slab_moves_.assign(neighbors_.slabs().count(), DisplacementBounds{});
+    compute_forces(p, neighbors_, params_.forces, wall_forces_zero_,
+                   [&](std::size_t s, std::size_t b, std::size_t e) {
+                       integrator_->correct_and_predict_range(p, staged_, b, e);
+                       slab_moves_[s] = neighbors_.displacement_since_rebuild(
+                           staged_.x.data(), staged_.y.data(), b, e);
+                   });
     wall_forces_zero_ = true;
     moves_ = DisplacementBounds{};
     for (const DisplacementBounds& d : slab_moves_) moves_.merge(d);
