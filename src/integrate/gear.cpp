@@ -220,12 +220,6 @@ void GearIntegrator::correct_and_predict_range(Particles& p, StagedMotion& histo
                    p.omega.data(), p.alpha.data(), p.angle3.data(), history.omega.data());
 }
 
-void GearIntegrator::correct_and_predict(Particles& p, StagedMotion& history) const {
-    parallel_range(p.n_grains, [&](std::size_t b, std::size_t e) {
-        correct_and_predict_range(p, history, b, e);
-    });
-}
-
 void GearIntegrator::predict(Particles& p) const {
     const double t[6] = {1.0, t1_, t2_, t3_, t4_, t5_};
     parallel_range(p.n_grains, [&](std::size_t b, std::size_t e) {

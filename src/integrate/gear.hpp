@@ -32,7 +32,6 @@ class GearIntegrator final : public Integrator {
     const char* name() const override { return "gear"; }
     bool stages_prediction() const override { return true; }
     void predict_staged(const Particles& p, StagedMotion& out) const override;
-    void correct_and_predict(Particles& p, StagedMotion& history) const override;
     void correct_and_predict_range(Particles& p, StagedMotion& history, std::size_t b,
                                    std::size_t e) const override;
 

@@ -37,13 +37,12 @@ class Integrator {
     /// The positions and velocities predict(p) would give, written to `out` (owned grains
     /// only); p is left as it is.
     virtual void predict_staged(const Particles& /*p*/, StagedMotion& /*out*/) const {}
-    /// p holds the predicted positions and velocities (as predict would leave them, the
-    /// history as correct left it) and the forces; `history` holds the velocities of the
-    /// last corrected state. Finishes the step in p (exactly the bits of predict then
-    /// correct) and writes the next step's prediction to `history`.
-    virtual void correct_and_predict(Particles& /*p*/, StagedMotion& /*history*/) const {}
-    /// The same for the owned grains [b, e) only, on the calling thread (a sweep that
-    /// finishes the step slab by slab, engine/simulation.cpp).
+    /// For the owned grains [b, e), on the calling thread: p holds the predicted positions
+    /// and velocities (as predict would leave them, the history as correct left it) and
+    /// the forces; `history` holds the velocities of the last corrected state. Finishes
+    /// the step in p (exactly the bits of predict then correct) and writes the next
+    /// step's prediction to `history`. The step calls it slab by slab, as each slab's
+    /// forces become final (engine/simulation.cpp).
     virtual void correct_and_predict_range(Particles& /*p*/, StagedMotion& /*history*/,
                                            std::size_t /*b*/, std::size_t /*e*/) const {}
 };
