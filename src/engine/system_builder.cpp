@@ -11,6 +11,7 @@
 #include "geometry/grain_placement.hpp"
 #include "geometry/rough_wall.hpp"
 #include "physics/grain_mass.hpp"
+#include "state/grain_order.hpp"
 
 namespace granpipe {
 
@@ -138,8 +139,7 @@ Particles particles_from_table(const Config& c, const ParticleTable& table) {
 ParticleTable particles_to_table(const Particles& p, double length_m) {
     // Grains in identity order (the store keeps them in slab order, which changes as they
     // move), then the walls.
-    std::vector<std::size_t> at(p.n_grains);
-    for (std::size_t k = 0; k < p.n_grains; ++k) at[p.id[k]] = k;
+    const std::vector<std::size_t> at = grain_index_by_id(p);
     ParticleTable table;
     table.reserve(p.n_local());
     for (std::size_t r = 0; r < p.n_local(); ++r) {

@@ -23,6 +23,7 @@
 #include "run/run_files.hpp"
 #include "run/samplers.hpp"
 #include "scenario/config_writer.hpp"
+#include "state/grain_order.hpp"
 
 namespace granpipe {
 
@@ -40,20 +41,13 @@ Simulation start(const Config& c) {
     return make_simulation(c, &t);
 }
 
-/// Index of each grain id in the particle store (ids are 0..n_grains-1).
-std::vector<std::size_t> index_by_id(const Particles& p) {
-    std::vector<std::size_t> at(p.n_grains, 0);
-    for (std::size_t k = 0; k < p.n_grains; ++k) at[p.id[k]] = k;
-    return at;
-}
-
 struct Separation {
     double phase = 0.0;     ///< dimensionless phase-space distance
     double position = 0.0;  ///< sqrt(sum |dr|^2) / R
 };
 
 Separation separation(const Particles& a, const Particles& b, double L, double R, double g) {
-    const auto ia = index_by_id(a), ib = index_by_id(b);
+    const auto ia = grain_index_by_id(a), ib = grain_index_by_id(b);
     const double v2 = g * R;
     double pos = 0.0, vel = 0.0;
     for (std::size_t id = 0; id < a.n_grains; ++id) {
@@ -178,7 +172,7 @@ json run_twin(const TwinRequest& rq) {
     const double R = c.grains.radius_m, L = c.pipe.length_m, g = c.integration.gravity_m_s2;
     {
         Particles& p = b.mutable_particles();
-        const auto at = index_by_id(p);
+        const auto at = grain_index_by_id(p);
         p.x[at[rq.grain]] += rq.epsilon * R;
     }
     // Both restart their motion history from their own forces, so the twins differ only

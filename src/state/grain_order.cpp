@@ -16,6 +16,12 @@ void permute(std::vector<T>& a, std::span<const std::uint32_t> order, std::vecto
 
 }  // namespace
 
+std::vector<std::size_t> grain_index_by_id(const Particles& p) {
+    std::vector<std::size_t> at(p.n_grains, 0);
+    for (std::size_t k = 0; k < p.n_grains; ++k) at[p.id[k]] = k;
+    return at;
+}
+
 void reorder_array(std::vector<double>& a, std::span<const std::uint32_t> order,
                    std::vector<double>& scratch) {
     permute(a, order, scratch);

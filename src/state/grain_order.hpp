@@ -4,6 +4,7 @@
 // Particles::id keeps each grain's identity through it.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -23,6 +24,9 @@ struct ReorderScratch {
 /// the whole motion history) from index order[k] to index k. order is a permutation of
 /// [0, n_grains). Wall grains and ghosts are not touched (ghosts are rebuilt after a sort).
 void reorder_grains(Particles& p, std::span<const std::uint32_t> order, ReorderScratch& scratch);
+
+/// Index in the store of each grain id (ids are 0 .. n_grains - 1, a permutation).
+std::vector<std::size_t> grain_index_by_id(const Particles& p);
 
 /// The same permutation for one more per-grain array (at least order.size() long).
 void reorder_array(std::vector<double>& a, std::span<const std::uint32_t> order,
