@@ -1,6 +1,7 @@
 #include "state/grain_order.hpp"
 
 #include <algorithm>
+#include <type_traits>
 
 namespace granpipe {
 
@@ -28,14 +29,18 @@ void reorder_array(std::vector<double>& a, std::span<const std::uint32_t> order,
 }
 
 void reorder_grains(Particles& p, std::span<const std::uint32_t> order, ReorderScratch& scratch) {
-    for (std::vector<double>* a :
-         {&p.x,      &p.y,    &p.vx,    &p.vy,    &p.omega,  &p.fx,       &p.fy,         &p.torque,
-          &p.radius, &p.mass, &p.ax,    &p.ay,    &p.x3,     &p.y3,       &p.x4,         &p.y4,
-          &p.x5,     &p.y5,   &p.angle, &p.alpha, &p.angle3, &p.inv_mass, &p.inv_inertia}) {
-        permute(*a, order, scratch.real);
-    }
-    permute(p.id, order, scratch.u32);
-    permute(p.image, order, scratch.i64);
+    auto move = [&](auto& a) {
+        using T = typename std::decay_t<decltype(a)>::value_type;
+        if constexpr (std::is_same_v<T, double>) {
+            permute(a, order, scratch.real);
+        } else if constexpr (std::is_same_v<T, std::uint32_t>) {
+            permute(a, order, scratch.u32);
+        } else {
+            permute(a, order, scratch.i64);
+        }
+    };
+    p.for_each_particle_array(move);
+    p.for_each_grain_array(move);
 }
 
 }  // namespace granpipe

@@ -1,4 +1,5 @@
-// The particle store: passive structure of arrays, nothing but data and sizes.
+// The particle store: passive structure of arrays, nothing but data, sizes and the lists of
+// its arrays (so that resizing and reordering cannot forget one).
 //
 // Index layout (one contiguous range per role, so loops need no kind test):
 //   [0, n_grains)                    owned mobile grains (integrated)
@@ -51,6 +52,23 @@ struct Particles {
     std::vector<double> inv_inertia;  ///< 1/(kg m^2)
     std::vector<std::uint32_t> id;    ///< stable identity (input order), survives reordering
     std::vector<std::int64_t> image;  ///< times the grain was wrapped across x = L
+
+    /// Calls f(array) on every state array with one entry per particle (grains, walls,
+    /// ghosts); not the ghost map ghost_owner.
+    template <typename F>
+    void for_each_particle_array(F&& f) {
+        for (std::vector<double>* a : {&x, &y, &vx, &vy, &omega, &fx, &fy, &torque, &radius, &mass})
+            f(*a);
+    }
+    /// Calls f(array) on every array with one entry per owned grain (double, id, image).
+    template <typename F>
+    void for_each_grain_array(F&& f) {
+        for (std::vector<double>* a : {&ax, &ay, &x3, &y3, &x4, &y4, &x5, &y5, &angle, &alpha,
+                                       &angle3, &inv_mass, &inv_inertia})
+            f(*a);
+        f(id);
+        f(image);
+    }
 
     /// Sizes the per-grain and per-local arrays; ghosts are added by the neighbour search.
     void resize(std::size_t grains, std::size_t walls);
