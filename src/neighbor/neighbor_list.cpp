@@ -117,9 +117,10 @@ void NeighborList::fold_ghost_forces(Particles& p) const {
 }
 
 void NeighborList::sort_into_slabs(Particles& p) {
-    slab_count_ = slab_count(p.n_grains, length_, reach_, grains_per_slab_);
-    const double width = length_ / static_cast<double>(slab_count_);
-    if (slab_sort_order(p.x, p.n_grains, slab_count_, width, reach_, order_, sort_scratch_)) {
+    const std::size_t slabs = slab_count(p.n_grains, length_, reach_, grains_per_slab_);
+    slab_width_ = length_ / static_cast<double>(slabs);
+    if (slab_sort_order(p.x, p.n_grains, slabs, slab_width_, reach_, order_, key_start_,
+                        sort_scratch_)) {
         reorder_grains(p, order_, reorder_scratch_);
     }
 }
@@ -269,9 +270,7 @@ void NeighborList::build_lists(const Particles& p) {
     };
     concatenate(grain_pairs_, &Chunk::grain);
     concatenate(wall_pairs_, &Chunk::wall);
-    build_slab_ranges(slabs_, p.x, p.n_grains, slab_count_,
-                      length_ / static_cast<double>(slab_count_), reach_, grain_pairs_,
-                      wall_pairs_);
+    build_slab_ranges(slabs_, key_start_, p.n_grains, slab_width_, grain_pairs_, wall_pairs_);
 }
 
 }  // namespace granpipe

@@ -84,7 +84,8 @@ class NeighborList {
     double length_, skin_, reach_;
     PairList grain_pairs_, wall_pairs_;
     std::size_t grains_per_slab_ = kGrainsPerSlab;
-    std::size_t slab_count_ = 1;
+    double slab_width_ = 0.0;               // set by sort_into_slabs
+    std::vector<std::uint32_t> key_start_;  // slab ranges found by the sort (slab_sort_order)
     SlabPartition slabs_;
     std::vector<std::uint32_t> order_;  // reordering of the last rebuild (last_order)
     std::vector<std::uint32_t> sort_scratch_;

@@ -27,44 +27,47 @@ inline std::uint32_t slab_key(double x, std::size_t slabs, double width_m, doubl
 
 bool slab_sort_order(std::span<const double> x, std::size_t n, std::size_t slabs, double width_m,
                      double reach_m, std::vector<std::uint32_t>& order,
-                     std::vector<std::uint32_t>& scratch) {
+                     std::vector<std::uint32_t>& key_start, std::vector<std::uint32_t>& scratch) {
     order.clear();
-    if (slabs < 2) return false;
+    const auto all = static_cast<std::uint32_t>(n);
+    if (slabs < 2) {
+        key_start.assign({0, all, all});
+        return false;
+    }
     // Counting sort over the 2 S keys (stable: increasing index within a key).
-    std::vector<std::uint32_t>& start = scratch;
-    start.assign(2 * slabs + 1, 0);
+    key_start.assign(2 * slabs + 1, 0);
     bool sorted = true;
     std::uint32_t previous = 0;
     for (std::size_t i = 0; i < n; ++i) {
         const std::uint32_t key = slab_key(x[i], slabs, width_m, reach_m);
         sorted = sorted && key >= previous;
         previous = key;
-        ++start[key + 1];
+        ++key_start[key + 1];
     }
+    for (std::size_t k = 0; k < 2 * slabs; ++k) key_start[k + 1] += key_start[k];
     if (sorted) return false;
-    for (std::size_t k = 0; k < 2 * slabs; ++k) start[k + 1] += start[k];
+    std::vector<std::uint32_t>& next = scratch;  // next free place of each key
+    next.assign(key_start.begin(), key_start.end() - 1);
     order.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
-        order[start[slab_key(x[i], slabs, width_m, reach_m)]++] = static_cast<std::uint32_t>(i);
+        order[next[slab_key(x[i], slabs, width_m, reach_m)]++] = static_cast<std::uint32_t>(i);
     }
     return true;
 }
 
-void build_slab_ranges(SlabPartition& sp, std::span<const double> x, std::size_t n_grains,
-                       std::size_t slabs, double width_m, double reach_m,
-                       const PairList& grain_pairs, const PairList& wall_pairs) {
+void build_slab_ranges(SlabPartition& sp, std::span<const std::uint32_t> key_start,
+                       std::size_t n_grains, double width_m, const PairList& grain_pairs,
+                       const PairList& wall_pairs) {
+    const std::size_t slabs = (key_start.size() - 1) / 2;
+    if (key_start.size() != 2 * slabs + 1 || key_start.back() != n_grains) {
+        throw std::logic_error("slab ranges: key_start does not describe these grains");
+    }
     sp.width_m = width_m;
-    sp.grain_begin.assign(slabs + 1, 0);
-    sp.front_end.assign(slabs, static_cast<std::uint32_t>(n_grains));
-    if (slabs > 1) {
-        std::size_t i = 0;
-        for (std::size_t s = 0; s < slabs; ++s) {
-            sp.grain_begin[s] = static_cast<std::uint32_t>(i);
-            while (i < n_grains && slab_key(x[i], slabs, width_m, reach_m) == 2 * s) ++i;
-            sp.front_end[s] = static_cast<std::uint32_t>(i);
-            while (i < n_grains && slab_key(x[i], slabs, width_m, reach_m) == 2 * s + 1) ++i;
-        }
-        if (i != n_grains) throw std::logic_error("slab ranges: grains are not in slab order");
+    sp.grain_begin.resize(slabs + 1);
+    sp.front_end.resize(slabs);
+    for (std::size_t s = 0; s < slabs; ++s) {
+        sp.grain_begin[s] = key_start[2 * s];
+        sp.front_end[s] = key_start[2 * s + 1];
     }
     sp.grain_begin[slabs] = static_cast<std::uint32_t>(n_grains);
 

@@ -64,17 +64,19 @@ inline std::size_t slab_of(double x, double width_m, std::size_t slabs) {
 
 /// The stable order of the grains [0, n) by (slab, front before the rest): order[k] is the
 /// index of the grain that belongs at k. Returns false when that order is the identity
-/// (order is then left empty).
+/// (order is then left empty). key_start receives where each key's grains lie once
+/// sorted: key_start[2 s] is the first grain of slab s, key_start[2 s + 1] the first that
+/// is not a front grain, key_start[2 S] = n (for one slab: {0, n, n}, all front).
 bool slab_sort_order(std::span<const double> x, std::size_t n, std::size_t slabs, double width_m,
                      double reach_m, std::vector<std::uint32_t>& order,
-                     std::vector<std::uint32_t>& scratch);
+                     std::vector<std::uint32_t>& key_start, std::vector<std::uint32_t>& scratch);
 
-/// The ranges of `sp` for grains already in slab order (positions x) and the pair lists
-/// built for them (n_grains owned grains). Checks that every pair joins a slab to itself, to
-/// a front grain of the next slab, or (last slab only) to a ghost (std::logic_error
-/// otherwise).
-void build_slab_ranges(SlabPartition& sp, std::span<const double> x, std::size_t n_grains,
-                       std::size_t slabs, double width_m, double reach_m,
-                       const PairList& grain_pairs, const PairList& wall_pairs);
+/// The ranges of `sp` from the key_start of slab_sort_order (grains sorted) and the pair
+/// lists built for them (n_grains owned grains). Checks that every pair joins a slab to
+/// itself, to a front grain of the next slab, or (last slab only) to a ghost
+/// (std::logic_error otherwise).
+void build_slab_ranges(SlabPartition& sp, std::span<const std::uint32_t> key_start,
+                       std::size_t n_grains, double width_m, const PairList& grain_pairs,
+                       const PairList& wall_pairs);
 
 }  // namespace granpipe

@@ -33,8 +33,8 @@ TEST(SlabSortOrder, IsAStableSortBySlabFrontFirst) {
     const double length = 1.2, width = length / slabs, reach = 0.05;
     std::vector<double> x(n);
     for (double& v : x) v = rng.uniform(0.0, length);
-    std::vector<std::uint32_t> order, scratch;
-    ASSERT_TRUE(slab_sort_order(x, n, slabs, width, reach, order, scratch));
+    std::vector<std::uint32_t> order, key_start, scratch;
+    ASSERT_TRUE(slab_sort_order(x, n, slabs, width, reach, order, key_start, scratch));
     ASSERT_EQ(order.size(), n);
     std::vector<std::uint32_t> seen(order);
     std::sort(seen.begin(), seen.end());
@@ -52,7 +52,7 @@ TEST(SlabSortOrder, IsAStableSortBySlabFrontFirst) {
     // Sorted input: identity, reported as no reordering.
     std::vector<double> sorted(n);
     for (std::size_t k = 0; k < n; ++k) sorted[k] = x[order[k]];
-    EXPECT_FALSE(slab_sort_order(sorted, n, slabs, width, reach, order, scratch));
+    EXPECT_FALSE(slab_sort_order(sorted, n, slabs, width, reach, order, key_start, scratch));
     EXPECT_TRUE(order.empty());
 }
 
