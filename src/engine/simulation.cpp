@@ -83,8 +83,7 @@ void Simulation::step() {
     // The store takes the prediction; staged_ keeps the corrected velocities of the last
     // step (the angle's predictor needs omega) and receives the next prediction.
     Particles& p = particles_;
-    for (std::vector<double>* a :
-         {&staged_.x, &staged_.y, &staged_.vx, &staged_.vy, &staged_.omega}) {
+    for (std::vector<double>* a : staged_.arrays()) {
         a->resize(p.x.size());  // the last rebuild may have changed the ghost count
     }
     p.x.swap(staged_.x);
@@ -97,8 +96,7 @@ void Simulation::step() {
         !neighbors_.last_order().empty()) {
         // The rebuild sorted the grains into slabs; the corrected velocities and positions
         // kept in staged_ follow them.
-        for (std::vector<double>* a :
-             {&staged_.x, &staged_.y, &staged_.vx, &staged_.vy, &staged_.omega}) {
+        for (std::vector<double>* a : staged_.arrays()) {
             reorder_array(*a, neighbors_.last_order(), reorder_scratch_);
         }
     }

@@ -7,6 +7,7 @@
 // for observers. engine/simulation.cpp swaps the staged arrays in at the next step.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <vector>
 
@@ -19,6 +20,7 @@ namespace granpipe {
 /// integrator; walls and ghosts are kept by the caller.
 struct StagedMotion {
     std::vector<double> x, y, vx, vy, omega;
+    std::array<std::vector<double>*, 5> arrays() { return {&x, &y, &vx, &vy, &omega}; }
 };
 
 class Integrator {
