@@ -265,27 +265,35 @@ std::size_t first_slab_of_thread(const SlabPartition& sp, std::size_t t, std::si
 // its positions are read by no later slab (slab s - 1 reads s's front grains, the last
 // slab reads ghost copies, not slab 0). So each thread sums its slabs in order and hands
 // each one to `done` right after, except its first slab, which waits for the thread
-// below (a barrier); slab 0 waits for the last slab (the ghosts).
+// below (a barrier); slab 0 waits for the last slab (the ghosts). A slab is first read by
+// its own contacts or those of the slab below, so `before` comes one slab ahead of the
+// contacts, and for each thread's first slab ahead of a barrier (the thread below reads
+// its front grains).
 template <bool kInfiniteWallMass>
 void all_slabs(Particles& p, const NeighborList& neighbors, const ForceFieldParams& params,
-               const SlabDone& done) {
+               const SlabHooks& hooks) {
     const SlabPartition& sp = neighbors.slabs();
     const std::size_t slabs = sp.count();
     CrossSums& cross = cross_sums();
     cross.fx.resize(sp.cross_size());
     cross.fy.resize(sp.cross_size());
     cross.torque.resize(sp.cross_size());
+    auto before = [&](std::size_t s) {
+        if (hooks.before) hooks.before(s, sp.grain_begin[s], sp.grain_begin[s + 1]);
+    };
     auto finish = [&](std::size_t s) {
         slab_complete(s, p, neighbors, cross);
-        if (done) done(s, sp.grain_begin[s], sp.grain_begin[s + 1]);
+        if (hooks.done) hooks.done(s, sp.grain_begin[s], sp.grain_begin[s + 1]);
     };
     auto own_slabs = [&](std::size_t sb, std::size_t se) {
         for (std::size_t s = sb; s < se; ++s) {
+            if (s + 1 < se) before(s + 1);
             slab_contacts<kInfiniteWallMass>(s, p, neighbors, params, cross);
             if (s > sb) finish(s);
         }
     };
     if (slabs == 1 || p.n_grains < kParallelMinElements || omp_get_max_threads() == 1) {
+        before(0);
         own_slabs(0, slabs);
         finish(0);
         return;
@@ -296,6 +304,8 @@ void all_slabs(Particles& p, const NeighborList& neighbors, const ForceFieldPara
         const auto t = static_cast<std::size_t>(omp_get_thread_num());
         const std::size_t sb = first_slab_of_thread(sp, t, threads);
         const std::size_t se = first_slab_of_thread(sp, t + 1, threads);
+        if (sb < se) before(sb);
+#pragma omp barrier
         own_slabs(sb, se);
 #pragma omp barrier
         if (sb < se) finish(sb);
@@ -318,13 +328,13 @@ void compute_forces_reference(Particles& p, const NeighborList& neighbors,
 }
 
 void compute_forces(Particles& p, const NeighborList& neighbors, const ForceFieldParams& params,
-                    bool walls_zeroed, const SlabDone& done) {
+                    bool walls_zeroed, const SlabHooks& hooks) {
     // Wall grains and their images never move and sum nothing: zero, as in the reference.
     if (!walls_zeroed) zero_forces(p, p.n_grains, p.grain_ghost_begin());
     if (params.wall_mass_infinite) {
-        all_slabs<true>(p, neighbors, params, done);
+        all_slabs<true>(p, neighbors, params, hooks);
     } else {
-        all_slabs<false>(p, neighbors, params, done);
+        all_slabs<false>(p, neighbors, params, hooks);
     }
 }
 

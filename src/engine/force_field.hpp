@@ -28,13 +28,21 @@ struct ForceFieldParams {
 /// Summed slab by slab (neighbor/slab_partition.hpp), in parallel (OpenMP) for large
 /// systems; the result is bit-identical for any thread count, and to
 /// compute_forces_reference when the system is a single slab.
-/// done, when given, is called once per slab s with its owned grains [begin, end), on the
-/// thread that summed the slab, as soon as their forces are final and nothing else of the
-/// call will read them: a step can finish grains slab by slab while they are in cache
-/// (engine/simulation.cpp). It may change those grains' positions and velocities.
-using SlabDone = FunctionRef<void(std::size_t slab, std::size_t begin, std::size_t end)>;
+/// The hooks let a step finish grains slab by slab while they are in cache
+/// (engine/simulation.cpp). Each, when given, is called once per slab s with its owned
+/// grains [begin, end), on the thread that sums the slab:
+///   before: ahead of everything in the call that reads the slab's positions or
+///     velocities; it may move the slab's grains. Slab 0's call precedes every slab's
+///     contacts, so it may also refresh the grain ghosts (only the last slab reads them).
+///   done: as soon as the slab's forces are final and nothing else of the call will read
+///     its grains; it may change their positions and velocities.
+using SlabHook = FunctionRef<void(std::size_t slab, std::size_t begin, std::size_t end)>;
+struct SlabHooks {
+    SlabHook before;
+    SlabHook done;
+};
 void compute_forces(Particles& p, const NeighborList& neighbors, const ForceFieldParams& params,
-                    bool walls_zeroed = false, const SlabDone& done = {});
+                    bool walls_zeroed = false, const SlabHooks& hooks = {});
 
 /// The plain serial loops (scatter into both partners of a pair, in list order): the
 /// oracle of compute_forces in tests and microbenchmarks. Equal to compute_forces to the

@@ -32,7 +32,7 @@ Simulation::Simulation(Particles particles, const SimulationParams& params)
 }
 
 void Simulation::reinitialise() {
-    staged_valid_ = false;
+    moves_known_ = false;
     neighbors_.setup_walls(particles_);  // walls may have been edited too
     neighbors_.rebuild(particles_);
     compute_forces(particles_, neighbors_, params_.forces);
@@ -42,78 +42,73 @@ void Simulation::reinitialise() {
 
 void Simulation::restore(std::int64_t step, const std::vector<double>& x_ref,
                          const std::vector<double>& y_ref, std::int64_t rebuilds) {
-    staged_valid_ = false;
+    moves_known_ = false;
     step_ = step;
     neighbors_.rebuild_from_reference(particles_, x_ref, y_ref);
     neighbors_.set_rebuilds(rebuilds);
 }
 
-void Simulation::stage_prediction() {
-    // Walls and wall images never move: the staged arrays carry the same values, so that
-    // either set can be the store's. Grain ghosts are refreshed by the neighbour update
-    // after every swap.
-    Particles& p = particles_;
-    const auto n = static_cast<std::ptrdiff_t>(p.n_total());
-    const auto grains = static_cast<std::ptrdiff_t>(p.n_grains);
-    auto copy = [&](const std::vector<double>& from, std::vector<double>& to) {
-        to.resize(from.size());
-        std::copy(from.begin() + grains, from.begin() + n, to.begin() + grains);
-    };
-    copy(p.x, staged_.x);
-    copy(p.y, staged_.y);
-    copy(p.vx, staged_.vx);
-    copy(p.vy, staged_.vy);
-    copy(p.omega, staged_.omega);
-    integrator_->predict_staged(p, staged_);
-    staged_valid_ = true;
-    moves_known_ = false;  // the lists check this prediction themselves
+namespace {
+/// The next positions the corrector forecasts for one slab, on the thread that corrects
+/// it; the capacity is kept from step to step.
+struct Forecast {
+    std::vector<double> x, y;
+};
+Forecast& forecast_scratch() {
+    thread_local Forecast f;
+    return f;
+}
+}  // namespace
+
+void Simulation::advance(std::int64_t steps) {
+    for (std::int64_t k = 0; k < steps; ++k) step_once(k + 1 == steps);
 }
 
-void Simulation::step() {
-    if (!integrator_->stages_prediction()) {
-        integrator_->predict(particles_);
-        neighbors_.update(particles_);
-        compute_forces(particles_, neighbors_, params_.forces, wall_forces_zero_);
-        wall_forces_zero_ = true;
-        integrator_->correct(particles_);
-        ++step_;
-        return;
-    }
-    if (!staged_valid_) stage_prediction();
-    // The store takes the prediction; staged_ keeps the corrected velocities of the last
-    // step (the angle's predictor needs omega) and receives the next prediction.
+void Simulation::step_once(bool last) {
     Particles& p = particles_;
-    for (std::vector<double>* a : staged_.arrays()) {
-        a->resize(p.x.size());  // the last rebuild may have changed the ghost count
+    const Integrator& integrator = *integrator_;
+    // After the force sum each slab is finished in place as soon as its forces are final
+    // (while it is in cache): inside a run of steps corrected and predicted in one pass,
+    // at the end of the run corrected only, the next positions forecast instead. Either
+    // way the displacements of its next positions are bounded for the next step's lists.
+    auto correct_and_predict = [&](std::size_t s, std::size_t b, std::size_t e) {
+        integrator.correct_and_predict_range(p, b, e);
+        slab_moves_[s] =
+            neighbors_.displacement_since_rebuild(p.x.data() + b, p.y.data() + b, b, e);
+    };
+    auto correct = [&](std::size_t s, std::size_t b, std::size_t e) {
+        Forecast& next = forecast_scratch();
+        next.x.resize(e - b);
+        next.y.resize(e - b);
+        integrator.correct_range(p, b, e, next.x.data(), next.y.data());
+        slab_moves_[s] = neighbors_.displacement_since_rebuild(next.x.data(), next.y.data(), b, e);
+    };
+    const SlabHook finish = last ? SlabHook(correct) : SlabHook(correct_and_predict);
+    // Each slab predicted just ahead of the first contacts that read it; the ghosts follow
+    // slab 0, which owns them.
+    auto predict = [&](std::size_t s, std::size_t b, std::size_t e) {
+        integrator.predict_range(p, b, e);
+        if (s == 0) neighbors_.refresh_ghosts(p);
+    };
+    SlabHook before;
+    if (predicted_) {
+        // The last step predicted this one; moves_ bounds its positions.
+        neighbors_.update(p, &moves_);
+    } else if (moves_known_ && !neighbors_.stale(p, moves_)) {
+        before = predict;  // the lists hold for the forecast positions
+    } else {
+        // A rebuild, or an unknown state: every grain is predicted before the lists are
+        // rebuilt at the predicted positions.
+        integrator.predict(p);
+        neighbors_.update(p, moves_known_ ? &moves_ : nullptr);
     }
-    p.x.swap(staged_.x);
-    p.y.swap(staged_.y);
-    p.vx.swap(staged_.vx);
-    p.vy.swap(staged_.vy);
-    p.omega.swap(staged_.omega);
-    staged_valid_ = false;
-    if (neighbors_.update(p, moves_known_ ? &moves_ : nullptr) &&
-        !neighbors_.last_order().empty()) {
-        // The rebuild sorted the grains into slabs; the corrected velocities and positions
-        // kept in staged_ follow them.
-        for (std::vector<double>* a : staged_.arrays()) {
-            reorder_array(*a, neighbors_.last_order(), reorder_scratch_);
-        }
-    }
-    // Each slab is corrected and predicted as soon as its forces are final (while it is in
-    // cache), and the displacement of its prediction bounded for the next step's lists.
     slab_moves_.assign(neighbors_.slabs().count(), DisplacementBounds{});
-    compute_forces(p, neighbors_, params_.forces, wall_forces_zero_,
-                   [&](std::size_t s, std::size_t b, std::size_t e) {
-                       integrator_->correct_and_predict_range(p, staged_, b, e);
-                       slab_moves_[s] = neighbors_.displacement_since_rebuild(
-                           staged_.x.data(), staged_.y.data(), b, e);
-                   });
+    compute_forces(p, neighbors_, params_.forces, wall_forces_zero_, {before, finish});
     wall_forces_zero_ = true;
     moves_ = DisplacementBounds{};
     for (const DisplacementBounds& d : slab_moves_) moves_.merge(d);
     moves_known_ = true;
-    staged_valid_ = true;
+    predicted_ = !last;
     ++step_;
 }
 

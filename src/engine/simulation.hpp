@@ -1,19 +1,24 @@
 // The step loop. A Simulation owns the particle store, the neighbour lists and the
-// integrator, and advances them one step at a time:
+// integrator, and advances them:
 //   predict -> update neighbours (and ghosts) -> compute forces -> correct.
-// With an integrator that stages its prediction (Gear), the corrector of one step and the
-// predictor of the next run as one pass over the motion history (half the memory
-// traffic), the prediction going to staged_ arrays that are swapped into the store at the
-// start of the next step:
-//   [predict into staged_, first step only] -> swap staged_ in -> update neighbours ->
-//   compute forces -> correct, and predict the next step into staged_.
-// Either way, after step() the store holds the corrected state at step_count(), and the
-// bits are those of the plain loop. Observation, output and scheduling live outside
-// (run/run_driver.cpp).
+// The predictor and the corrector run slab by slab inside the force sum, on the motion
+// history in place, so that each step streams a grain's history through memory once:
+//   - inside advance(n), each slab's corrector and the next step's predictor are one
+//     pass, run as soon as the slab's forces are final;
+//   - the first step of advance(n) predicts each slab just before the first contacts
+//     that read it, the last one corrects only, so that between calls the store holds
+//     the corrected state, for observers.
+// The corrector bounds each grain's next position (forecast when it does not predict) for
+// the next step's staleness test (neighbor/displacement_bounds.hpp), decided before
+// anything is predicted; a step that needs a rebuild predicts every grain first, then
+// rebuilds, then sums. The bits are those of the plain loop (predict all, update, forces,
+// correct all) however the steps are grouped into calls (tests/physics/step_sweep_test).
+// Observation, output and scheduling live outside (run/run_driver.cpp).
 #pragma once
 
 #include <cstdint>
 #include <memory>
+#include <vector>
 
 #include "engine/force_field.hpp"
 #include "integrate/integrator.hpp"
@@ -40,10 +45,12 @@ class Simulation {
     /// initial forces and primes the integrator.
     Simulation(Particles particles, const SimulationParams& params);
 
-    void step();
-    void run(std::int64_t steps) {
-        for (std::int64_t s = 0; s < steps; ++s) step();
-    }
+    /// Runs `steps` steps; the store then holds the corrected state at step_count().
+    /// One call of n steps is faster than n calls of one (see the file comment), and
+    /// gives the same bits.
+    void advance(std::int64_t steps);
+    void step() { advance(1); }
+    void run(std::int64_t steps) { advance(steps); }
 
     std::int64_t step_count() const { return step_; }
     double time_s() const { return static_cast<double>(step_) * params_.dt_s; }
@@ -53,11 +60,12 @@ class Simulation {
 
     /// Restart support: put back a saved state (same particle count) at a saved step,
     /// with the neighbour lists rebuilt from the saved reference positions.
-    /// Every call drops the staged prediction, so edits made through the returned
-    /// reference before the next step() are seen by it; to edit again after a step, call
-    /// mutable_particles() again (do not keep the reference across steps for editing).
+    /// Every call drops the forecast of the next positions, so edits made through the
+    /// returned reference before the next step() are seen by it; to edit again after a
+    /// step, call mutable_particles() again (do not keep the reference across steps for
+    /// editing).
     Particles& mutable_particles() {
-        staged_valid_ = false;
+        moves_known_ = false;
         wall_forces_zero_ = false;
         return particles_;
     }
@@ -71,14 +79,13 @@ class Simulation {
     Particles particles_;
     SimulationParams params_;
     NeighborList neighbors_;
-    void stage_prediction();
+
+    void step_once(bool last);
 
     std::unique_ptr<Integrator> integrator_;
     std::int64_t step_ = 0;
-    StagedMotion staged_;  // next step's predicted x, y, vx, vy, omega (fused Gear)
-    std::vector<double> reorder_scratch_;
-    bool staged_valid_ = false;  // staged_ holds the prediction from the current store
-    bool moves_known_ = false;   // moves_ bounds the displacements of staged_ (the sweep)
+    bool predicted_ = false;    // inside advance(): the store holds the next prediction
+    bool moves_known_ = false;  // moves_ bounds the displacements of the next prediction
     DisplacementBounds moves_;
     std::vector<DisplacementBounds> slab_moves_;  // per slab, merged into moves_
     bool wall_forces_zero_ = false;  // wall entries of fx, fy, torque are zero (force_field)

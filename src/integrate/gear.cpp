@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-#include "integrate/parallel_range.hpp"
 #include "state/vector_clones.hpp"
 
 namespace granpipe {
@@ -43,204 +42,174 @@ GearIntegrator::GearIntegrator(double dt_s, GearCoefficients c) : dt_(dt_s) {
 
 namespace {
 
-// Taylor step of one coordinate's Nordsieck vector (unscaled derivatives), i in [b, e).
-void taylor_step(std::size_t b, std::size_t e, const double t[6], double* __restrict x,
-                 double* __restrict v, double* __restrict a, double* __restrict d3,
-                 double* __restrict d4, const double* __restrict d5) {
-    const double t1 = t[1], t2 = t[2], t3 = t[3], t4 = t[4], t5 = t[5];
-    for (std::size_t i = b; i < e; ++i) {
-        x[i] += t1 * v[i] + t2 * a[i] + t3 * d3[i] + t4 * d4[i] + t5 * d5[i];
-        v[i] += t1 * a[i] + t2 * d3[i] + t3 * d4[i] + t4 * d5[i];
-        a[i] += t1 * d3[i] + t2 * d4[i] + t3 * d5[i];
-        d3[i] += t1 * d4[i] + t2 * d5[i];
-        d4[i] += t1 * d5[i];
-    }
+// The loops below are element-wise, so they are also compiled for AVX2 and AVX-512
+// (state/vector_clones.hpp): the same bits as the SSE2 baseline, fewer instructions.
+// Each formula is written once, below, and the loops combine them (-ffp-contract=off):
+// the fused corrector-predictor gives the bits of the corrector followed by the
+// predictor, and the position the corrector forecasts for the staleness test is the one
+// the predictor then computes.
+
+/// The Taylor factors dt^k / k! (k = 1..5) and the corrector's factors, passed by value:
+/// the loops hold them in registers (a pointer could alias the arrays they store to).
+struct Taylor {
+    double t1, t2, t3, t4, t5;
+};
+struct Corrector {
+    double c0, c1, c2, c3, c4, c5;
+};
+
+/// One coordinate's Nordsieck vector (x, v, a, x3, x4, x5) and one angle's (angle, omega,
+/// alpha, angle3; d4 = d5 = 0 unused).
+struct Motion {
+    double x, v, a, d3, d4, d5;
+};
+struct Spin {
+    double angle, omega, alpha, angle3;
+};
+
+inline double taylor_position(const Taylor& t, const Motion& m) {
+    return m.x + (t.t1 * m.v + t.t2 * m.a + t.t3 * m.d3 + t.t4 * m.d4 + t.t5 * m.d5);
 }
 
-void taylor_step_rotation(std::size_t b, std::size_t e, const double t[6], double* __restrict angle,
-                          double* __restrict omega, double* __restrict alpha,
-                          const double* __restrict angle3) {
-    const double t1 = t[1], t2 = t[2], t3 = t[3];
-    for (std::size_t i = b; i < e; ++i) {
-        angle[i] += t1 * omega[i] + t2 * alpha[i] + t3 * angle3[i];
-        omega[i] += t1 * alpha[i] + t2 * angle3[i];
-        alpha[i] += t1 * angle3[i];
-    }
+/// The predictor: the Taylor series of the derivatives.
+inline Motion predicted(const Taylor& t, const Motion& m) {
+    return {taylor_position(t, m),
+            m.v + (t.t1 * m.a + t.t2 * m.d3 + t.t3 * m.d4 + t.t4 * m.d5),
+            m.a + (t.t1 * m.d3 + t.t2 * m.d4 + t.t3 * m.d5),
+            m.d3 + (t.t1 * m.d4 + t.t2 * m.d5),
+            m.d4 + t.t1 * m.d5,
+            m.d5};
+}
+inline Spin predicted(const Taylor& t, const Spin& s) {
+    return {s.angle + (t.t1 * s.omega + t.t2 * s.alpha + t.t3 * s.angle3),
+            s.omega + (t.t1 * s.alpha + t.t2 * s.angle3), s.alpha + t.t1 * s.angle3, s.angle3};
 }
 
-// Corrector of one coordinate: err = F/m - a_predicted, each derivative moves by c_k err.
-void gear_correct(std::size_t b, std::size_t e, const double* c, const double* __restrict f,
-                  const double* __restrict inv_mass, double* __restrict x, double* __restrict v,
-                  double* __restrict a, double* __restrict d3, double* __restrict d4,
-                  double* __restrict d5) {
-    const double c0 = c[0], c1 = c[1], c2 = c[2], c3 = c[3], c4 = c[4], c5 = c[5];
-    for (std::size_t i = b; i < e; ++i) {
-        const double err = f[i] * inv_mass[i] - a[i];
-        x[i] += c0 * err;
-        v[i] += c1 * err;
-        a[i] += c2 * err;
-        d3[i] = flush_negligible(d3[i] + c3 * err);
-        d4[i] = flush_negligible(d4[i] + c4 * err);
-        d5[i] = flush_negligible(d5[i] + c5 * err);
-    }
+/// The corrector: err = F/m - a_predicted, each derivative moves by c_k err.
+inline Motion corrected(const Corrector& c, double acceleration, const Motion& m) {
+    const double err = acceleration - m.a;
+    return {m.x + c.c0 * err,
+            m.v + c.c1 * err,
+            m.a + c.c2 * err,
+            flush_negligible(m.d3 + c.c3 * err),
+            flush_negligible(m.d4 + c.c4 * err),
+            flush_negligible(m.d5 + c.c5 * err)};
+}
+inline Spin corrected(const Corrector& c, double acceleration, const Spin& s) {
+    const double err = acceleration - s.alpha;
+    return {s.angle + c.c0 * err, s.omega + c.c1 * err, s.alpha + c.c2 * err,
+            flush_negligible(s.angle3 + c.c3 * err)};
 }
 
-void gear_correct_rotation(std::size_t b, std::size_t e, const double* c,
-                           const double* __restrict torque, const double* __restrict inv_inertia,
-                           double* __restrict angle, double* __restrict omega,
-                           double* __restrict alpha, double* __restrict angle3) {
-    const double c0 = c[0], c1 = c[1], c2 = c[2], c3 = c[3];
-    for (std::size_t i = b; i < e; ++i) {
-        const double err = torque[i] * inv_inertia[i] - alpha[i];
-        angle[i] += c0 * err;
-        omega[i] += c1 * err;
-        alpha[i] += c2 * err;
-        angle3[i] = flush_negligible(angle3[i] + c3 * err);
+/// One coordinate's arrays (x, v, a, x3, x4, x5), and one angle's.
+struct MotionArrays {
+    double* __restrict x;
+    double* __restrict v;
+    double* __restrict a;
+    double* __restrict d3;
+    double* __restrict d4;
+    double* __restrict d5;
+    Motion load(std::size_t i) const { return {x[i], v[i], a[i], d3[i], d4[i], d5[i]}; }
+    void store(std::size_t i, const Motion& m) const {
+        x[i] = m.x;
+        v[i] = m.v;
+        a[i] = m.a;
+        d3[i] = m.d3;
+        d4[i] = m.d4;
+        d5[i] = m.d5;
     }
+};
+struct SpinArrays {
+    double* __restrict angle;
+    double* __restrict omega;
+    double* __restrict alpha;
+    double* __restrict angle3;
+    Spin load(std::size_t i) const { return {angle[i], omega[i], alpha[i], angle3[i]}; }
+    void store(std::size_t i, const Spin& s) const {
+        angle[i] = s.angle;
+        omega[i] = s.omega;
+        alpha[i] = s.alpha;
+        angle3[i] = s.angle3;
+    }
+};
+
+// Predictor of [b, e), in place.
+template <typename Arrays>
+GRANPIPE_VECTOR_CLONES void predict_loop(std::size_t b, std::size_t e, const Taylor t,
+                                         const Arrays m) {
+    for (std::size_t i = b; i < e; ++i) m.store(i, predicted(t, m.load(i)));
 }
 
-// --- the fused form (integrator.hpp): the same arithmetic, one pass ---------------------
-// Each expression below is written exactly as in taylor_step and gear_correct (same
-// operands, same order; -ffp-contract=off), so the fused step gives the same bits as
-// predict followed by correct.
-//
-// These loops are element-wise, so they are also compiled for AVX2 and AVX-512
-// (integrate/vector_clones.hpp): the same bits as the SSE2 baseline, fewer instructions.
-
-// Taylor step of x and v only, into separate outputs.
+// Corrector of [b, e), in place; force * inverse mass (or torque * inverse inertia) is the
+// acceleration. For a coordinate, next[i - b] receives the position the next predictor
+// will give.
 GRANPIPE_VECTOR_CLONES
-void taylor_xv(std::size_t b, std::size_t e, const double t[6], const double* __restrict x,
-               const double* __restrict v, const double* __restrict a, const double* __restrict d3,
-               const double* __restrict d4, const double* __restrict d5, double* __restrict x_out,
-               double* __restrict v_out) {
-    const double t1 = t[1], t2 = t[2], t3 = t[3], t4 = t[4], t5 = t[5];
+void correct_motion(std::size_t b, std::size_t e, const Taylor t, const Corrector c,
+                    const double* __restrict f, const double* __restrict inv_mass,
+                    const MotionArrays m, double* __restrict next) {
     for (std::size_t i = b; i < e; ++i) {
-        x_out[i] = x[i] + (t1 * v[i] + t2 * a[i] + t3 * d3[i] + t4 * d4[i] + t5 * d5[i]);
-        v_out[i] = v[i] + (t1 * a[i] + t2 * d3[i] + t3 * d4[i] + t4 * d5[i]);
+        const Motion mc = corrected(c, f[i] * inv_mass[i], m.load(i));
+        m.store(i, mc);
+        next[i - b] = taylor_position(t, mc);
     }
 }
 
 GRANPIPE_VECTOR_CLONES
-void taylor_omega(std::size_t b, std::size_t e, const double t[6], const double* __restrict omega,
-                  const double* __restrict alpha, const double* __restrict angle3,
-                  double* __restrict omega_out) {
-    const double t1 = t[1], t2 = t[2];
-    for (std::size_t i = b; i < e; ++i) {
-        omega_out[i] = omega[i] + (t1 * alpha[i] + t2 * angle3[i]);
-    }
+void correct_spin(std::size_t b, std::size_t e, const Corrector c, const double* __restrict torque,
+                  const double* __restrict inv_inertia, const SpinArrays s) {
+    for (std::size_t i = b; i < e; ++i)
+        s.store(i, corrected(c, torque[i] * inv_inertia[i], s.load(i)));
 }
 
-// One coordinate: x, v hold the prediction (from the staged arrays); a, d3, d4, d5 hold the
-// last corrected history. Completes the prediction of a, d3, d4, corrects all six, and
-// writes the next prediction of x and v to x_next, v_next.
-GRANPIPE_VECTOR_CLONES
-void fused_coordinate(std::size_t b, std::size_t e, const double t[6], const double* c,
-                      const double* __restrict f, const double* __restrict inv_mass,
-                      double* __restrict x, double* __restrict v, double* __restrict a,
-                      double* __restrict d3, double* __restrict d4, double* __restrict d5,
-                      double* __restrict x_next, double* __restrict v_next) {
-    const double t1 = t[1], t2 = t[2], t3 = t[3], t4 = t[4], t5 = t[5];
-    const double c0 = c[0], c1 = c[1], c2 = c[2], c3 = c[3], c4 = c[4], c5 = c[5];
+// The corrector and then the predictor, in one pass.
+template <typename Arrays>
+GRANPIPE_VECTOR_CLONES void correct_predict_loop(std::size_t b, std::size_t e, const Taylor t,
+                                                 const Corrector c, const double* __restrict f,
+                                                 const double* __restrict inv_mass,
+                                                 const Arrays m) {
     for (std::size_t i = b; i < e; ++i) {
-        // Prediction (taylor_step) of a, d3, d4 from the corrected history.
-        const double a_p = a[i] + (t1 * d3[i] + t2 * d4[i] + t3 * d5[i]);
-        const double d3_p = d3[i] + (t1 * d4[i] + t2 * d5[i]);
-        const double d4_p = d4[i] + t1 * d5[i];
-        const double d5_p = d5[i];
-        // Correction (gear_correct).
-        const double err = f[i] * inv_mass[i] - a_p;
-        const double xc = x[i] + c0 * err;
-        const double vc = v[i] + c1 * err;
-        const double ac = a_p + c2 * err;
-        const double d3c = flush_negligible(d3_p + c3 * err);
-        const double d4c = flush_negligible(d4_p + c4 * err);
-        const double d5c = flush_negligible(d5_p + c5 * err);
-        x[i] = xc;
-        v[i] = vc;
-        a[i] = ac;
-        d3[i] = d3c;
-        d4[i] = d4c;
-        d5[i] = d5c;
-        // Next prediction (taylor_step) of x and v.
-        x_next[i] = xc + (t1 * vc + t2 * ac + t3 * d3c + t4 * d4c + t5 * d5c);
-        v_next[i] = vc + (t1 * ac + t2 * d3c + t3 * d4c + t4 * d5c);
-    }
-}
-
-// Rotation: omega holds the prediction, omega_hist the last corrected omega (the angle's
-// prediction needs it), angle, alpha, angle3 the corrected history. omega_hist receives
-// the next prediction.
-GRANPIPE_VECTOR_CLONES
-void fused_rotation(std::size_t b, std::size_t e, const double t[6], const double* c,
-                    const double* __restrict torque, const double* __restrict inv_inertia,
-                    double* __restrict angle, double* __restrict omega, double* __restrict alpha,
-                    double* __restrict angle3, double* __restrict omega_hist) {
-    const double t1 = t[1], t2 = t[2], t3 = t[3];
-    const double c0 = c[0], c1 = c[1], c2 = c[2], c3 = c[3];
-    for (std::size_t i = b; i < e; ++i) {
-        const double angle_p = angle[i] + (t1 * omega_hist[i] + t2 * alpha[i] + t3 * angle3[i]);
-        const double alpha_p = alpha[i] + t1 * angle3[i];
-        const double angle3_p = angle3[i];
-        const double err = torque[i] * inv_inertia[i] - alpha_p;
-        const double angle_c = angle_p + c0 * err;
-        const double omega_c = omega[i] + c1 * err;
-        const double alpha_c = alpha_p + c2 * err;
-        const double angle3_c = flush_negligible(angle3_p + c3 * err);
-        angle[i] = angle_c;
-        omega[i] = omega_c;
-        alpha[i] = alpha_c;
-        angle3[i] = angle3_c;
-        omega_hist[i] = omega_c + (t1 * alpha_c + t2 * angle3_c);
+        m.store(i, predicted(t, corrected(c, f[i] * inv_mass[i], m.load(i))));
     }
 }
 
 }  // namespace
 
-void GearIntegrator::predict_staged(const Particles& p, StagedMotion& out) const {
-    const double t[6] = {1.0, t1_, t2_, t3_, t4_, t5_};
-    parallel_range(p.n_grains, [&](std::size_t b, std::size_t e) {
-        taylor_xv(b, e, t, p.x.data(), p.vx.data(), p.ax.data(), p.x3.data(), p.x4.data(),
-                  p.x5.data(), out.x.data(), out.vx.data());
-        taylor_xv(b, e, t, p.y.data(), p.vy.data(), p.ay.data(), p.y3.data(), p.y4.data(),
-                  p.y5.data(), out.y.data(), out.vy.data());
-        taylor_omega(b, e, t, p.omega.data(), p.alpha.data(), p.angle3.data(), out.omega.data());
-    });
+namespace {
+MotionArrays x_arrays(Particles& p) {
+    return {p.x.data(), p.vx.data(), p.ax.data(), p.x3.data(), p.x4.data(), p.x5.data()};
+}
+MotionArrays y_arrays(Particles& p) {
+    return {p.y.data(), p.vy.data(), p.ay.data(), p.y3.data(), p.y4.data(), p.y5.data()};
+}
+SpinArrays spin_arrays(Particles& p) {
+    return {p.angle.data(), p.omega.data(), p.alpha.data(), p.angle3.data()};
+}
+}  // namespace
+
+void GearIntegrator::predict_range(Particles& p, std::size_t b, std::size_t e) const {
+    const Taylor t{t1_, t2_, t3_, t4_, t5_};
+    predict_loop(b, e, t, x_arrays(p));
+    predict_loop(b, e, t, y_arrays(p));
+    predict_loop(b, e, t, spin_arrays(p));
 }
 
-void GearIntegrator::correct_and_predict_range(Particles& p, StagedMotion& history, std::size_t b,
-                                               std::size_t e) const {
-    const double t[6] = {1.0, t1_, t2_, t3_, t4_, t5_};
-    fused_coordinate(b, e, t, cp_.data(), p.fx.data(), p.inv_mass.data(), p.x.data(), p.vx.data(),
-                     p.ax.data(), p.x3.data(), p.x4.data(), p.x5.data(), history.x.data(),
-                     history.vx.data());
-    fused_coordinate(b, e, t, cp_.data(), p.fy.data(), p.inv_mass.data(), p.y.data(), p.vy.data(),
-                     p.ay.data(), p.y3.data(), p.y4.data(), p.y5.data(), history.y.data(),
-                     history.vy.data());
-    fused_rotation(b, e, t, cr_.data(), p.torque.data(), p.inv_inertia.data(), p.angle.data(),
-                   p.omega.data(), p.alpha.data(), p.angle3.data(), history.omega.data());
+void GearIntegrator::correct_range(Particles& p, std::size_t b, std::size_t e, double* next_x,
+                                   double* next_y) const {
+    const Taylor t{t1_, t2_, t3_, t4_, t5_};
+    const Corrector c{cp_[0], cp_[1], cp_[2], cp_[3], cp_[4], cp_[5]};
+    const Corrector cr{cr_[0], cr_[1], cr_[2], cr_[3], 0.0, 0.0};
+    correct_motion(b, e, t, c, p.fx.data(), p.inv_mass.data(), x_arrays(p), next_x);
+    correct_motion(b, e, t, c, p.fy.data(), p.inv_mass.data(), y_arrays(p), next_y);
+    correct_spin(b, e, cr, p.torque.data(), p.inv_inertia.data(), spin_arrays(p));
 }
 
-void GearIntegrator::predict(Particles& p) const {
-    const double t[6] = {1.0, t1_, t2_, t3_, t4_, t5_};
-    parallel_range(p.n_grains, [&](std::size_t b, std::size_t e) {
-        taylor_step(b, e, t, p.x.data(), p.vx.data(), p.ax.data(), p.x3.data(), p.x4.data(),
-                    p.x5.data());
-        taylor_step(b, e, t, p.y.data(), p.vy.data(), p.ay.data(), p.y3.data(), p.y4.data(),
-                    p.y5.data());
-        taylor_step_rotation(b, e, t, p.angle.data(), p.omega.data(), p.alpha.data(),
-                             p.angle3.data());
-    });
-}
-
-void GearIntegrator::correct(Particles& p) const {
-    parallel_range(p.n_grains, [&](std::size_t b, std::size_t e) {
-        gear_correct(b, e, cp_.data(), p.fx.data(), p.inv_mass.data(), p.x.data(), p.vx.data(),
-                     p.ax.data(), p.x3.data(), p.x4.data(), p.x5.data());
-        gear_correct(b, e, cp_.data(), p.fy.data(), p.inv_mass.data(), p.y.data(), p.vy.data(),
-                     p.ay.data(), p.y3.data(), p.y4.data(), p.y5.data());
-        gear_correct_rotation(b, e, cr_.data(), p.torque.data(), p.inv_inertia.data(),
-                              p.angle.data(), p.omega.data(), p.alpha.data(), p.angle3.data());
-    });
+void GearIntegrator::correct_and_predict_range(Particles& p, std::size_t b, std::size_t e) const {
+    const Taylor t{t1_, t2_, t3_, t4_, t5_};
+    const Corrector c{cp_[0], cp_[1], cp_[2], cp_[3], cp_[4], cp_[5]};
+    const Corrector cr{cr_[0], cr_[1], cr_[2], cr_[3], 0.0, 0.0};
+    correct_predict_loop(b, e, t, c, p.fx.data(), p.inv_mass.data(), x_arrays(p));
+    correct_predict_loop(b, e, t, c, p.fy.data(), p.inv_mass.data(), y_arrays(p));
+    correct_predict_loop(b, e, t, cr, p.torque.data(), p.inv_inertia.data(), spin_arrays(p));
 }
 
 void GearIntegrator::initialise(Particles& p) const {

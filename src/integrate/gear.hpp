@@ -26,14 +26,12 @@ struct GearCoefficients {
 class GearIntegrator final : public Integrator {
   public:
     explicit GearIntegrator(double dt_s, GearCoefficients c = {});
-    void predict(Particles& p) const override;
-    void correct(Particles& p) const override;
+    void predict_range(Particles& p, std::size_t b, std::size_t e) const override;
+    void correct_range(Particles& p, std::size_t b, std::size_t e, double* next_x,
+                       double* next_y) const override;
+    void correct_and_predict_range(Particles& p, std::size_t b, std::size_t e) const override;
     void initialise(Particles& p) const override;
     const char* name() const override { return "gear"; }
-    bool stages_prediction() const override { return true; }
-    void predict_staged(const Particles& p, StagedMotion& out) const override;
-    void correct_and_predict_range(Particles& p, StagedMotion& history, std::size_t b,
-                                   std::size_t e) const override;
 
   private:
     double dt_;

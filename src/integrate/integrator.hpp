@@ -1,52 +1,42 @@
 // The two halves of a time step around the force evaluation. Both integrators of
 // docs/model.md ("Integration") fit this shape: predict, compute forces, correct.
 //
-// An integrator may also offer the fused form (Gear does): the corrector of step n and
-// the predictor of step n + 1 in one pass over the motion history, the prediction going
-// to a separate StagedMotion so that the store still holds the corrected state of step n
-// for observers. engine/simulation.cpp swaps the staged arrays in at the next step.
+// Each half also comes for a range of grains, so that the step can run them slab by slab
+// around the force sum (engine/simulation.cpp): a slab is predicted just before its
+// forces are summed and corrected just after, while it is in cache, with its history
+// updated in place; inside a run of steps the corrector of one step and the predictor of
+// the next are one pass. The whole-store forms are the same arithmetic over [0, n_grains).
 #pragma once
 
-#include <array>
 #include <cstddef>
-#include <vector>
 
 #include "state/particles.hpp"
 
 namespace granpipe {
 
-/// Predicted positions and velocities of every particle (x, y, vx, vy, omega), sized and
-/// indexed like the same arrays of Particles. Only the owned-grain range is written by the
-/// integrator; walls and ghosts are kept by the caller.
-struct StagedMotion {
-    std::vector<double> x, y, vx, vy, omega;
-    std::array<std::vector<double>*, 5> arrays() { return {&x, &y, &vx, &vy, &omega}; }
-};
-
 class Integrator {
   public:
     virtual ~Integrator() = default;
-    /// Moves owned grains to the time t + dt at which forces will be evaluated.
-    virtual void predict(Particles& p) const = 0;
-    /// Uses the forces in p.fx, p.fy, p.torque to finish the step.
-    virtual void correct(Particles& p) const = 0;
+    /// Moves the owned grains [b, e) to the time t + dt at which forces will be evaluated,
+    /// on the calling thread.
+    virtual void predict_range(Particles& p, std::size_t b, std::size_t e) const = 0;
+    /// Uses the forces in p.fx, p.fy, p.torque to finish the step of the grains [b, e), on
+    /// the calling thread, and writes the positions predict_range would give them next
+    /// to next_x[i - b], next_y[i - b] (bit for bit: the lists' staleness test reads them
+    /// before the next step predicts).
+    virtual void correct_range(Particles& p, std::size_t b, std::size_t e, double* next_x,
+                               double* next_y) const = 0;
+    /// correct_range and then predict_range of the grains [b, e), in one pass: the bits of
+    /// the two, the corrected state of this step never stored.
+    virtual void correct_and_predict_range(Particles& p, std::size_t b, std::size_t e) const = 0;
     /// Prepares the motion history from the initial forces (called once at the start).
     virtual void initialise(Particles& p) const = 0;
     virtual const char* name() const = 0;
 
-    /// True when the fused form below is implemented.
-    virtual bool stages_prediction() const { return false; }
-    /// The positions and velocities predict(p) would give, written to `out` (owned grains
-    /// only); p is left as it is.
-    virtual void predict_staged(const Particles& /*p*/, StagedMotion& /*out*/) const {}
-    /// For the owned grains [b, e), on the calling thread: p holds the predicted positions
-    /// and velocities (as predict would leave them, the history as correct left it) and
-    /// the forces; `history` holds the velocities of the last corrected state. Finishes
-    /// the step in p (exactly the bits of predict then correct) and writes the next
-    /// step's prediction to `history`. The step calls it slab by slab, as each slab's
-    /// forces become final (engine/simulation.cpp).
-    virtual void correct_and_predict_range(Particles& /*p*/, StagedMotion& /*history*/,
-                                           std::size_t /*b*/, std::size_t /*e*/) const {}
+    /// predict_range over every owned grain (in parallel for large systems).
+    void predict(Particles& p) const;
+    /// correct_range over every owned grain, the next positions dropped.
+    void correct(Particles& p) const;
 };
 
 }  // namespace granpipe

@@ -51,7 +51,7 @@ void copy_to_ghosts(std::size_t b, std::size_t e, const std::uint32_t* __restric
 
 DisplacementBounds NeighborList::displacement_since_rebuild(const double* x, const double* y,
                                                             std::size_t b, std::size_t e) const {
-    return displacement_bounds(x + b, y + b, x_ref_.data() + b, y_ref_.data() + b, e - b);
+    return displacement_bounds(x, y, x_ref_.data() + b, y_ref_.data() + b, e - b);
 }
 
 bool NeighborList::needs_rebuild(const Particles& p) const {
@@ -59,7 +59,7 @@ bool NeighborList::needs_rebuild(const Particles& p) const {
     std::vector<DisplacementBounds> part(static_cast<std::size_t>(omp_get_max_threads()));
     std::atomic<std::size_t> used{0};
     parallel_range(p.n_grains, [&](std::size_t b, std::size_t e) {
-        part[used.fetch_add(1)] = displacement_since_rebuild(p.x.data(), p.y.data(), b, e);
+        part[used.fetch_add(1)] = displacement_since_rebuild(p.x.data() + b, p.y.data() + b, b, e);
     });
     DisplacementBounds all;
     for (const DisplacementBounds& d : part) all.merge(d);  // exact in any order
@@ -67,9 +67,7 @@ bool NeighborList::needs_rebuild(const Particles& p) const {
 }
 
 bool NeighborList::update(Particles& p, const DisplacementBounds* known) {
-    const bool stale =
-        x_ref_.size() != p.n_grains || (known ? known->stale(skin_) : needs_rebuild(p));
-    if (stale) {
+    if (known ? stale(p, *known) : needs_rebuild(p)) {
         rebuild(p);
         return true;
     }

@@ -40,8 +40,13 @@ class NeighborList {
     /// rebuilt. known, when given, holds the bounds of every grain's displacement at these
     /// positions (the caller computed them while it wrote the positions), saving the scan.
     bool update(Particles& p, const DisplacementBounds* known = nullptr);
-    /// Bounds of the displacements of the grains [b, e) at (x[i], y[i]) since the last
-    /// rebuild.
+    /// True when the lists may miss a contact once the grains have moved by displacements
+    /// within `moved` since the last rebuild (or the grains changed in number).
+    bool stale(const Particles& p, const DisplacementBounds& moved) const {
+        return x_ref_.size() != p.n_grains || moved.stale(skin_);
+    }
+    /// Bounds of the displacements since the last rebuild of the grains [b, e), grain
+    /// b + k being at (x[k], y[k]).
     DisplacementBounds displacement_since_rebuild(const double* x, const double* y, std::size_t b,
                                                   std::size_t e) const;
     /// Unconditional rebuild at the current positions.

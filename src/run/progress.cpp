@@ -14,10 +14,12 @@ Progress::Progress(std::int64_t first_step, std::int64_t last_step, bool quiet)
       quiet_(quiet),
       tty_(isatty(STDERR_FILENO) != 0),
       start_(Clock::now()),
-      last_draw_(start_) {}
+      last_draw_(start_),
+      last_look_(first_step) {}
 
 void Progress::update(std::int64_t step, double e_kin_J) {
-    if (quiet_ || (step & 255) != 0) return;
+    if (quiet_ || step - last_look_ < 256) return;  // the clock is read every 256 steps
+    last_look_ = step;
     const auto now = Clock::now();
     const auto interval = tty_ ? std::chrono::milliseconds(250) : std::chrono::milliseconds(10000);
     if (now - last_draw_ < interval) return;

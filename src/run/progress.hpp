@@ -20,6 +20,7 @@ class Progress {
     std::int64_t first_, last_;
     bool quiet_, tty_;
     Clock::time_point start_, last_draw_;
+    std::int64_t last_look_;  // step at which the clock was last read
 };
 
 }  // namespace granpipe

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -17,6 +18,7 @@
 #include "run/progress.hpp"
 #include "run/run_files.hpp"
 #include "run/samplers.hpp"
+#include "run/schedule.hpp"
 #include "run/signals.hpp"
 #include "run/trajectories.hpp"
 #include "scenario/config_loader.hpp"
@@ -27,6 +29,9 @@ namespace granpipe {
 namespace {
 
 namespace fs = std::filesystem;
+
+/// The longest stretch of steps between two looks at progress and stop signals.
+constexpr std::int64_t kMaxStretch = 256;
 
 ParticleTable load_initial_state(const std::string& path) {
     const fs::path p(path);
@@ -119,7 +124,13 @@ RunOutcome execute_run(const RunRequest& request) {
     const std::int64_t ckpt_every = config.output.checkpoint_every;
     const std::int64_t snap_every = config.output.snapshot_every;
     while (sim->step_count() < last) {
-        sim->step();
+        // To the next step at which anything is due, in one call (the engine fuses the
+        // steps in between), and at most kMaxStretch steps (progress and Ctrl-C).
+        const std::int64_t now = sim->step_count();
+        const std::int64_t due =
+            std::min({last, now + kMaxStretch, samplers.next_due(now), trajectories.next_due(now),
+                      next_multiple(now, snap_every), next_multiple(now, ckpt_every)});
+        sim->advance(due - now);
         const std::int64_t s = sim->step_count();
         samplers.sample(*sim);
         trajectories.record(*sim);

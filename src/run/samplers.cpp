@@ -2,10 +2,12 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "observe/energies.hpp"
 #include "run/run_files.hpp"
+#include "run/schedule.hpp"
 
 namespace granpipe {
 
@@ -70,6 +72,12 @@ void Samplers::sample(const Simulation& sim) {
         sample_profile(sim);
     }
     if (s % kWindowEvery == 0) sample_windows(sim);
+}
+
+std::int64_t Samplers::next_due(std::int64_t step) const {
+    return std::min({next_multiple(step, config_.output.energies_every),
+                     next_multiple(step, config_.output.density_every),
+                     next_multiple(step, kWindowEvery)});
 }
 
 void Samplers::sample_energies(const Simulation& sim) {

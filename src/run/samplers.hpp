@@ -23,6 +23,8 @@ class Samplers {
              std::optional<std::int64_t> resume_step);
     /// Records whatever is due at the simulation's current step.
     void sample(const Simulation& sim);
+    /// The first step after `step` at which sample() records something.
+    std::int64_t next_due(std::int64_t step) const;
     /// Makes every row so far durable (before a checkpoint).
     void flush();
     /// Renames the tables into place (the run ends).

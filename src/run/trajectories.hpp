@@ -9,6 +9,7 @@
 #include "engine/simulation.hpp"
 #include "io/lammps_dump.hpp"
 #include "io/vtk_trajectory.hpp"
+#include "run/schedule.hpp"
 #include "scenario/config.hpp"
 
 namespace granpipe {
@@ -19,6 +20,8 @@ class Trajectories {
                  std::optional<std::int64_t> resume_step);
     ~Trajectories();
     void record(const Simulation& sim);
+    /// The first step after `step` at which record() writes a frame.
+    std::int64_t next_due(std::int64_t step) const { return next_multiple(step, every_); }
     void flush();
     void finish();
 

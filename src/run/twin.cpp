@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -22,6 +23,7 @@
 #include "run/run_data.hpp"
 #include "run/run_files.hpp"
 #include "run/samplers.hpp"
+#include "run/schedule.hpp"
 #include "scenario/config_writer.hpp"
 #include "state/grain_order.hpp"
 
@@ -198,8 +200,12 @@ json run_twin(const TwinRequest& rq) {
     const std::int64_t last = c.scenario.steps;
     const std::int64_t report_every = std::max<std::int64_t>(1, last / 10);
     while (a.step_count() < last) {
-        a.step();
-        b.step();
+        const std::int64_t now = a.step_count();
+        const std::int64_t due =
+            std::min({last, sa.next_due(now), next_multiple(now, rq.sample_every),
+                      next_multiple(now, report_every)});
+        a.advance(due - now);
+        b.advance(due - now);
         sa.sample(a);
         sb.sample(b);
         if (a.step_count() % rq.sample_every == 0) record();

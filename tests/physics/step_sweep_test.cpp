@@ -1,0 +1,199 @@
+// The step sweep (engine/simulation.hpp): prediction slab by slab ahead of the contacts,
+// correction slab by slab after them, the corrector and the next predictor fused inside
+// advance(n), the staleness test on the corrector's forecast. Its oracle is the plain
+// loop written out here from the same parts (predict every grain, update the lists, sum
+// the forces, correct every grain): the sweep must give its bits, for both integrators,
+// one slab or many, one thread or two, however the steps are grouped into calls.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/random.hpp"
+#include "engine/system_builder.hpp"
+#include "integrate/gear.hpp"
+#include "integrate/velocity_verlet.hpp"
+
+namespace granpipe {
+namespace {
+
+constexpr std::int64_t kSteps = 1000;
+
+/// 4,800 grains (enough for the parallel force sum) streaming along a pipe 8 times the
+/// paper's length at 0-4 m/s with transverse kicks, and running into each other across the
+/// seam x = L: collisions from the start, rebuilds every few steps, contacts through the
+/// ghosts, grains crossing the seam (so the slab sort reorders the store).
+struct SweepSystem {
+    Config config;
+    Particles initial;
+    SimulationParams params;
+};
+
+SweepSystem make_setup(IntegratorKind integrator, std::size_t grains_per_slab) {
+    SweepSystem s;
+    s.config.grains.count = 4800;
+    s.config.pipe.length_m = 6.66 * 8;
+    s.config.grains.distribution = RadiusDistribution::Gaussian;
+    s.config.grains.transverse_speed_m_s = 0.5;
+    s.initial = generate_particles(s.config);
+    Random rng(5);
+    const double L = s.config.pipe.length_m;
+    for (std::size_t i = 0; i < s.initial.n_grains; ++i) {
+        double& vx = s.initial.vx[i];
+        vx = 2.0 + rng.uniform(-2.0, 2.0);
+        // Grains on either side of the seam x = L run into each other across it.
+        if (s.initial.x[i] < 0.3) vx = -1.5;
+        if (s.initial.x[i] > L - 0.3) vx = 1.5;
+    }
+    s.params = simulation_params(s.config);
+    s.params.integrator = integrator;
+    s.params.grains_per_slab = grains_per_slab;
+    return s;
+}
+
+/// The plain loop, from the parts: what the sweep must reproduce bit for bit.
+struct PlainLoop {
+    Particles p;
+    NeighborList lists;
+    std::unique_ptr<Integrator> integrator;
+    ForceFieldParams forces;
+
+    static double largest_radius(const Particles& q) {
+        double r = 0.0;
+        for (std::size_t k = 0; k < q.n_local(); ++k) r = std::max(r, q.radius[k]);
+        return r;
+    }
+    explicit PlainLoop(const SweepSystem& s)
+        : p(s.initial),
+          lists(s.params.length_m, s.params.skin_m, largest_radius(s.initial)),
+          forces(s.params.forces) {
+        if (s.params.integrator == IntegratorKind::VelocityVerlet) {
+            integrator = std::make_unique<VelocityVerletIntegrator>(s.params.dt_s);
+        } else {
+            integrator = std::make_unique<GearIntegrator>(s.params.dt_s);
+        }
+        lists.set_grains_per_slab(s.params.grains_per_slab);
+        lists.setup_walls(p);
+        lists.rebuild(p);
+        compute_forces(p, lists, forces);
+        integrator->initialise(p);
+    }
+    void step() {
+        integrator->predict(p);
+        lists.update(p);
+        compute_forces(p, lists, forces);
+        integrator->correct(p);
+    }
+};
+
+/// Touching pairs of a grain with a grain ghost (contacts across the seam x = L).
+int touching_ghost_pairs(const Particles& p, const PairList& pairs) {
+    int n = 0;
+    for (std::size_t k = 0; k < pairs.size(); ++k) {
+        const std::uint32_t i = pairs.i[k], j = pairs.j[k];
+        if (j < p.grain_ghost_begin()) continue;
+        const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j];
+        const double rsum = p.radius[i] + p.radius[j];
+        n += dx * dx + dy * dy < rsum * rsum ? 1 : 0;
+    }
+    return n;
+}
+
+/// Every array of the store, as bytes.
+std::vector<std::pair<const void*, std::size_t>> arrays_of(Particles& p) {
+    std::vector<std::pair<const void*, std::size_t>> out;
+    auto add = [&](const auto& v) { out.emplace_back(v.data(), v.size() * sizeof(v[0])); };
+    p.for_each_particle_array(add);
+    p.for_each_grain_array(add);
+    return out;
+}
+
+/// The first array (by position in the lists of Particles) that differs, or -1.
+int first_difference(Particles a, Particles b) {
+    const auto da = arrays_of(a), db = arrays_of(b);
+    for (std::size_t k = 0; k < da.size(); ++k) {
+        if (da[k].second != db[k].second) return static_cast<int>(k);
+        if (std::memcmp(da[k].first, db[k].first, da[k].second) != 0) return static_cast<int>(k);
+    }
+    return -1;
+}
+
+/// Runs kSteps in calls of the lengths `stretches` (cycled).
+Simulation run_in_stretches(const SweepSystem& s, const std::vector<std::int64_t>& stretches) {
+    Simulation sim(s.initial, s.params);
+    std::size_t k = 0;
+    while (sim.step_count() < kSteps) {
+        const std::int64_t n =
+            std::min(stretches[k++ % stretches.size()], kSteps - sim.step_count());
+        sim.advance(n);
+    }
+    return sim;
+}
+
+struct Case {
+    IntegratorKind integrator;
+    std::size_t grains_per_slab;
+    int threads;
+};
+
+class StepSweep : public ::testing::TestWithParam<Case> {};
+
+TEST_P(StepSweep, GivesTheBitsOfThePlainLoop) {
+    const Case c = GetParam();
+    const int saved = omp_get_max_threads();
+    omp_set_num_threads(c.threads);
+    const SweepSystem s = make_setup(c.integrator, c.grains_per_slab);
+
+    PlainLoop plain(s);
+    std::int64_t reorders = 0, seam_contacts = 0;
+    for (std::int64_t k = 0; k < kSteps; ++k) {
+        const std::int64_t before = plain.lists.rebuilds();
+        plain.step();
+        reorders += plain.lists.rebuilds() != before && !plain.lists.last_order().empty();
+        seam_contacts += touching_ghost_pairs(plain.p, plain.lists.grain_pairs());
+    }
+    std::printf(
+        "%zu slab(s), %d thread(s): %lld rebuilds, %lld of them reordering the store; %lld "
+        "contact-steps across the seam\n",
+        plain.lists.slabs().count(), c.threads, static_cast<long long>(plain.lists.rebuilds()),
+        static_cast<long long>(reorders), static_cast<long long>(seam_contacts));
+    EXPECT_GE(plain.lists.rebuilds(), 10) << "the run should cross many rebuilds";
+    EXPECT_GE(seam_contacts, 20) << "the run should have contacts across the seam";
+    if (plain.lists.slabs().count() > 1) {
+        EXPECT_GE(reorders, 2) << "the slab sort should reorder the store during the run";
+    }
+
+    const std::vector<std::vector<std::int64_t>> groupings = {{1}, {kSteps}, {1, 2, 7, 50, 13, 3}};
+    for (const std::vector<std::int64_t>& g : groupings) {
+        const Simulation sim = run_in_stretches(s, g);
+        const std::string name = "calls of " + std::to_string(g.front()) +
+                                 (g.size() > 1 ? " and others" : "") + " steps";
+        EXPECT_EQ(sim.neighbors().rebuilds(), plain.lists.rebuilds()) << name;
+        EXPECT_EQ(first_difference(sim.particles(), plain.p), -1)
+            << name << ": the store differs from the plain loop's (array index shown)";
+    }
+    omp_set_num_threads(saved);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Systems, StepSweep,
+    ::testing::Values(Case{IntegratorKind::Gear, std::size_t{1} << 30, 1},  // one slab
+                      Case{IntegratorKind::Gear, 160, 1},                   // 30 slabs
+                      Case{IntegratorKind::Gear, 160, 2},
+                      Case{IntegratorKind::VelocityVerlet, std::size_t{1} << 30, 1},
+                      Case{IntegratorKind::VelocityVerlet, 160, 2}),
+    [](const ::testing::TestParamInfo<Case>& param_info) {
+        return std::string(param_info.param.integrator == IntegratorKind::Gear ? "Gear"
+                                                                               : "Verlet") +
+               (param_info.param.grains_per_slab > 100000 ? "OneSlab" : "ThirtySlabs") +
+               std::to_string(param_info.param.threads) + "Threads";
+    });
+
+}  // namespace
+}  // namespace granpipe
