@@ -60,8 +60,12 @@ Forecast& forecast_scratch() {
 }
 }  // namespace
 
-void Simulation::advance(std::int64_t steps) {
-    for (std::int64_t k = 0; k < steps; ++k) step_once(k + 1 == steps);
+void Simulation::advance(std::int64_t steps, const FunctionRef<bool()>& stop) {
+    for (std::int64_t k = 0; k < steps; ++k) {
+        const bool last = k + 1 == steps || (stop && stop());
+        step_once(last);
+        if (last) return;
+    }
 }
 
 void Simulation::step_once(bool last) {

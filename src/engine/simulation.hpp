@@ -20,6 +20,7 @@
 #include <memory>
 #include <vector>
 
+#include "core/function_ref.hpp"
 #include "engine/force_field.hpp"
 #include "integrate/integrator.hpp"
 #include "neighbor/neighbor_list.hpp"
@@ -47,8 +48,9 @@ class Simulation {
 
     /// Runs `steps` steps; the store then holds the corrected state at step_count().
     /// One call of n steps is faster than n calls of one (see the file comment), and
-    /// gives the same bits.
-    void advance(std::int64_t steps);
+    /// gives the same bits. stop, when given, is asked before each step; once it answers
+    /// true, that step is the call's last (a stop signal ends a long call within a step).
+    void advance(std::int64_t steps, const FunctionRef<bool()>& stop = {});
     void step() { advance(1); }
     void run(std::int64_t steps) { advance(steps); }
 

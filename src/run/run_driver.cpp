@@ -30,7 +30,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// The longest stretch of steps between two looks at progress and stop signals.
+/// The longest stretch of steps between two looks at progress.
 constexpr std::int64_t kMaxStretch = 256;
 
 ParticleTable load_initial_state(const std::string& path) {
@@ -123,14 +123,16 @@ RunOutcome execute_run(const RunRequest& request) {
     };
     const std::int64_t ckpt_every = config.output.checkpoint_every;
     const std::int64_t snap_every = config.output.snapshot_every;
+    auto stop_requested = [] { return pending_stop_signal() != 0; };
     while (sim->step_count() < last) {
         // To the next step at which anything is due, in one call (the engine fuses the
-        // steps in between), and at most kMaxStretch steps (progress and Ctrl-C).
+        // steps in between), at most kMaxStretch steps (progress), ended early by a stop
+        // signal.
         const std::int64_t now = sim->step_count();
         const std::int64_t due =
             std::min({last, now + kMaxStretch, samplers.next_due(now), trajectories.next_due(now),
                       next_multiple(now, snap_every), next_multiple(now, ckpt_every)});
-        sim->advance(due - now);
+        sim->advance(due - now, stop_requested);
         const std::int64_t s = sim->step_count();
         samplers.sample(*sim);
         trajectories.record(*sim);

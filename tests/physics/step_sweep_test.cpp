@@ -181,6 +181,26 @@ TEST_P(StepSweep, GivesTheBitsOfThePlainLoop) {
     omp_set_num_threads(saved);
 }
 
+TEST(StepSweepStop, EndsTheCallAfterTheStepAsked) {
+    // The predicate is asked before each step; the step at which it first answers true is
+    // the call's last, and the state is the corrected one, bit for bit that of as many
+    // single steps.
+    const SweepSystem s = make_setup(IntegratorKind::Gear, 160);
+    Simulation stopped(s.initial, s.params), single(s.initial, s.params);
+    int asked = 0;
+    auto stop_at_fifth = [&] { return ++asked >= 5; };
+    stopped.advance(100, stop_at_fifth);
+    EXPECT_EQ(asked, 5);
+    EXPECT_EQ(stopped.step_count(), 5);
+    for (int k = 0; k < 5; ++k) single.step();
+    EXPECT_EQ(first_difference(stopped.particles(), single.particles()), -1);
+    // A later call goes on from there as if never interrupted.
+    stopped.advance(50);
+    single.advance(50);
+    EXPECT_EQ(stopped.step_count(), 55);
+    EXPECT_EQ(first_difference(stopped.particles(), single.particles()), -1);
+}
+
 INSTANTIATE_TEST_SUITE_P(
     Systems, StepSweep,
     ::testing::Values(Case{IntegratorKind::Gear, std::size_t{1} << 30, 1},  // one slab
