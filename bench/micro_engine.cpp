@@ -3,6 +3,7 @@
 // (Arg = number of tiles). Whole-run figures: `granpipe bench` (docs/performance.md).
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <map>
 #include <memory>
 
@@ -68,19 +69,26 @@ void BM_NeighborRebuild(benchmark::State& state) {
 }
 BENCHMARK(BM_NeighborRebuild)->Arg(1)->Arg(10)->Arg(100);
 
-// Integrator: one Gear predict + correct (forces held fixed).
-void BM_GearPredictCorrect(benchmark::State& state) {
-    Simulation& sim = plug_flow(state.range(0));
+/// The plug-flow state with forces held at m a and a still history: the state stays a
+/// uniform acceleration, bounded for any number of integrator steps (a fixed non-matching
+/// force would blow up).
+Particles still_history(const Simulation& sim) {
     Particles p = sim.particles();
-    const GearIntegrator gear(sim.params().dt_s);
-    // Forces held at m a with a still history: the state stays a uniform acceleration,
-    // bounded for any number of iterations (a fixed non-matching force would blow up).
     for (std::size_t i = 0; i < p.n_grains; ++i) {
         p.fx[i] = p.ax[i] / p.inv_mass[i];
         p.fy[i] = p.ay[i] / p.inv_mass[i];
         p.torque[i] = p.alpha[i] / p.inv_inertia[i];
         p.x3[i] = p.y3[i] = p.x4[i] = p.y4[i] = p.x5[i] = p.y5[i] = p.angle3[i] = 0.0;
     }
+    return p;
+}
+
+// Integrator: one Gear predict + correct as separate passes (forces held fixed), as at
+// the ends of a call of Simulation::advance.
+void BM_GearPredictCorrect(benchmark::State& state) {
+    Simulation& sim = plug_flow(state.range(0));
+    Particles p = still_history(sim);
+    const GearIntegrator gear(sim.params().dt_s);
     for (auto _ : state) {
         gear.predict(p);
         gear.correct(p);
@@ -89,6 +97,22 @@ void BM_GearPredictCorrect(benchmark::State& state) {
     set_counters(state, sim);
 }
 BENCHMARK(BM_GearPredictCorrect)->Arg(1)->Arg(10)->Arg(100);
+
+// Integrator: the fused in-place corrector + next predictor that runs inside a call of
+// Simulation::advance, slab by slab (here 2,048 grains at a time).
+void BM_GearCorrectAndPredict(benchmark::State& state) {
+    Simulation& sim = plug_flow(state.range(0));
+    Particles p = still_history(sim);
+    const GearIntegrator gear(sim.params().dt_s);
+    for (auto _ : state) {
+        for (std::size_t b = 0; b < p.n_grains; b += 2048) {
+            gear.correct_and_predict_range(p, b, std::min(p.n_grains, b + 2048));
+        }
+        benchmark::DoNotOptimize(p.x.data());
+    }
+    set_counters(state, sim);
+}
+BENCHMARK(BM_GearCorrectAndPredict)->Arg(1)->Arg(10)->Arg(100);
 
 }  // namespace
 }  // namespace granpipe

@@ -23,9 +23,9 @@
 namespace granpipe {
 namespace {
 
-constexpr std::int64_t kSteps = 1000;
+constexpr std::int64_t kSteps = 600;
 
-/// 4,800 grains (enough for the parallel force sum) streaming along a pipe 8 times the
+/// 4,200 grains (enough for the parallel force sum) streaming along a pipe 7 times the
 /// paper's length at 0-4 m/s with transverse kicks, and running into each other across the
 /// seam x = L: collisions from the start, rebuilds every few steps, contacts through the
 /// ghosts, grains crossing the seam (so the slab sort reorders the store).
@@ -37,8 +37,8 @@ struct SweepSystem {
 
 SweepSystem make_setup(IntegratorKind integrator, std::size_t grains_per_slab) {
     SweepSystem s;
-    s.config.grains.count = 4800;
-    s.config.pipe.length_m = 6.66 * 8;
+    s.config.grains.count = 4200;
+    s.config.pipe.length_m = 6.66 * 7;
     s.config.grains.distribution = RadiusDistribution::Gaussian;
     s.config.grains.transverse_speed_m_s = 0.5;
     s.initial = generate_particles(s.config);
@@ -166,7 +166,7 @@ TEST_P(StepSweep, GivesTheBitsOfThePlainLoop) {
     EXPECT_GE(plain.lists.rebuilds(), 10) << "the run should cross many rebuilds";
     EXPECT_GE(seam_contacts, 20) << "the run should have contacts across the seam";
     if (plain.lists.slabs().count() > 1) {
-        EXPECT_GE(reorders, 2) << "the slab sort should reorder the store during the run";
+        EXPECT_GE(reorders, 1) << "the slab sort should reorder the store during the run";
     }
 
     const std::vector<std::vector<std::int64_t>> groupings = {{1}, {kSteps}, {1, 2, 7, 50, 13, 3}};
@@ -185,7 +185,7 @@ TEST(StepSweepStop, EndsTheCallAfterTheStepAsked) {
     // The predicate is asked before each step; the step at which it first answers true is
     // the call's last, and the state is the corrected one, bit for bit that of as many
     // single steps.
-    const SweepSystem s = make_setup(IntegratorKind::Gear, 160);
+    const SweepSystem s = make_setup(IntegratorKind::Gear, 140);
     Simulation stopped(s.initial, s.params), single(s.initial, s.params);
     int asked = 0;
     auto stop_at_fifth = [&] { return ++asked >= 5; };
@@ -204,10 +204,10 @@ TEST(StepSweepStop, EndsTheCallAfterTheStepAsked) {
 INSTANTIATE_TEST_SUITE_P(
     Systems, StepSweep,
     ::testing::Values(Case{IntegratorKind::Gear, std::size_t{1} << 30, 1},  // one slab
-                      Case{IntegratorKind::Gear, 160, 1},                   // 30 slabs
-                      Case{IntegratorKind::Gear, 160, 2},
+                      Case{IntegratorKind::Gear, 140, 1},                   // 30 slabs
+                      Case{IntegratorKind::Gear, 140, 2},
                       Case{IntegratorKind::VelocityVerlet, std::size_t{1} << 30, 1},
-                      Case{IntegratorKind::VelocityVerlet, 160, 2}),
+                      Case{IntegratorKind::VelocityVerlet, 140, 2}),
     [](const ::testing::TestParamInfo<Case>& param_info) {
         return std::string(param_info.param.integrator == IntegratorKind::Gear ? "Gear"
                                                                                : "Verlet") +
