@@ -5,16 +5,6 @@
 
 namespace granpipe {
 
-int CellGrid::cell_x(double x) const {
-    const int c = static_cast<int>(std::floor((x - x_lo_) * inv_wx_));
-    return std::clamp(c, 0, nx_ - 1);
-}
-
-int CellGrid::cell_y(double y) const {
-    const int c = static_cast<int>(std::floor((y - y_lo_) * inv_wy_));
-    return std::clamp(c, 0, ny_ - 1);
-}
-
 void CellGrid::build(std::span<const double> x, std::span<const double> y, std::size_t count,
                      double x_lo, double x_hi, double y_lo, double y_hi, double min_cell) {
     build(x, y, Range{0, count}, Range{count, count}, x_lo, x_hi, y_lo, y_hi, min_cell);

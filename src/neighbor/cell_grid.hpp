@@ -26,8 +26,9 @@ class CellGrid {
 
     int nx() const { return nx_; }
     int ny() const { return ny_; }
-    int cell_x(double x) const;
-    int cell_y(double y) const;
+    /// The column (row) of x (y), clamped to the grid; NaN goes to the first.
+    int cell_x(double x) const { return cell_index((x - x_lo_) * inv_wx_, nx_); }
+    int cell_y(double y) const { return cell_index((y - y_lo_) * inv_wy_, ny_); }
     /// Indices of the points in cell (cx, cy), in increasing index order.
     std::span<const std::uint32_t> cell(int cx, int cy) const {
         const std::size_t c = static_cast<std::size_t>(cx) * ny_ + cy;
@@ -35,6 +36,15 @@ class CellGrid {
     }
 
   private:
+    /// floor(u) clamped to [0, n - 1], without a call to floor (the SSE2 baseline has no
+    /// rounding instruction): truncation agrees with floor for u >= 0, and u < 0 clamps to
+    /// 0 either way.
+    static int cell_index(double u, int n) {
+        if (!(u >= 1.0)) return 0;
+        if (u >= static_cast<double>(n - 1)) return n - 1;
+        return static_cast<int>(u);
+    }
+
     int nx_ = 1, ny_ = 1;
     double x_lo_ = 0, y_lo_ = 0, inv_wx_ = 1, inv_wy_ = 1;
     std::vector<std::uint32_t> start_;    // nx*ny + 1 offsets into members_

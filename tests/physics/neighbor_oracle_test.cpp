@@ -8,10 +8,12 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <vector>
 
 #include "core/random.hpp"
 #include "engine/simulation.hpp"
 #include "geometry/rough_wall.hpp"
+#include "neighbor/cell_grid.hpp"
 #include "support/brute_force_contacts.hpp"
 #include "support/particle_factory.hpp"
 
@@ -214,6 +216,37 @@ TEST(NeighborOracle, ForcesAreInvariantUnderAxialShift) {
             EXPECT_LT(worst, 1e-9) << "shift " << shift;
         }
     }
+}
+
+TEST(CellGrid, CellOfAPointIsItsFlooredColumnClampedToTheGrid) {
+    // Oracle: floor, then clamp. Points are drawn inside, around and far outside the
+    // grid, and on the cell edges themselves.
+    CellGrid grid;
+    const std::vector<double> none;
+    grid.build(none, none, 0, -0.25, 3.75, 0.0, 0.05, 0.5);  // 8 x 1 cells, 0.5 wide
+    ASSERT_EQ(grid.nx(), 8);
+    ASSERT_EQ(grid.ny(), 1);
+    auto oracle = [&](double x) {
+        const double c = std::floor((x + 0.25) / 0.5);
+        return static_cast<int>(std::clamp(c, 0.0, 7.0));
+    };
+    Random rng(17);
+    int mismatches = 0;
+    for (int k = 0; k < 100000; ++k) {
+        const double x = rng.uniform(-5.0, 9.0);
+        mismatches += grid.cell_x(x) != oracle(x) ? 1 : 0;
+    }
+    for (int edge = -3; edge <= 11; ++edge) {
+        const double x = -0.25 + 0.5 * edge;
+        for (const double v : {std::nextafter(x, -1e9), x, std::nextafter(x, 1e9)}) {
+            mismatches += grid.cell_x(v) != oracle(v) ? 1 : 0;
+        }
+    }
+    EXPECT_EQ(mismatches, 0);
+    EXPECT_EQ(grid.cell_x(-1e300), 0);
+    EXPECT_EQ(grid.cell_x(1e300), 7);
+    EXPECT_EQ(grid.cell_x(std::nan("")), 0);
+    EXPECT_EQ(grid.cell_y(0.049), 0);
 }
 
 }  // namespace
