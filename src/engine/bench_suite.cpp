@@ -7,7 +7,11 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <limits>
 #include <ostream>
+#include <string>
+#include <string_view>
 
 #include "engine/system_builder.hpp"
 
@@ -70,20 +74,53 @@ BenchRow make_row(const char* system, const Simulation& sim, int threads, std::i
 }
 
 void print_header(std::ostream& out) {
-    out << fmt::format("{:<6} {:>9} {:>9} {:>3} {:>7} {:>11} {:>12} {:>8} {:>10} {:>9} {:>11}\n",
-                       "system", "grains", "walls", "thr", "steps", "steps/s", "grain-st/s",
-                       "ns/g-st", "peak MiB", "B/part", "cpu-st/s");
+    out << fmt::format(
+        "{:<6} {:>9} {:>9} {:>3} {:>7} {:>11} {:>12} {:>8} {:>10} {:>9} {:>11} {:>8} {:>8}\n",
+        "system", "grains", "walls", "thr", "steps", "steps/s", "grain-st/s", "ns/g-st", "peak MiB",
+        "B/part", "cpu-st/s", "/6e3", "x1thr");
+}
+
+std::string ratio_text(double r) {
+    return std::isnan(r) ? "-" : fmt::format("{:.2f}", r);
 }
 
 void print_row(std::ostream& out, const BenchRow& r) {
     out << fmt::format(
-        "{:<6} {:>9} {:>9} {:>3} {:>7} {:>11.0f} {:>12.3e} {:>8.2f} {:>10.1f} {:>9.0f} {:>11.0f}\n",
+        "{:<6} {:>9} {:>9} {:>3} {:>7} {:>11.0f} {:>12.3e} {:>8.2f} {:>10.1f} {:>9.0f} {:>11.0f} "
+        "{:>8} {:>8}\n",
         r.system, r.grains, r.walls, r.threads, r.steps, r.steps_per_s, r.grain_steps_per_s,
-        r.ns_per_grain_step, r.peak_rss_bytes / 1048576.0, r.bytes_per_particle, r.cpu_steps_per_s);
+        r.ns_per_grain_step, r.peak_rss_bytes / 1048576.0, r.bytes_per_particle, r.cpu_steps_per_s,
+        ratio_text(r.cost_vs_6000), ratio_text(r.speedup));
     out.flush();
 }
 
 }  // namespace
+
+void fill_ratios(const std::vector<BenchRow>& earlier, BenchRow& row) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    row.cost_vs_6000 = nan;
+    row.speedup = nan;
+    auto one_thread_6000 = [](const BenchRow& r) {
+        return std::string_view(r.system) == "tiled" && r.grains == 6000 && r.threads == 1;
+    };
+    if (row.threads == 1) {
+        if (one_thread_6000(row)) {
+            row.cost_vs_6000 = 1.0;
+            return;
+        }
+        for (const BenchRow& e : earlier) {
+            if (one_thread_6000(e)) row.cost_vs_6000 = row.ns_per_grain_step / e.ns_per_grain_step;
+        }
+        return;
+    }
+    for (auto e = earlier.rbegin(); e != earlier.rend(); ++e) {
+        if (std::string_view(e->system) == row.system && e->grains == row.grains &&
+            e->threads == 1) {
+            row.speedup = row.steps_per_s / e->steps_per_s;
+            return;
+        }
+    }
+}
 
 double peak_rss_bytes() {
     rusage usage{};
@@ -152,7 +189,9 @@ std::vector<BenchRow> run_bench_suite(const BenchOptions& options, std::ostream&
         for (int t : options.threads) {
             omp_set_num_threads(t);
             const std::int64_t steps = steps_for(kPaperGrains);  // the run continues
-            rows.push_back(make_row("paper", paper, t, steps, time_steps(paper, steps, 5)));
+            BenchRow row = make_row("paper", paper, t, steps, time_steps(paper, steps, 5));
+            fill_ratios(rows, row);
+            rows.push_back(row);
             print_row(out, rows.back());
         }
     }
@@ -165,7 +204,9 @@ std::vector<BenchRow> run_bench_suite(const BenchOptions& options, std::ostream&
             const std::int64_t grains = tiles * kPaperGrains;
             const std::int64_t steps = steps_for(grains);
             const int repetitions = grains <= 60000 ? 3 : 1;
-            rows.push_back(make_row("tiled", sim, t, steps, time_steps(sim, steps, repetitions)));
+            BenchRow row = make_row("tiled", sim, t, steps, time_steps(sim, steps, repetitions));
+            fill_ratios(rows, row);
+            rows.push_back(row);
             print_row(out, rows.back());
         }
     }

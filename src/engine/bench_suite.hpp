@@ -36,7 +36,17 @@ struct BenchRow {
     double ns_per_grain_step = 0;
     double peak_rss_bytes = 0;      ///< process peak RSS after the row (getrusage)
     double bytes_per_particle = 0;  ///< peak RSS / (grains + wall grains)
+    /// One thread: ns per grain-step over that of the last one-thread row of 6,000 grains
+    /// up to this one (the linear-cost target of docs/performance.md); NaN for several
+    /// threads or without one.
+    double cost_vs_6000 = 0;
+    /// steps/s over those of the last earlier one-thread row of the same system (the
+    /// thread speedup); NaN for one thread or without one.
+    double speedup = 0;
 };
+
+/// Fills row.cost_vs_6000 and row.speedup from the rows measured before it.
+void fill_ratios(const std::vector<BenchRow>& earlier, BenchRow& row);
 
 /// The paper's system (Config{}) after `warmup_steps` steps: the plug-flow regime.
 Simulation make_plug_flow_paper_system(std::int64_t warmup_steps);
