@@ -21,23 +21,23 @@ inline double flush_negligible(double v) {
 
 }  // namespace
 
-GearIntegrator::GearIntegrator(double dt_s, GearCoefficients c) : dt_(dt_s) {
+GearIntegrator::GearIntegrator(double dt_s, GearCoefficients c) {
     const double dt = dt_s;
-    t1_ = dt;
-    t2_ = dt * dt / 2.0;
-    t3_ = dt * dt * dt / 6.0;
-    t4_ = dt * dt * dt * dt / 24.0;
-    t5_ = dt * dt * dt * dt * dt / 120.0;
+    taylor_ = {dt, dt * dt / 2.0, dt * dt * dt / 6.0, dt * dt * dt * dt / 24.0,
+               dt * dt * dt * dt * dt / 120.0};
     // Correction of the k-th derivative per unit acceleration error:
     // c_k * (dt^2/2) * k! / dt^k.
     const double half_dt2 = dt * dt / 2.0;
     const double factorial[6] = {1, 1, 2, 6, 24, 120};
+    double cp[6] = {}, cr[6] = {};
     double dt_pow = 1.0;  // dt^k
     for (int k = 0; k < 6; ++k) {
-        cp_[k] = c.position[k] * half_dt2 * factorial[k] / dt_pow;
-        if (k < 4) cr_[k] = c.rotation[k] * half_dt2 * factorial[k] / dt_pow;
+        cp[k] = c.position[k] * half_dt2 * factorial[k] / dt_pow;
+        if (k < 4) cr[k] = c.rotation[k] * half_dt2 * factorial[k] / dt_pow;
         dt_pow *= dt;
     }
+    position_ = {cp[0], cp[1], cp[2], cp[3], cp[4], cp[5]};
+    rotation_ = {cr[0], cr[1], cr[2], cr[3], 0.0, 0.0};
 }
 
 namespace {
@@ -49,17 +49,13 @@ namespace {
 // predictor, and the position the corrector forecasts for the staleness test is the one
 // the predictor then computes.
 
-/// The Taylor factors dt^k / k! (k = 1..5) and the corrector's factors, passed by value:
-/// the loops hold them in registers (a pointer could alias the arrays they store to).
-struct Taylor {
-    double t1, t2, t3, t4, t5;
-};
-struct Corrector {
-    double c0, c1, c2, c3, c4, c5;
-};
+// The factors are passed by value: the loops hold them in registers (a pointer could
+// alias the arrays they store to).
+using Taylor = GearIntegrator::Taylor;
+using Corrector = GearIntegrator::Corrector;
 
 /// One coordinate's Nordsieck vector (x, v, a, x3, x4, x5) and one angle's (angle, omega,
-/// alpha, angle3; d4 = d5 = 0 unused).
+/// alpha, angle3).
 struct Motion {
     double x, v, a, d3, d4, d5;
 };
@@ -187,29 +183,23 @@ SpinArrays spin_arrays(Particles& p) {
 }  // namespace
 
 void GearIntegrator::predict_range(Particles& p, std::size_t b, std::size_t e) const {
-    const Taylor t{t1_, t2_, t3_, t4_, t5_};
-    predict_loop(b, e, t, x_arrays(p));
-    predict_loop(b, e, t, y_arrays(p));
-    predict_loop(b, e, t, spin_arrays(p));
+    predict_loop(b, e, taylor_, x_arrays(p));
+    predict_loop(b, e, taylor_, y_arrays(p));
+    predict_loop(b, e, taylor_, spin_arrays(p));
 }
 
 void GearIntegrator::correct_range(Particles& p, std::size_t b, std::size_t e, double* next_x,
                                    double* next_y) const {
-    const Taylor t{t1_, t2_, t3_, t4_, t5_};
-    const Corrector c{cp_[0], cp_[1], cp_[2], cp_[3], cp_[4], cp_[5]};
-    const Corrector cr{cr_[0], cr_[1], cr_[2], cr_[3], 0.0, 0.0};
-    correct_motion(b, e, t, c, p.fx.data(), p.inv_mass.data(), x_arrays(p), next_x);
-    correct_motion(b, e, t, c, p.fy.data(), p.inv_mass.data(), y_arrays(p), next_y);
-    correct_spin(b, e, cr, p.torque.data(), p.inv_inertia.data(), spin_arrays(p));
+    correct_motion(b, e, taylor_, position_, p.fx.data(), p.inv_mass.data(), x_arrays(p), next_x);
+    correct_motion(b, e, taylor_, position_, p.fy.data(), p.inv_mass.data(), y_arrays(p), next_y);
+    correct_spin(b, e, rotation_, p.torque.data(), p.inv_inertia.data(), spin_arrays(p));
 }
 
 void GearIntegrator::correct_and_predict_range(Particles& p, std::size_t b, std::size_t e) const {
-    const Taylor t{t1_, t2_, t3_, t4_, t5_};
-    const Corrector c{cp_[0], cp_[1], cp_[2], cp_[3], cp_[4], cp_[5]};
-    const Corrector cr{cr_[0], cr_[1], cr_[2], cr_[3], 0.0, 0.0};
-    correct_predict_loop(b, e, t, c, p.fx.data(), p.inv_mass.data(), x_arrays(p));
-    correct_predict_loop(b, e, t, c, p.fy.data(), p.inv_mass.data(), y_arrays(p));
-    correct_predict_loop(b, e, t, cr, p.torque.data(), p.inv_inertia.data(), spin_arrays(p));
+    correct_predict_loop(b, e, taylor_, position_, p.fx.data(), p.inv_mass.data(), x_arrays(p));
+    correct_predict_loop(b, e, taylor_, position_, p.fy.data(), p.inv_mass.data(), y_arrays(p));
+    correct_predict_loop(b, e, taylor_, rotation_, p.torque.data(), p.inv_inertia.data(),
+                         spin_arrays(p));
 }
 
 void GearIntegrator::initialise(Particles& p) const {

@@ -33,12 +33,19 @@ class GearIntegrator final : public Integrator {
     void initialise(Particles& p) const override;
     const char* name() const override { return "gear"; }
 
+    /// The predictor's Taylor factors dt^k / k!, k = 1..5.
+    struct Taylor {
+        double t1, t2, t3, t4, t5;
+    };
+    /// The corrector's factors c_k k! dt^(2-k) / 2 per unit acceleration error (rotation:
+    /// c4 = c5 = 0, unused).
+    struct Corrector {
+        double c0, c1, c2, c3, c4, c5;
+    };
+
   private:
-    double dt_;
-    // Taylor factors dt^k / k! and corrector factors c_k k! dt^(2-k) / 2.
-    double t1_, t2_, t3_, t4_, t5_;
-    std::array<double, 6> cp_;
-    std::array<double, 4> cr_;
+    Taylor taylor_;
+    Corrector position_, rotation_;
 };
 
 }  // namespace granpipe
