@@ -1,6 +1,6 @@
-// `granpipe bench [--quick] [--sizes N,...] [--steps N] [--threads T,...]`: the standard
-// speed benchmark (docs/performance.md): steps/s, grain-steps/s, ns per grain-step,
-// peak memory and threads, for the paper's system and longer pipes.
+// `granpipe bench [--quick] [--sizes N,...] [--steps N] [--threads T,...] [--block-steps N]`: the
+// standard speed benchmark (docs/performance.md): steps/s, grain-steps/s, ns per grain-step, peak
+// memory and threads, for the paper's system and longer pipes.
 #include <iostream>
 #include <memory>
 
@@ -20,6 +20,10 @@ void add_bench_command(CLI::App& app, Action& action) {
     cmd->add_option("--threads", opt->threads, "OpenMP thread counts, one row each")
         ->delimiter(',')
         ->check(CLI::Range(1, 256));
+    cmd->add_option("--block-steps", opt->block_steps,
+                    "most steps of a wavefront block (1: none; 0: the default, "
+                    "engine/simulation.hpp); never changes the results")
+        ->check(CLI::Range(0, 64));
     cmd->add_flag("!--no-paper", opt->paper_row, "skip the paper's 600-grain system");
     cmd->callback([&action, opt] {
         action = [opt] {

@@ -33,7 +33,9 @@ double process_cpu_s() {
 }
 
 struct Rates {
-    double wall, cpu;  // steps per second of wall-clock time, of process CPU time
+    double wall, cpu;          // steps per second of wall-clock time, of process CPU time
+    double blocked_share;      // of the timed steps, in wavefront blocks
+    std::int64_t rolled_back;  // blocks rerun step by step
 };
 
 /// Median steps/s of `repetitions` timed blocks of `steps` steps, after one untimed block
@@ -42,6 +44,8 @@ struct Rates {
 /// does not count the time the thread was descheduled.
 Rates time_steps(Simulation& sim, std::int64_t steps, int repetitions) {
     sim.run(std::max<std::int64_t>(1, steps / 5));
+    const SweepStats before = sim.sweep_stats();
+    const std::int64_t first = sim.step_count();
     std::vector<double> wall, cpu;
     for (int r = 0; r < repetitions; ++r) {
         const auto t0 = std::chrono::steady_clock::now();
@@ -52,7 +56,11 @@ Rates time_steps(Simulation& sim, std::int64_t steps, int repetitions) {
         wall.push_back(static_cast<double>(steps) / std::chrono::duration<double>(t1 - t0).count());
         cpu.push_back(static_cast<double>(steps) / std::max(c1 - c0, 1e-9));
     }
-    return {median(wall), median(cpu)};
+    const SweepStats& after = sim.sweep_stats();
+    const auto timed = static_cast<double>(sim.step_count() - first);
+    return {median(wall), median(cpu),
+            static_cast<double>(after.blocked_steps - before.blocked_steps) / timed,
+            after.rolled_back - before.rolled_back};
 }
 
 BenchRow make_row(const char* system, const Simulation& sim, int threads, std::int64_t steps,
@@ -60,6 +68,8 @@ BenchRow make_row(const char* system, const Simulation& sim, int threads, std::i
     const double steps_per_s = rates.wall;
     BenchRow row;
     row.cpu_steps_per_s = rates.cpu;
+    row.blocked_share = rates.blocked_share;
+    row.rolled_back = rates.rolled_back;
     row.system = system;
     row.grains = static_cast<std::int64_t>(sim.particles().n_grains);
     row.walls = static_cast<std::int64_t>(sim.particles().n_walls);
@@ -75,9 +85,10 @@ BenchRow make_row(const char* system, const Simulation& sim, int threads, std::i
 
 void print_header(std::ostream& out) {
     out << fmt::format(
-        "{:<6} {:>9} {:>9} {:>3} {:>7} {:>11} {:>12} {:>8} {:>10} {:>9} {:>11} {:>8} {:>8}\n",
+        "{:<6} {:>9} {:>9} {:>3} {:>7} {:>11} {:>12} {:>8} {:>10} {:>9} {:>11} {:>8} {:>8} {:>8} "
+        "{:>6}\n",
         "system", "grains", "walls", "thr", "steps", "steps/s", "grain-st/s", "ns/g-st", "peak MiB",
-        "B/part", "cpu-st/s", "/6e3", "x1thr");
+        "B/part", "cpu-st/s", "/6e3", "x1thr", "blocked", "rerun");
 }
 
 std::string ratio_text(double r) {
@@ -87,10 +98,10 @@ std::string ratio_text(double r) {
 void print_row(std::ostream& out, const BenchRow& r) {
     out << fmt::format(
         "{:<6} {:>9} {:>9} {:>3} {:>7} {:>11.0f} {:>12.3e} {:>8.2f} {:>10.1f} {:>9.0f} {:>11.0f} "
-        "{:>8} {:>8}\n",
+        "{:>8} {:>8} {:>7.0f}% {:>6}\n",
         r.system, r.grains, r.walls, r.threads, r.steps, r.steps_per_s, r.grain_steps_per_s,
         r.ns_per_grain_step, r.peak_rss_bytes / 1048576.0, r.bytes_per_particle, r.cpu_steps_per_s,
-        ratio_text(r.cost_vs_6000), ratio_text(r.speedup));
+        ratio_text(r.cost_vs_6000), ratio_text(r.speedup), 100.0 * r.blocked_share, r.rolled_back);
     out.flush();
 }
 
@@ -134,7 +145,7 @@ Simulation make_plug_flow_paper_system(std::int64_t warmup_steps) {
     return sim;
 }
 
-Simulation tile_along_axis(const Simulation& base, std::int64_t tiles) {
+Simulation tile_along_axis(const Simulation& base, std::int64_t tiles, std::size_t block_steps) {
     const Particles& b = base.particles();
     const std::size_t ng = b.n_grains, nw = b.n_walls, k = static_cast<std::size_t>(tiles);
     const double length = base.params().length_m;
@@ -168,6 +179,7 @@ Simulation tile_along_axis(const Simulation& base, std::int64_t tiles) {
     }
     SimulationParams params = base.params();
     params.length_m = length * static_cast<double>(tiles);
+    if (block_steps > 0) params.block_steps = block_steps;
     return Simulation(std::move(p), params);
 }
 
@@ -176,8 +188,9 @@ std::vector<BenchRow> run_bench_suite(const BenchOptions& options, std::ostream&
     std::vector<BenchRow> rows;
     out << fmt::format(
         "granpipe bench: Gear integrator, dt = 1e-5 s, plug-flow state after {} steps "
-        "of the paper's run; OpenMP max threads {}\n",
-        options.warmup_steps, saved_threads);
+        "of the paper's run; OpenMP max threads {}; wavefront blocks of up to {} steps\n",
+        options.warmup_steps, saved_threads,
+        options.block_steps > 0 ? options.block_steps : SimulationParams{}.block_steps);
     print_header(out);
     Simulation paper = make_plug_flow_paper_system(options.warmup_steps);
     auto steps_for = [&](std::int64_t grains) {
@@ -200,7 +213,7 @@ std::vector<BenchRow> run_bench_suite(const BenchOptions& options, std::ostream&
         const std::int64_t tiles = std::max<std::int64_t>(1, size / kPaperGrains);
         for (int t : options.threads) {
             omp_set_num_threads(t);
-            Simulation sim = tile_along_axis(paper, tiles);
+            Simulation sim = tile_along_axis(paper, tiles, options.block_steps);
             const std::int64_t grains = tiles * kPaperGrains;
             const std::int64_t steps = steps_for(grains);
             const int repetitions = grains <= 60000 ? 3 : 1;

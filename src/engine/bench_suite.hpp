@@ -22,6 +22,7 @@ struct BenchOptions {
     bool quick = false;                 ///< sizes up to 6e4 only, fewer steps
     bool paper_row = true;              ///< also time the paper's 600-grain system itself
     std::int64_t warmup_steps = 40000;  ///< steps of the paper's run before timing (plug flow)
+    std::size_t block_steps = 0;  ///< SimulationParams::block_steps of the tiled rows (0: default)
 };
 
 struct BenchRow {
@@ -43,6 +44,8 @@ struct BenchRow {
     /// steps/s over those of the last earlier one-thread row of the same system (the
     /// thread speedup); NaN for one thread or without one.
     double speedup = 0;
+    double blocked_share = 0;      ///< share of the timed steps run in wavefront blocks
+    std::int64_t rolled_back = 0;  ///< blocks rerun step by step during the timing
 };
 
 /// Fills row.cost_vs_6000 and row.speedup from the rows measured before it.
@@ -53,8 +56,9 @@ Simulation make_plug_flow_paper_system(std::int64_t warmup_steps);
 
 /// `tiles` copies of `base`'s grains and wall grains side by side along the axis, in a
 /// pipe `tiles` times as long (same width, density and flow state). The motion history
-/// restarts from the forces of the tiled state.
-Simulation tile_along_axis(const Simulation& base, std::int64_t tiles);
+/// restarts from the forces of the tiled state. block_steps > 0 replaces
+/// SimulationParams::block_steps.
+Simulation tile_along_axis(const Simulation& base, std::int64_t tiles, std::size_t block_steps = 0);
 
 /// Process peak resident set size (bytes).
 double peak_rss_bytes();

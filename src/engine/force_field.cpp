@@ -134,12 +134,6 @@ void flat_walls(Particles& p, const ForceFieldParams& params) {
 // ---------------------------------------------------------------------------------------
 // Production path: slab by slab.
 
-/// Contributions of a slab's pairs to the front grains of the next slab. One per calling
-/// thread (shared by its OpenMP team), capacity reused from step to step.
-struct CrossSums {
-    std::vector<double> fx, fy, torque;
-};
-
 CrossSums& cross_sums() {
     thread_local CrossSums sums;
     return sums;
@@ -249,18 +243,6 @@ void slab_complete(std::size_t s, Particles& p, const NeighborList& neighbors,
     }
 }
 
-/// The first slab of thread t of `threads`: slabs shared out by their number of grains,
-/// each cut at the slab boundary nearest to an equal share.
-std::size_t first_slab_of_thread(const SlabPartition& sp, std::size_t t, std::size_t threads) {
-    const std::size_t slabs = sp.count();
-    if (t >= threads) return slabs;
-    const std::uint64_t target = static_cast<std::uint64_t>(sp.grain_begin[slabs]) * t / threads;
-    const auto it = std::lower_bound(sp.grain_begin.begin(), sp.grain_begin.end() - 1, target);
-    auto s = static_cast<std::size_t>(it - sp.grain_begin.begin());
-    if (s > 0 && (s == slabs || target - sp.grain_begin[s - 1] < sp.grain_begin[s] - target)) --s;
-    return s;
-}
-
 // Slab s's sums are final once slab s - 1 (its cross slots) and s itself are done, and
 // its positions are read by no later slab (slab s - 1 reads s's front grains, the last
 // slab reads ghost copies, not slab 0). So each thread sums its slabs in order and hands
@@ -269,26 +251,22 @@ std::size_t first_slab_of_thread(const SlabPartition& sp, std::size_t t, std::si
 // its own contacts or those of the slab below, so `before` comes one slab ahead of the
 // contacts, and for each thread's first slab ahead of a barrier (the thread below reads
 // its front grains).
-template <bool kInfiniteWallMass>
 void all_slabs(Particles& p, const NeighborList& neighbors, const ForceFieldParams& params,
                const SlabHooks& hooks) {
     const SlabPartition& sp = neighbors.slabs();
     const std::size_t slabs = sp.count();
-    CrossSums& cross = cross_sums();
-    cross.fx.resize(sp.cross_size());
-    cross.fy.resize(sp.cross_size());
-    cross.torque.resize(sp.cross_size());
+    const SlabForceSum sum(p, neighbors, params);
     auto before = [&](std::size_t s) {
         if (hooks.before) hooks.before(s, sp.grain_begin[s], sp.grain_begin[s + 1]);
     };
     auto finish = [&](std::size_t s) {
-        slab_complete(s, p, neighbors, cross);
+        sum.complete(s);
         if (hooks.done) hooks.done(s, sp.grain_begin[s], sp.grain_begin[s + 1]);
     };
     auto own_slabs = [&](std::size_t sb, std::size_t se) {
         for (std::size_t s = sb; s < se; ++s) {
             if (s + 1 < se) before(s + 1);
-            slab_contacts<kInfiniteWallMass>(s, p, neighbors, params, cross);
+            sum.contacts(s);
             if (s > sb) finish(s);
         }
     };
@@ -302,8 +280,8 @@ void all_slabs(Particles& p, const NeighborList& neighbors, const ForceFieldPara
     {
         const auto threads = static_cast<std::size_t>(omp_get_num_threads());
         const auto t = static_cast<std::size_t>(omp_get_thread_num());
-        const std::size_t sb = first_slab_of_thread(sp, t, threads);
-        const std::size_t se = first_slab_of_thread(sp, t + 1, threads);
+        const std::size_t sb = first_slab_of_share(sp, t, threads);
+        const std::size_t se = first_slab_of_share(sp, t + 1, threads);
         if (sb < se) before(sb);
 #pragma omp barrier
         own_slabs(sb, se);
@@ -331,11 +309,28 @@ void compute_forces(Particles& p, const NeighborList& neighbors, const ForceFiel
                     bool walls_zeroed, const SlabHooks& hooks) {
     // Wall grains and their images never move and sum nothing: zero, as in the reference.
     if (!walls_zeroed) zero_forces(p, p.n_grains, p.grain_ghost_begin());
-    if (params.wall_mass_infinite) {
-        all_slabs<true>(p, neighbors, params, hooks);
+    all_slabs(p, neighbors, params, hooks);
+}
+
+SlabForceSum::SlabForceSum(Particles& p, const NeighborList& neighbors,
+                           const ForceFieldParams& params)
+    : p_(p), neighbors_(neighbors), params_(params), cross_(cross_sums()) {
+    const std::size_t n = neighbors.slabs().cross_size();
+    cross_.fx.resize(n);
+    cross_.fy.resize(n);
+    cross_.torque.resize(n);
+}
+
+void SlabForceSum::contacts(std::size_t s) const {
+    if (params_.wall_mass_infinite) {
+        slab_contacts<true>(s, p_, neighbors_, params_, cross_);
     } else {
-        all_slabs<false>(p, neighbors, params, hooks);
+        slab_contacts<false>(s, p_, neighbors_, params_, cross_);
     }
+}
+
+void SlabForceSum::complete(std::size_t s) const {
+    slab_complete(s, p_, neighbors_, cross_);
 }
 
 }  // namespace granpipe

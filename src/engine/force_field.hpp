@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <vector>
 
 #include "core/function_ref.hpp"
 #include "neighbor/neighbor_list.hpp"
@@ -43,6 +44,38 @@ struct SlabHooks {
 };
 void compute_forces(Particles& p, const NeighborList& neighbors, const ForceFieldParams& params,
                     bool walls_zeroed = false, const SlabHooks& hooks = {});
+
+/// The contributions of a slab's pairs to the front grains of the next slab (one set per
+/// calling thread, shared by its OpenMP team; capacity reused from call to call).
+struct CrossSums {
+    std::vector<double> fx, fy, torque;
+};
+
+/// compute_forces in its two parts per slab, for a sweep that orders them itself
+/// (engine/wavefront.hpp; compute_forces uses it too):
+///   contacts(s): starts slab s's grains at their weight and adds all of slab s's pairs
+///     (its own grains directly, the next slab's front grains into cross slots, the
+///     ghosts for the last slab; it zeroes those slots first). It reads the positions
+///     and velocities of slab s, of the next slab's front grains (the last slab: of the
+///     ghosts) and of the wall grains.
+///   complete(s): adds slab s's cross slots (slab 0: the ghosts' totals). It needs
+///     contacts(s - 1) and contacts(s) (slab 0: contacts(S - 1) and contacts(0)) of the
+///     same step; slab s's forces are then final.
+/// The sum's bits depend on nothing but that every complete(s) follows the two
+/// contacts it needs, and every contacts(s) of the next step follows this step's
+/// complete(s) (its cross slots and forces are overwritten).
+class SlabForceSum {
+  public:
+    SlabForceSum(Particles& p, const NeighborList& neighbors, const ForceFieldParams& params);
+    void contacts(std::size_t s) const;
+    void complete(std::size_t s) const;
+
+  private:
+    Particles& p_;
+    const NeighborList& neighbors_;
+    const ForceFieldParams& params_;
+    CrossSums& cross_;
+};
 
 /// The plain serial loops (scatter into both partners of a pair, in list order): the
 /// oracle of compute_forces in tests and microbenchmarks. Equal to compute_forces to the

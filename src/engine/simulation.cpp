@@ -1,8 +1,12 @@
 #include "engine/simulation.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 
+#include "engine/wavefront.hpp"
 #include "integrate/gear.hpp"
+#include "integrate/parallel_range.hpp"
 #include "integrate/velocity_verlet.hpp"
 
 namespace granpipe {
@@ -61,11 +65,105 @@ Forecast& forecast_scratch() {
 }  // namespace
 
 void Simulation::advance(std::int64_t steps, const FunctionRef<bool()>& stop) {
-    for (std::int64_t k = 0; k < steps; ++k) {
+    std::int64_t k = 0;
+    while (k < steps) {
         const bool last = k + 1 == steps || (stop && stop());
+        // The call's last step is a step of its own (it corrects only).
+        const std::size_t levels = last ? 0 : block_levels(steps - k - 1);
+        if (levels > 1) {
+            step_block(levels);
+            k += static_cast<std::int64_t>(levels);
+            continue;
+        }
         step_once(last);
         if (last) return;
+        ++k;
     }
+}
+
+std::size_t Simulation::block_levels(std::int64_t room) {
+    const SlabPartition& sp = neighbors_.slabs();
+    const std::size_t slabs = sp.count();
+    // The store must hold this step's prediction, with lists that hold for it.
+    if (params_.block_steps < 2 || slabs < 3 || !predicted_ || !moves_known_ ||
+        neighbors_.stale(particles_, moves_)) {
+        return 0;
+    }
+    const bool parallel = particles_.n_grains >= kParallelMinElements && omp_get_max_threads() > 1;
+    const std::size_t shares = parallel ? static_cast<std::size_t>(omp_get_max_threads()) : 1;
+    shares_.resize(shares);  // allocates on the first block only
+    for (std::size_t k = 0; k < shares; ++k) shares_[k] = first_slab_of_share(sp, k, shares);
+    std::int64_t levels =
+        std::min<std::int64_t>({static_cast<std::int64_t>(params_.block_steps), room,
+                                static_cast<std::int64_t>(max_wavefront_levels(slabs, shares_))});
+    if (params_.forecast_blocks)
+        levels = std::min(levels, forecast_.steps_holding(neighbors_.skin()));
+    return levels > 1 ? static_cast<std::size_t>(levels) : 0;
+}
+
+void Simulation::step_block(std::size_t levels) {
+    Particles& p = particles_;
+    const Integrator& integrator = *integrator_;
+    const SlabPartition& sp = neighbors_.slabs();
+    const std::size_t slabs = sp.count();
+    const bool save = !snapshot_valid_ || blocks_since_snapshot_ >= kBlocksPerSnapshot;
+    if (save) {
+        snapshot_.reserve_for(p);
+        snapshot_step_ = step_;
+        snapshot_moves_ = moves_;
+        blocks_since_snapshot_ = 0;
+    }
+    level_moves_.assign(levels * slabs, DisplacementBounds{});
+    neighbors_.refresh_ghosts(p);  // what update() does when the lists hold
+
+    const SlabForceSum sum(p, neighbors_, params_.forces);
+    auto task = [&](SlabTask kind, std::size_t s, std::size_t level) {
+        if (kind == SlabTask::Contacts) {
+            sum.contacts(s);
+            return;
+        }
+        const std::size_t b = sp.grain_begin[s], e = sp.grain_begin[s + 1];
+        sum.complete(s);
+        if (save && level == 0) snapshot_.save(p, b, e);
+        integrator.correct_and_predict_range(p, b, e);
+        level_moves_[level * slabs + s] =
+            neighbors_.displacement_since_rebuild(p.x.data() + b, p.y.data() + b, b, e);
+        if (s == 0) neighbors_.refresh_ghosts(p);  // the ghosts follow slab 0
+    };
+    const bool parallel = shares_.size() > 1;
+    sweep_wavefront(slabs, shares_, levels, parallel, task);
+
+    // Level t's bounds are those of the positions of step n + t + 1; the lists must hold
+    // for the steps n + 1 .. n + levels - 1 the block ran with them.
+    DisplacementBounds next;
+    for (std::size_t level = 0; level < levels; ++level) {
+        next = DisplacementBounds{};
+        for (std::size_t s = 0; s < slabs; ++s) next.merge(level_moves_[level * slabs + s]);
+        if (level + 1 < levels && neighbors_.stale(p, next)) {
+            // A step of the block needed a rebuild: back to the saved motion (the blocks
+            // since then were exact), and on from there one step at a time.
+            const std::int64_t end = step_ + static_cast<std::int64_t>(levels);
+            snapshot_.restore(p);
+            neighbors_.refresh_ghosts(p);
+            moves_ = snapshot_moves_;
+            step_ = snapshot_step_;
+            ++stats_.rolled_back;
+            stats_.rerun_steps += end - step_;
+            while (step_ < end) step_once(false);
+            return;
+        }
+    }
+    for (std::size_t level = 0; level < levels; ++level) {
+        next = DisplacementBounds{};
+        for (std::size_t s = 0; s < slabs; ++s) next.merge(level_moves_[level * slabs + s]);
+        forecast_.observe(next, neighbors_.rebuilds());
+    }
+    moves_ = next;
+    step_ += static_cast<std::int64_t>(levels);
+    snapshot_valid_ = true;
+    ++blocks_since_snapshot_;
+    ++stats_.blocks;
+    stats_.blocked_steps += static_cast<std::int64_t>(levels);
 }
 
 void Simulation::step_once(bool last) {
@@ -112,6 +210,8 @@ void Simulation::step_once(bool last) {
     moves_ = DisplacementBounds{};
     for (const DisplacementBounds& d : slab_moves_) moves_.merge(d);
     moves_known_ = true;
+    forecast_.observe(moves_, neighbors_.rebuilds());
+    snapshot_valid_ = false;  // a step outside blocks: the saved motion is behind it
     predicted_ = !last;
     ++step_;
 }

@@ -13,6 +13,15 @@
 // anything is predicted; a step that needs a rebuild predicts every grain first, then
 // rebuilds, then sums. The bits are those of the plain loop (predict all, update, forces,
 // correct all) however the steps are grouped into calls (tests/physics/step_sweep_test).
+//
+// Large systems run several steps at a time as a wavefront over the slabs
+// (engine/wavefront.hpp): a block of up to block_steps steps reuses each slab's state
+// while it is in cache. Its steps must not need a list rebuild, which only the whole
+// block's positions tell: a block is run when the lists are forecast to hold for all of
+// its steps (neighbor/stale_forecast.hpp). The motion is saved as a block goes, at the
+// start of every few blocks in a row, and if a step of a block would have rebuilt after
+// all, the motion is put back and the steps since the save rerun one by one. The bits are
+// those of the plain loop either way.
 // Observation, output and scheduling live outside (run/run_driver.cpp).
 #pragma once
 
@@ -24,7 +33,9 @@
 #include "engine/force_field.hpp"
 #include "integrate/integrator.hpp"
 #include "neighbor/neighbor_list.hpp"
+#include "neighbor/stale_forecast.hpp"
 #include "scenario/config.hpp"
+#include "state/motion_snapshot.hpp"
 #include "state/particles.hpp"
 
 namespace granpipe {
@@ -38,6 +49,20 @@ struct SimulationParams {
     /// Grains per slab of the force sum (neighbor/slab_partition.hpp). It fixes the order
     /// of the sums, so it is part of the system, never chosen from the thread count.
     std::size_t grains_per_slab = kGrainsPerSlab;
+    /// Most steps of a wavefront block (1: every step on its own). Speed only: any value
+    /// gives the same bits.
+    std::size_t block_steps = 8;
+    /// Block only when the lists are forecast to hold for the whole block (true), or
+    /// always (false: tests, to exercise the fallback at every rebuild).
+    bool forecast_blocks = true;
+};
+
+/// What the wavefront did so far (Simulation::sweep_stats).
+struct SweepStats {
+    std::int64_t blocks = 0;         ///< blocks run to the end (a fallback may rerun some)
+    std::int64_t blocked_steps = 0;  ///< steps inside those blocks
+    std::int64_t rolled_back = 0;    ///< fallbacks: a block needed a rebuild inside
+    std::int64_t rerun_steps = 0;    ///< steps rerun one by one in those fallbacks
 };
 
 class Simulation {
@@ -50,6 +75,7 @@ class Simulation {
     /// One call of n steps is faster than n calls of one (see the file comment), and
     /// gives the same bits. stop, when given, is asked before each step; once it answers
     /// true, that step is the call's last (a stop signal ends a long call within a step).
+    /// Inside a call, stop is asked once per block of steps (at most block_steps).
     void advance(std::int64_t steps, const FunctionRef<bool()>& stop = {});
     void step() { advance(1); }
     void run(std::int64_t steps) { advance(steps); }
@@ -59,6 +85,7 @@ class Simulation {
     const Particles& particles() const { return particles_; }
     const NeighborList& neighbors() const { return neighbors_; }
     const SimulationParams& params() const { return params_; }
+    const SweepStats& sweep_stats() const { return stats_; }
 
     /// Restart support: put back a saved state (same particle count) at a saved step,
     /// with the neighbour lists rebuilt from the saved reference positions.
@@ -83,6 +110,10 @@ class Simulation {
     NeighborList neighbors_;
 
     void step_once(bool last);
+    /// Steps the next wavefront block may take, at most `room` (0 or 1: no block).
+    std::size_t block_levels(std::int64_t room);
+    /// Runs `levels` steps as one wavefront block, or step by step if one needs a rebuild.
+    void step_block(std::size_t levels);
 
     std::unique_ptr<Integrator> integrator_;
     std::int64_t step_ = 0;
@@ -91,6 +122,19 @@ class Simulation {
     DisplacementBounds moves_;
     std::vector<DisplacementBounds> slab_moves_;  // per slab, merged into moves_
     bool wall_forces_zero_ = false;  // wall entries of fx, fy, torque are zero (force_field)
+    // The wavefront blocks.
+    StaleForecast forecast_;
+    std::vector<std::size_t> shares_;              // first slab of each tile pair
+    std::vector<DisplacementBounds> level_moves_;  // per level and slab of a block
+    // The motion at the start of a block, taken once every kBlocksPerSnapshot blocks in
+    // a row (a fallback reruns from there): valid while nothing but blocks ran since.
+    static constexpr int kBlocksPerSnapshot = 4;
+    MotionSnapshot snapshot_;
+    bool snapshot_valid_ = false;
+    int blocks_since_snapshot_ = 0;
+    std::int64_t snapshot_step_ = 0;
+    DisplacementBounds snapshot_moves_;
+    SweepStats stats_;
 };
 
 }  // namespace granpipe

@@ -1,5 +1,8 @@
 #include "neighbor/displacement_bounds.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include "state/vector_clones.hpp"
 
 namespace granpipe {
@@ -34,6 +37,12 @@ DisplacementBounds displacement_bounds(const double* __restrict x, const double*
     b.max_d2 = max_d2;
     b.any = true;
     return b;
+}
+
+double DisplacementBounds::extent() const {
+    if (!any) return 0.0;
+    const double wx = max_dx - min_dx, wy = max_dy - min_dy;
+    return std::sqrt(std::max(max_d2, wx * wx + wy * wy));
 }
 
 }  // namespace granpipe

@@ -36,6 +36,10 @@ struct DisplacementBounds {
         max_dy = o.max_dy > max_dy ? o.max_dy : max_dy;
         max_d2 = o.max_d2 > max_d2 ? o.max_d2 : max_d2;
     }
+    /// The larger of the largest displacement and the diagonal of the box bounding them
+    /// (m): the lists are stale once it reaches the skin (stale(), without the square
+    /// root, decides; this is for forecasts).
+    double extent() const;
     /// True when the lists built with this skin may miss a contact (see above).
     bool stale(double skin) const {
         if (!any) return false;

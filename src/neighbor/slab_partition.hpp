@@ -50,6 +50,11 @@ struct SlabPartition {
     }
 };
 
+/// The first slab of share t of `shares` (t = shares gives count()): the slabs shared out
+/// in contiguous runs by their number of grains, each run cut at the slab boundary nearest
+/// to an equal share. A run may be empty when there are more shares than slabs.
+std::size_t first_slab_of_share(const SlabPartition& sp, std::size_t t, std::size_t shares);
+
 /// Number of slabs for n_grains grains in a periodic length L: about n / grains_per_slab,
 /// at least 1, at most L / reach (a slab must be at least `reach` wide), and 1 when fewer
 /// than two slabs of grains_per_slab would result.

@@ -70,6 +70,16 @@ struct Particles {
         f(image);
     }
 
+    /// Calls f(array) on every array whose owned-grain entries [0, n_grains) a step of an
+    /// integrator changes: positions, velocities and the motion history (not the forces,
+    /// which every step recomputes before it reads them).
+    template <typename F>
+    void for_each_motion_array(F&& f) {
+        for (std::vector<double>* a : {&x, &y, &vx, &vy, &omega, &ax, &ay, &x3, &y3, &x4, &y4, &x5,
+                                       &y5, &angle, &alpha, &angle3})
+            f(*a);
+    }
+
     /// Sizes the per-grain and per-local arrays; ghosts are added by the neighbour search.
     void resize(std::size_t grains, std::size_t walls);
     /// Sets the number of ghost slots after the local particles (capacity is reused).

@@ -73,5 +73,35 @@ TEST(NoAllocation, StepsWithoutRebuildAllocateNothing) {
     omp_set_num_threads(saved);
 }
 
+TEST(NoAllocation, WavefrontBlocksAllocateNothing) {
+    // Calls of many steps run as wavefront blocks (engine/wavefront.hpp): after the first
+    // blocks have sized their buffers, a call without a rebuild allocates nothing.
+    const int saved = omp_get_max_threads();
+    Config c = long_pipe();
+    c.grains.count = 40000;  // 19 slabs: blocks on one thread and on two
+    c.pipe.length_m = 6.66 * 67;
+    for (const int threads : {1, 2}) {
+        omp_set_num_threads(threads);
+        Simulation sim = make_simulation(c);
+        for (int k = 0; k < 20; ++k) sim.run(16);
+        std::int64_t counted_blocks = 0;
+        int counted_calls = 0;
+        for (int k = 0; k < 40; ++k) {
+            const std::int64_t rebuilds = sim.neighbors().rebuilds();
+            const std::int64_t blocks = sim.sweep_stats().blocks;
+            const long before = g_allocations.load();
+            sim.run(16);
+            const long made = g_allocations.load() - before;
+            if (sim.neighbors().rebuilds() != rebuilds) continue;
+            EXPECT_EQ(made, 0) << threads << " thread(s), call " << k;
+            counted_blocks += sim.sweep_stats().blocks - blocks;
+            ++counted_calls;
+        }
+        EXPECT_GT(counted_calls, 20) << "most calls should not rebuild";
+        EXPECT_GT(counted_blocks, counted_calls) << "the calls should run as blocks";
+    }
+    omp_set_num_threads(saved);
+}
+
 }  // namespace
 }  // namespace granpipe

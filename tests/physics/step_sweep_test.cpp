@@ -35,7 +35,8 @@ struct SweepSystem {
     SimulationParams params;
 };
 
-SweepSystem make_setup(IntegratorKind integrator, std::size_t grains_per_slab) {
+SweepSystem make_setup(IntegratorKind integrator, std::size_t grains_per_slab,
+                       bool forecast_blocks = true) {
     SweepSystem s;
     s.config.grains.count = 4200;
     s.config.pipe.length_m = 6.66 * 7;
@@ -54,6 +55,7 @@ SweepSystem make_setup(IntegratorKind integrator, std::size_t grains_per_slab) {
     s.params = simulation_params(s.config);
     s.params.integrator = integrator;
     s.params.grains_per_slab = grains_per_slab;
+    s.params.forecast_blocks = forecast_blocks;
     return s;
 }
 
@@ -140,6 +142,7 @@ struct Case {
     IntegratorKind integrator;
     std::size_t grains_per_slab;
     int threads;
+    bool forecast_blocks = true;  // false: wavefront blocks regardless, rolled back often
 };
 
 class StepSweep : public ::testing::TestWithParam<Case> {};
@@ -148,7 +151,7 @@ TEST_P(StepSweep, GivesTheBitsOfThePlainLoop) {
     const Case c = GetParam();
     const int saved = omp_get_max_threads();
     omp_set_num_threads(c.threads);
-    const SweepSystem s = make_setup(c.integrator, c.grains_per_slab);
+    const SweepSystem s = make_setup(c.integrator, c.grains_per_slab, c.forecast_blocks);
 
     PlainLoop plain(s);
     std::int64_t reorders = 0, seam_contacts = 0;
@@ -177,27 +180,54 @@ TEST_P(StepSweep, GivesTheBitsOfThePlainLoop) {
         EXPECT_EQ(sim.neighbors().rebuilds(), plain.lists.rebuilds()) << name;
         EXPECT_EQ(first_difference(sim.particles(), plain.p), -1)
             << name << ": the store differs from the plain loop's (array index shown)";
+        const SweepStats& w = sim.sweep_stats();
+        std::printf("  %s: %lld wavefront blocks (%lld steps), %lld fallbacks (%lld steps rerun)\n",
+                    name.c_str(), static_cast<long long>(w.blocks),
+                    static_cast<long long>(w.blocked_steps), static_cast<long long>(w.rolled_back),
+                    static_cast<long long>(w.rerun_steps));
+        if (plain.lists.slabs().count() > 1 && g.front() == kSteps) {
+            // One long call: the wavefront must have run, and (blocks forced) fallen back.
+            EXPECT_GE(w.blocks, 5) << name;
+            if (!c.forecast_blocks) {
+                EXPECT_GE(w.rolled_back, 5) << name;
+                // Some fallback went back over earlier blocks, to the motion they kept.
+                EXPECT_GT(w.rerun_steps,
+                          w.rolled_back * static_cast<std::int64_t>(s.params.block_steps))
+                    << name;
+            }
+        }
+        if (plain.lists.slabs().count() == 1) {
+            EXPECT_EQ(w.blocks + w.rolled_back, 0) << name;
+        }
     }
     omp_set_num_threads(saved);
 }
 
 TEST(StepSweepStop, EndsTheCallAfterTheStepAsked) {
-    // The predicate is asked before each step; the step at which it first answers true is
-    // the call's last, and the state is the corrected one, bit for bit that of as many
-    // single steps.
-    const SweepSystem s = make_setup(IntegratorKind::Gear, 140);
+    // The predicate is asked before each step or wavefront block; the step at which it
+    // first answers true is the call's last, and the state is the corrected one, bit for
+    // bit that of as many single steps. Blocks forced, so that asks are blocks apart.
+    const SweepSystem s = make_setup(IntegratorKind::Gear, 140, false);
     Simulation stopped(s.initial, s.params), single(s.initial, s.params);
     int asked = 0;
-    auto stop_at_fifth = [&] { return ++asked >= 5; };
-    stopped.advance(100, stop_at_fifth);
+    std::int64_t step_at_fifth = -1;
+    auto stop_at_fifth = [&] {
+        if (++asked < 5) return false;
+        step_at_fifth = stopped.step_count();
+        return true;
+    };
+    stopped.advance(1000, stop_at_fifth);
     EXPECT_EQ(asked, 5);
-    EXPECT_EQ(stopped.step_count(), 5);
-    for (int k = 0; k < 5; ++k) single.step();
+    EXPECT_EQ(stopped.step_count(), step_at_fifth + 1);
+    EXPECT_GT(stopped.step_count(), 5) << "the asks should have been blocks apart";
+    EXPECT_LE(stopped.step_count(), static_cast<std::int64_t>(4 * s.params.block_steps + 1));
+    for (std::int64_t k = 0; k < stopped.step_count(); ++k) single.step();
     EXPECT_EQ(first_difference(stopped.particles(), single.particles()), -1);
     // A later call goes on from there as if never interrupted.
+    const std::int64_t at = stopped.step_count();
     stopped.advance(50);
     single.advance(50);
-    EXPECT_EQ(stopped.step_count(), 55);
+    EXPECT_EQ(stopped.step_count(), at + 50);
     EXPECT_EQ(first_difference(stopped.particles(), single.particles()), -1);
 }
 
@@ -205,14 +235,16 @@ INSTANTIATE_TEST_SUITE_P(
     Systems, StepSweep,
     ::testing::Values(Case{IntegratorKind::Gear, std::size_t{1} << 30, 1},  // one slab
                       Case{IntegratorKind::Gear, 140, 1},                   // 30 slabs
-                      Case{IntegratorKind::Gear, 140, 2},
+                      Case{IntegratorKind::Gear, 140, 2}, Case{IntegratorKind::Gear, 140, 1, false},
+                      Case{IntegratorKind::Gear, 140, 3, false},
                       Case{IntegratorKind::VelocityVerlet, std::size_t{1} << 30, 1},
                       Case{IntegratorKind::VelocityVerlet, 140, 2}),
     [](const ::testing::TestParamInfo<Case>& param_info) {
         return std::string(param_info.param.integrator == IntegratorKind::Gear ? "Gear"
                                                                                : "Verlet") +
                (param_info.param.grains_per_slab > 100000 ? "OneSlab" : "ThirtySlabs") +
-               std::to_string(param_info.param.threads) + "Threads";
+               std::to_string(param_info.param.threads) + "Threads" +
+               (param_info.param.forecast_blocks ? "" : "BlocksForced");
     });
 
 }  // namespace

@@ -1,0 +1,52 @@
+// A copy of the owned grains' motion (Particles::for_each_motion_array), saved range by
+// range and restored whole: what a block of steps run ahead (engine/simulation.cpp) falls
+// back to when it turns out that one of its steps needed a list rebuild. The capacity is
+// kept, so saving allocates only when the number of grains grows.
+// The copies are taken inside the step loop (a slab at a time, on the thread that steps
+// it), restore() only when a block falls back.
+#pragma once
+
+#include <algorithm>
+#include <cstddef>
+#include <vector>
+
+#include "state/particles.hpp"
+
+namespace granpipe {
+
+class MotionSnapshot {
+  public:
+    /// Makes room for the grains of p (call before saving ranges of it).
+    void reserve_for(const Particles& p) {
+        grains_ = p.n_grains;
+        data_.resize(kArrays * grains_);
+    }
+    /// Saves the motion of the grains [b, e). The copy bypasses the caches (streaming
+    /// stores): it is read back only in the rare fallback, and a cached copy would evict
+    /// the state the block is about to reuse, and cost a read of every line it writes.
+    void save(Particles& p, std::size_t b, std::size_t e) {
+        std::size_t k = 0;
+        p.for_each_motion_array([&](const std::vector<double>& a) {
+            stream_copy(a.data() + b, a.data() + e, data_.data() + k++ * grains_ + b);
+        });
+        stream_fence();
+    }
+    /// Puts back the saved motion of every grain.
+    void restore(Particles& p) const {
+        std::size_t k = 0;
+        p.for_each_motion_array([&](std::vector<double>& a) {
+            const auto from = data_.begin() + static_cast<std::ptrdiff_t>(k++ * grains_);
+            std::copy(from, from + static_cast<std::ptrdiff_t>(grains_), a.begin());
+        });
+    }
+
+  private:
+    static void stream_copy(const double* from, const double* to, double* out);
+    static void stream_fence();
+
+    static constexpr std::size_t kArrays = 16;  // for_each_motion_array
+    std::size_t grains_ = 0;
+    std::vector<double> data_;
+};
+
+}  // namespace granpipe
