@@ -84,10 +84,20 @@ void Simulation::advance(std::int64_t steps, const FunctionRef<bool()>& stop) {
 std::size_t Simulation::block_levels(std::int64_t room) {
     const SlabPartition& sp = neighbors_.slabs();
     const std::size_t slabs = sp.count();
-    // The store must hold this step's prediction, with lists that hold for it.
-    if (params_.block_steps < 2 || slabs < 3 || !predicted_ || !moves_known_ ||
-        neighbors_.stale(particles_, moves_)) {
+    // The store must hold this step's prediction.
+    if (params_.block_steps < 2 || room < 2 || slabs < 3 || !predicted_ || !moves_known_) {
         return 0;
+    }
+    const bool rebuild = neighbors_.stale(particles_, moves_);
+    const std::int64_t holding = rebuild ? forecast_.steps_holding_after_rebuild(neighbors_.skin())
+                                         : forecast_.steps_holding(neighbors_.skin());
+    if (params_.forecast_blocks && holding < kMinBlockSteps) return 0;
+    if (rebuild) {
+        // This step's rebuild, as update() would do it in step_once; the block (or the
+        // step) then starts from the new lists, with no displacement since.
+        neighbors_.rebuild(particles_);
+        moves_ = DisplacementBounds{};
+        snapshot_valid_ = false;  // the grains may have been reordered
     }
     const bool parallel = particles_.n_grains >= kParallelMinElements && omp_get_max_threads() > 1;
     const std::size_t shares = parallel ? static_cast<std::size_t>(omp_get_max_threads()) : 1;
@@ -96,9 +106,10 @@ std::size_t Simulation::block_levels(std::int64_t room) {
     std::int64_t levels =
         std::min<std::int64_t>({static_cast<std::int64_t>(params_.block_steps), room,
                                 static_cast<std::int64_t>(max_wavefront_levels(slabs, shares_))});
-    if (params_.forecast_blocks)
-        levels = std::min(levels, forecast_.steps_holding(neighbors_.skin()));
-    return levels > 1 ? static_cast<std::size_t>(levels) : 0;
+    if (params_.forecast_blocks) levels = std::min(levels, holding);
+    // A block of a few steps does not pay for itself (a small system, in cache anyway,
+    // or thin shares); those steps run one by one.
+    return levels >= kMinBlockSteps ? static_cast<std::size_t>(levels) : 0;
 }
 
 void Simulation::step_block(std::size_t levels) {

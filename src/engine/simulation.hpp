@@ -51,7 +51,7 @@ struct SimulationParams {
     std::size_t grains_per_slab = kGrainsPerSlab;
     /// Most steps of a wavefront block (1: every step on its own). Speed only: any value
     /// gives the same bits.
-    std::size_t block_steps = 8;
+    std::size_t block_steps = 16;
     /// Block only when the lists are forecast to hold for the whole block (true), or
     /// always (false: tests, to exercise the fallback at every rebuild).
     bool forecast_blocks = true;
@@ -110,7 +110,9 @@ class Simulation {
     NeighborList neighbors_;
 
     void step_once(bool last);
-    /// Steps the next wavefront block may take, at most `room` (0 or 1: no block).
+    /// Steps the next wavefront block may take, at most `room` (0: no block). When this
+    /// step needs a rebuild, it rebuilds (the block, or the plain step then taken, starts
+    /// from the new lists).
     std::size_t block_levels(std::int64_t room);
     /// Runs `levels` steps as one wavefront block, or step by step if one needs a rebuild.
     void step_block(std::size_t levels);
@@ -129,6 +131,7 @@ class Simulation {
     // The motion at the start of a block, taken once every kBlocksPerSnapshot blocks in
     // a row (a fallback reruns from there): valid while nothing but blocks ran since.
     static constexpr int kBlocksPerSnapshot = 4;
+    static constexpr std::int64_t kMinBlockSteps = 4;
     MotionSnapshot snapshot_;
     bool snapshot_valid_ = false;
     int blocks_since_snapshot_ = 0;

@@ -29,9 +29,10 @@
 
 namespace granpipe {
 
-/// Grains per slab the partition aims at (about 2,000: a slab's motion history, some
-/// 400 kB, stays in a core's L2 cache; enough slabs for the threads from 4,096 grains).
-inline constexpr std::size_t kGrainsPerSlab = 2048;
+/// Grains per slab the partition aims at (about 1,000: a slab's motion history is some
+/// 130 kB, so that the slabs a wavefront block keeps in flight stay within a core's L2
+/// and L3 share (engine/wavefront.hpp); 2,048 was 5-30 % slower at 6e5 grains).
+inline constexpr std::size_t kGrainsPerSlab = 1024;
 
 struct SlabPartition {
     double width_m = 0.0;

@@ -40,6 +40,13 @@ class StaleForecast {
         return 1 + static_cast<std::int64_t>(std::min(room / rate, 1e9));
     }
 
+    /// The same for lists rebuilt now (no displacement yet).
+    std::int64_t steps_holding_after_rebuild(double skin) const {
+        const double rate = 1.25 * std::max(rate_, previous_rate_);
+        if (rate <= 0.0) return std::numeric_limits<std::int32_t>::max();
+        return 1 + static_cast<std::int64_t>(std::min(skin / rate, 1e9));
+    }
+
   private:
     std::int64_t rebuilds_ = -1;
     double extent_ = 0.0, rate_ = 0.0, previous_rate_ = 0.0;

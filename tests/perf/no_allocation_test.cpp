@@ -83,22 +83,22 @@ TEST(NoAllocation, WavefrontBlocksAllocateNothing) {
     for (const int threads : {1, 2}) {
         omp_set_num_threads(threads);
         Simulation sim = make_simulation(c);
-        for (int k = 0; k < 20; ++k) sim.run(16);
+        for (int k = 0; k < 10; ++k) sim.run(40);
         std::int64_t counted_blocks = 0;
         int counted_calls = 0;
         for (int k = 0; k < 40; ++k) {
             const std::int64_t rebuilds = sim.neighbors().rebuilds();
             const std::int64_t blocks = sim.sweep_stats().blocks;
             const long before = g_allocations.load();
-            sim.run(16);
+            sim.run(40);  // blocks of up to 16 steps: at least two per call
             const long made = g_allocations.load() - before;
             if (sim.neighbors().rebuilds() != rebuilds) continue;
             EXPECT_EQ(made, 0) << threads << " thread(s), call " << k;
             counted_blocks += sim.sweep_stats().blocks - blocks;
             ++counted_calls;
         }
-        EXPECT_GT(counted_calls, 20) << "most calls should not rebuild";
-        EXPECT_GT(counted_blocks, counted_calls) << "the calls should run as blocks";
+        EXPECT_GT(counted_calls, 10) << "many calls should not rebuild";
+        EXPECT_GE(counted_blocks, 2 * counted_calls) << "the calls should run as blocks";
     }
     omp_set_num_threads(saved);
 }

@@ -190,10 +190,14 @@ TEST_P(StepSweep, GivesTheBitsOfThePlainLoop) {
             EXPECT_GE(w.blocks, 5) << name;
             if (!c.forecast_blocks) {
                 EXPECT_GE(w.rolled_back, 5) << name;
-                // Some fallback went back over earlier blocks, to the motion they kept.
-                EXPECT_GT(w.rerun_steps,
-                          w.rolled_back * static_cast<std::int64_t>(s.params.block_steps))
-                    << name;
+                // On one thread every block is block_steps long: more steps rerun than
+                // that per fallback means some went back over earlier blocks, to the
+                // motion they kept.
+                if (c.threads == 1) {
+                    EXPECT_GT(w.rerun_steps,
+                              w.rolled_back * static_cast<std::int64_t>(s.params.block_steps))
+                        << name;
+                }
             }
         }
         if (plain.lists.slabs().count() == 1) {
