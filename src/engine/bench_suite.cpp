@@ -193,6 +193,9 @@ std::vector<BenchRow> run_bench_suite(const BenchOptions& options, std::ostream&
         options.block_steps > 0 ? options.block_steps : SimulationParams{}.block_steps);
     print_header(out);
     Simulation paper = make_plug_flow_paper_system(options.warmup_steps);
+    // The tiled rows start from the state after warmup_steps, whatever the paper rows ran
+    // on from there (the same run again: one seed, one state).
+    const Simulation plug_flow = make_plug_flow_paper_system(options.warmup_steps);
     auto steps_for = [&](std::int64_t grains) {
         if (options.steps > 0) return options.steps;
         return options.quick ? std::max<std::int64_t>(100, 20000000 / grains)
@@ -213,7 +216,7 @@ std::vector<BenchRow> run_bench_suite(const BenchOptions& options, std::ostream&
         const std::int64_t tiles = std::max<std::int64_t>(1, size / kPaperGrains);
         for (int t : options.threads) {
             omp_set_num_threads(t);
-            Simulation sim = tile_along_axis(paper, tiles, options.block_steps);
+            Simulation sim = tile_along_axis(plug_flow, tiles, options.block_steps);
             const std::int64_t grains = tiles * kPaperGrains;
             const std::int64_t steps = steps_for(grains);
             const int repetitions = grains <= 60000 ? 3 : 1;

@@ -88,28 +88,33 @@ std::size_t Simulation::block_levels(std::int64_t room) {
     if (params_.block_steps < 2 || room < 2 || slabs < 3 || !predicted_ || !moves_known_) {
         return 0;
     }
-    const bool rebuild = neighbors_.stale(particles_, moves_);
-    const std::int64_t holding = rebuild ? forecast_.steps_holding_after_rebuild(neighbors_.skin())
-                                         : forecast_.steps_holding(neighbors_.skin());
-    if (params_.forecast_blocks && holding < kMinBlockSteps) return 0;
-    if (rebuild) {
-        // This step's rebuild, as update() would do it in step_once; the block (or the
-        // step) then starts from the new lists, with no displacement since.
-        neighbors_.rebuild(particles_);
-        moves_ = DisplacementBounds{};
-        snapshot_valid_ = false;  // the grains may have been reordered
-    }
+    // Blocks only where they pay for themselves: in a system, and with thread shares,
+    // wide enough for blocks of kMinBlockSteps (smaller systems stay in cache anyway).
     const bool parallel = particles_.n_grains >= kParallelMinElements && omp_get_max_threads() > 1;
     const std::size_t shares = parallel ? static_cast<std::size_t>(omp_get_max_threads()) : 1;
     shares_.resize(shares);  // allocates on the first block only
     for (std::size_t k = 0; k < shares; ++k) shares_[k] = first_slab_of_share(sp, k, shares);
+    const auto widest = static_cast<std::int64_t>(max_wavefront_levels(slabs, shares_));
+    if (widest < kMinBlockSteps) return 0;
+    const bool rebuild = neighbors_.stale(particles_, moves_);
+    const std::int64_t holding = rebuild ? forecast_.steps_holding_after_rebuild(neighbors_.skin())
+                                         : forecast_.steps_holding(neighbors_.skin());
     std::int64_t levels =
-        std::min<std::int64_t>({static_cast<std::int64_t>(params_.block_steps), room,
-                                static_cast<std::int64_t>(max_wavefront_levels(slabs, shares_))});
+        std::min<std::int64_t>({static_cast<std::int64_t>(params_.block_steps), room, widest});
     if (params_.forecast_blocks) levels = std::min(levels, holding);
-    // A block of a few steps does not pay for itself (a small system, in cache anyway,
-    // or thin shares); those steps run one by one.
-    return levels >= kMinBlockSteps ? static_cast<std::size_t>(levels) : 0;
+    if (levels < 2) return 0;
+    if (rebuild) {
+        // This step's rebuild, as update() would do it in step_once; the block then
+        // starts from the new lists, with no displacement since. The rebuild may have
+        // moved grains between slabs: the shares and the widest block again.
+        neighbors_.rebuild(particles_);
+        moves_ = DisplacementBounds{};
+        snapshot_valid_ = false;  // the grains may have been reordered
+        for (std::size_t k = 0; k < shares; ++k) shares_[k] = first_slab_of_share(sp, k, shares);
+        levels = std::min(levels, static_cast<std::int64_t>(max_wavefront_levels(slabs, shares_)));
+        if (levels < 2) return 0;  // the step runs on its own, on the new lists
+    }
+    return static_cast<std::size_t>(levels);
 }
 
 void Simulation::step_block(std::size_t levels) {

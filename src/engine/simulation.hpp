@@ -110,9 +110,10 @@ class Simulation {
     NeighborList neighbors_;
 
     void step_once(bool last);
-    /// Steps the next wavefront block may take, at most `room` (0: no block). When this
-    /// step needs a rebuild, it rebuilds (the block, or the plain step then taken, starts
-    /// from the new lists).
+    /// Steps the next wavefront block may take, at most `room` (0: no block; a block may
+    /// be as short as 2 steps before a rebuild, in a system wide enough for kMinBlockSteps). When
+    /// this step needs a rebuild, it rebuilds (the block, or the plain step then taken, starts from
+    /// the new lists).
     std::size_t block_levels(std::int64_t room);
     /// Runs `levels` steps as one wavefront block, or step by step if one needs a rebuild.
     void step_block(std::size_t levels);
