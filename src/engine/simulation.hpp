@@ -73,9 +73,9 @@ class Simulation {
 
     /// Runs `steps` steps; the store then holds the corrected state at step_count().
     /// One call of n steps is faster than n calls of one (see the file comment), and
-    /// gives the same bits. stop, when given, is asked before each step; once it answers
-    /// true, that step is the call's last (a stop signal ends a long call within a step).
-    /// Inside a call, stop is asked once per block of steps (at most block_steps).
+    /// gives the same bits. stop, when given, is asked before each step run on its own
+    /// and before each wavefront block (at most block_steps steps); once it answers true,
+    /// the next step is the call's last (a stop signal ends a long call within a block).
     void advance(std::int64_t steps, const FunctionRef<bool()>& stop = {});
     void step() { advance(1); }
     void run(std::int64_t steps) { advance(steps); }

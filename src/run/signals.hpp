@@ -1,6 +1,7 @@
 // SIGINT / SIGTERM during a run: the handler only records the signal; the step loop
-// finishes the current step, writes a checkpoint and the outputs, then exits with
-// 128 + signal (130 for SIGINT, 143 for SIGTERM).
+// finishes the current step (or wavefront block, engine/simulation.hpp), writes a
+// checkpoint and the outputs, then exits with 128 + signal (130 for SIGINT, 143 for
+// SIGTERM).
 #pragma once
 
 namespace granpipe {

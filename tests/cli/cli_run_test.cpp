@@ -90,10 +90,12 @@ TEST(CliRun, ResumedRunEqualsUninterruptedRun) {
 }
 
 TEST(CliRun, ResumedLongPipeEqualsUninterruptedRun) {
-    // 12,000 grains in a pipe 20 times the paper's: several slabs, grains sorted into them
-    // at every rebuild and resumed in that order; the outputs list grains by identity.
+    // 24,000 grains in a pipe 40 times the paper's: 23 slabs, grains sorted into them at
+    // every rebuild and resumed in that order (the outputs list grains by identity), most
+    // steps in wavefront blocks on one thread or two, the resumed run's blocks starting
+    // at other steps than the uninterrupted run's.
     expect_resume_equals_uninterrupted(
-        " --set grains.count=12000 --set pipe.length_m=133.2 --set grains.transverse_speed_m_s=1"
+        " --set grains.count=24000 --set pipe.length_m=266.4 --set grains.transverse_speed_m_s=1"
         " --set output.checkpoint_every=1500 --set output.snapshot_every=3000",
         3000, 1700,
         {"energies.csv", "density.csv", "final.csv", "checkpoint.bin",
