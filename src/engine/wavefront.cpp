@@ -12,9 +12,9 @@ namespace {
 
 using Index = std::int64_t;
 
-/// One tile: at level t, contacts of the slabs [c_lo + t * c_grow_lo, c_hi + t * c_grow_hi)
-/// and finishes of [f_lo + ..., f_hi + ...), in unwrapped slab coordinates (the growing
-/// tile around b_0 = 0 reaches below 0).
+/// One tile: at level t, contacts of the slabs [c_lo - grow t, c_hi + grow t) and
+/// finishes of [f_lo - grow t, f_hi + grow t), in unwrapped slab coordinates (the growing
+/// tile around b_0 = 0 reaches below 0; tasks get the slab modulo the ring).
 struct Tile {
     Index c_lo, c_hi, f_lo, f_hi;  // at level 0
     Index grow;                    // +1: growing on both sides; -1: shrinking
@@ -25,7 +25,7 @@ Index wrap(Index u, Index slabs) {
 }
 
 void run_tile(const Tile& tile, Index slabs, Index levels, const SlabTaskFn& task) {
-    // Level t's ranges: lo - grow * t, hi + grow * t.
+    // Diagonals d = u + t over every slab u any level touches, lowest level first.
     const Index lowest =
         std::min(tile.c_lo, tile.f_lo) - std::max<Index>(tile.grow, 0) * (levels - 1);
     const Index highest =
