@@ -99,14 +99,14 @@ void BM_GearPredictCorrect(benchmark::State& state) {
 BENCHMARK(BM_GearPredictCorrect)->Arg(1)->Arg(10)->Arg(100);
 
 // Integrator: the fused in-place corrector + next predictor that runs inside a call of
-// Simulation::advance, slab by slab (here 2,048 grains at a time).
+// Simulation::advance, slab by slab (here kGrainsPerSlab grains at a time).
 void BM_GearCorrectAndPredict(benchmark::State& state) {
     Simulation& sim = plug_flow(state.range(0));
     Particles p = still_history(sim);
     const GearIntegrator gear(sim.params().dt_s);
     for (auto _ : state) {
-        for (std::size_t b = 0; b < p.n_grains; b += 2048) {
-            gear.correct_and_predict_range(p, b, std::min(p.n_grains, b + 2048));
+        for (std::size_t b = 0; b < p.n_grains; b += kGrainsPerSlab) {
+            gear.correct_and_predict_range(p, b, std::min(p.n_grains, b + kGrainsPerSlab));
         }
         benchmark::DoNotOptimize(p.x.data());
     }

@@ -145,10 +145,10 @@ Simulation make_plug_flow_paper_system(std::int64_t warmup_steps) {
     return sim;
 }
 
-Simulation tile_along_axis(const Simulation& base, std::int64_t tiles, std::size_t block_steps) {
-    const Particles& b = base.particles();
+Simulation tile_along_axis(const Particles& b, const SimulationParams& base_params,
+                           std::int64_t tiles, std::size_t block_steps) {
     const std::size_t ng = b.n_grains, nw = b.n_walls, k = static_cast<std::size_t>(tiles);
-    const double length = base.params().length_m;
+    const double length = base_params.length_m;
     Particles p;
     p.resize(ng * k, nw * k);
     for (std::size_t c = 0; c < k; ++c) {
@@ -177,7 +177,7 @@ Simulation tile_along_axis(const Simulation& base, std::int64_t tiles, std::size
             p.mass[d] = b.mass[s];
         }
     }
-    SimulationParams params = base.params();
+    SimulationParams params = base_params;
     params.length_m = length * static_cast<double>(tiles);
     if (block_steps > 0) params.block_steps = block_steps;
     return Simulation(std::move(p), params);
@@ -193,9 +193,9 @@ std::vector<BenchRow> run_bench_suite(const BenchOptions& options, std::ostream&
         options.block_steps > 0 ? options.block_steps : SimulationParams{}.block_steps);
     print_header(out);
     Simulation paper = make_plug_flow_paper_system(options.warmup_steps);
-    // The tiled rows start from the state after warmup_steps, whatever the paper rows ran
-    // on from there (the same run again: one seed, one state).
-    const Simulation plug_flow = make_plug_flow_paper_system(options.warmup_steps);
+    // The tiled rows start from the state after warmup_steps, whatever the paper rows run
+    // on from there.
+    const Particles plug_flow = paper.particles();
     auto steps_for = [&](std::int64_t grains) {
         if (options.steps > 0) return options.steps;
         return options.quick ? std::max<std::int64_t>(100, 20000000 / grains)
@@ -216,7 +216,7 @@ std::vector<BenchRow> run_bench_suite(const BenchOptions& options, std::ostream&
         const std::int64_t tiles = std::max<std::int64_t>(1, size / kPaperGrains);
         for (int t : options.threads) {
             omp_set_num_threads(t);
-            Simulation sim = tile_along_axis(plug_flow, tiles, options.block_steps);
+            Simulation sim = tile_along_axis(plug_flow, paper.params(), tiles, options.block_steps);
             const std::int64_t grains = tiles * kPaperGrains;
             const std::int64_t steps = steps_for(grains);
             const int repetitions = grains <= 60000 ? 3 : 1;

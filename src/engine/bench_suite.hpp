@@ -54,11 +54,16 @@ void fill_ratios(const std::vector<BenchRow>& earlier, BenchRow& row);
 /// The paper's system (Config{}) after `warmup_steps` steps: the plug-flow regime.
 Simulation make_plug_flow_paper_system(std::int64_t warmup_steps);
 
-/// `tiles` copies of `base`'s grains and wall grains side by side along the axis, in a
-/// pipe `tiles` times as long (same width, density and flow state). The motion history
-/// restarts from the forces of the tiled state. block_steps > 0 replaces
-/// SimulationParams::block_steps.
-Simulation tile_along_axis(const Simulation& base, std::int64_t tiles, std::size_t block_steps = 0);
+/// `tiles` copies of the grains and wall grains of `base` (a system with `params`) side
+/// by side along the axis, in a pipe `tiles` times as long (same width, density and flow
+/// state). The motion history restarts from the forces of the tiled state.
+/// block_steps > 0 replaces SimulationParams::block_steps.
+Simulation tile_along_axis(const Particles& base, const SimulationParams& params,
+                           std::int64_t tiles, std::size_t block_steps = 0);
+/// The same for the state of a simulation.
+inline Simulation tile_along_axis(const Simulation& base, std::int64_t tiles) {
+    return tile_along_axis(base.particles(), base.params(), tiles);
+}
 
 /// Process peak resident set size (bytes).
 double peak_rss_bytes();

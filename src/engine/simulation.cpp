@@ -70,7 +70,7 @@ void Simulation::advance(std::int64_t steps, const FunctionRef<bool()>& stop) {
         const bool last = k + 1 == steps || (stop && stop());
         // The call's last step is a step of its own (it corrects only).
         const std::size_t levels = last ? 0 : block_levels(steps - k - 1);
-        if (levels > 1) {
+        if (levels > 0) {
             step_block(levels);
             k += static_cast<std::int64_t>(levels);
             continue;
@@ -85,16 +85,18 @@ std::size_t Simulation::block_levels(std::int64_t room) {
     const SlabPartition& sp = neighbors_.slabs();
     const std::size_t slabs = sp.count();
     // The store must hold this step's prediction.
-    if (params_.block_steps < 2 || room < 2 || slabs < 3 || !predicted_ || !moves_known_) {
-        return 0;
-    }
-    // Blocks only where they pay for themselves: in a system, and with thread shares,
-    // wide enough for blocks of kMinBlockSteps (smaller systems stay in cache anyway).
+    if (params_.block_steps < 2 || room < 2 || !predicted_ || !moves_known_) return 0;
+    // The slabs shared out among the threads; the most levels the shares allow.
     const bool parallel = particles_.n_grains >= kParallelMinElements && omp_get_max_threads() > 1;
     const std::size_t shares = parallel ? static_cast<std::size_t>(omp_get_max_threads()) : 1;
     shares_.resize(shares);  // allocates on the first block only
-    for (std::size_t k = 0; k < shares; ++k) shares_[k] = first_slab_of_share(sp, k, shares);
-    const auto widest = static_cast<std::int64_t>(max_wavefront_levels(slabs, shares_));
+    auto share_out = [&] {
+        for (std::size_t k = 0; k < shares; ++k) shares_[k] = first_slab_of_share(sp, k, shares);
+        return static_cast<std::int64_t>(max_wavefront_levels(slabs, shares_));
+    };
+    // Blocks only where they pay for themselves: in a system, and with thread shares,
+    // wide enough for blocks of kMinBlockSteps (smaller systems stay in cache anyway).
+    const std::int64_t widest = share_out();
     if (widest < kMinBlockSteps) return 0;
     const bool rebuild = neighbors_.stale(particles_, moves_);
     const std::int64_t holding = rebuild ? forecast_.steps_holding_after_rebuild(neighbors_.skin())
@@ -110,8 +112,7 @@ std::size_t Simulation::block_levels(std::int64_t room) {
         neighbors_.rebuild(particles_);
         moves_ = DisplacementBounds{};
         snapshot_valid_ = false;  // the grains may have been reordered
-        for (std::size_t k = 0; k < shares; ++k) shares_[k] = first_slab_of_share(sp, k, shares);
-        levels = std::min(levels, static_cast<std::int64_t>(max_wavefront_levels(slabs, shares_)));
+        levels = std::min(levels, share_out());
         if (levels < 2) return 0;  // the step runs on its own, on the new lists
     }
     return static_cast<std::size_t>(levels);
@@ -149,13 +150,17 @@ void Simulation::step_block(std::size_t levels) {
     const bool parallel = shares_.size() > 1;
     sweep_wavefront(slabs, shares_, levels, parallel, task);
 
-    // Level t's bounds are those of the positions of step n + t + 1; the lists must hold
-    // for the steps n + 1 .. n + levels - 1 the block ran with them.
-    DisplacementBounds next;
+    // Level t's bounds, merged into its first entry, are those of the positions of step
+    // n + t + 1; the lists must hold for the steps n + 1 .. n + levels - 1 the block ran
+    // with them.
+    auto level_bounds = [&](std::size_t level) -> DisplacementBounds& {
+        return level_moves_[level * slabs];
+    };
     for (std::size_t level = 0; level < levels; ++level) {
-        next = DisplacementBounds{};
-        for (std::size_t s = 0; s < slabs; ++s) next.merge(level_moves_[level * slabs + s]);
-        if (level + 1 < levels && neighbors_.stale(p, next)) {
+        for (std::size_t s = 1; s < slabs; ++s) {
+            level_bounds(level).merge(level_moves_[level * slabs + s]);
+        }
+        if (level + 1 < levels && neighbors_.stale(p, level_bounds(level))) {
             // A step of the block needed a rebuild: back to the saved motion (the blocks
             // since then were exact), and on from there one step at a time.
             const std::int64_t end = step_ + static_cast<std::int64_t>(levels);
@@ -170,11 +175,9 @@ void Simulation::step_block(std::size_t levels) {
         }
     }
     for (std::size_t level = 0; level < levels; ++level) {
-        next = DisplacementBounds{};
-        for (std::size_t s = 0; s < slabs; ++s) next.merge(level_moves_[level * slabs + s]);
-        forecast_.observe(next, neighbors_.rebuilds());
+        forecast_.observe(level_bounds(level), neighbors_.rebuilds());
     }
-    moves_ = next;
+    moves_ = level_bounds(levels - 1);
     step_ += static_cast<std::int64_t>(levels);
     snapshot_valid_ = true;
     ++blocks_since_snapshot_;

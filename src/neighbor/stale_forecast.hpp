@@ -32,22 +32,19 @@ class StaleForecast {
     /// The most steps from now whose lists (at the positions of those steps) will hold,
     /// with the displacements growing at 1.25 times the fastest rate seen over this and
     /// the previous rebuild interval; at least 1 when the present lists hold.
-    std::int64_t steps_holding(double skin) const {
+    std::int64_t steps_holding(double skin) const { return steps_for(skin - extent_); }
+    /// The same for lists rebuilt now (no displacement yet).
+    std::int64_t steps_holding_after_rebuild(double skin) const { return steps_for(skin); }
+
+  private:
+    /// Steps until the extent has grown by `room` at the margined rate (this one counted).
+    std::int64_t steps_for(double room) const {
         const double rate = 1.25 * std::max(rate_, previous_rate_);
-        const double room = skin - extent_;
         if (room <= 0.0) return 0;
         if (rate <= 0.0) return std::numeric_limits<std::int32_t>::max();
         return 1 + static_cast<std::int64_t>(std::min(room / rate, 1e9));
     }
 
-    /// The same for lists rebuilt now (no displacement yet).
-    std::int64_t steps_holding_after_rebuild(double skin) const {
-        const double rate = 1.25 * std::max(rate_, previous_rate_);
-        if (rate <= 0.0) return std::numeric_limits<std::int32_t>::max();
-        return 1 + static_cast<std::int64_t>(std::min(skin / rate, 1e9));
-    }
-
-  private:
     std::int64_t rebuilds_ = -1;
     double extent_ = 0.0, rate_ = 0.0, previous_rate_ = 0.0;
 };

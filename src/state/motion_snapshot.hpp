@@ -17,9 +17,11 @@ namespace granpipe {
 class MotionSnapshot {
   public:
     /// Makes room for the grains of p (call before saving ranges of it).
-    void reserve_for(const Particles& p) {
+    void reserve_for(Particles& p) {
+        std::size_t arrays = 0;
+        p.for_each_motion_array([&](const std::vector<double>&) { ++arrays; });
         grains_ = p.n_grains;
-        data_.resize(kArrays * grains_);
+        data_.resize(arrays * grains_);
     }
     /// Saves the motion of the grains [b, e). The copy bypasses the caches (streaming
     /// stores): it is read back only in the rare fallback, and a cached copy would evict
@@ -44,7 +46,6 @@ class MotionSnapshot {
     static void stream_copy(const double* from, const double* to, double* out);
     static void stream_fence();
 
-    static constexpr std::size_t kArrays = 16;  // for_each_motion_array
     std::size_t grains_ = 0;
     std::vector<double> data_;
 };
