@@ -67,7 +67,7 @@ void BM_NeighborRebuild(benchmark::State& state) {
     }
     set_counters(state, sim);
 }
-BENCHMARK(BM_NeighborRebuild)->Arg(1)->Arg(10)->Arg(100);
+BENCHMARK(BM_NeighborRebuild)->Arg(1)->Arg(10)->Arg(100)->Arg(1000);
 
 /// The plug-flow state with forces held at m a and a still history: the state stays a
 /// uniform acceleration, bounded for any number of integrator steps (a fixed non-matching

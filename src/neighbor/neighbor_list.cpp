@@ -173,6 +173,52 @@ std::pair<double, double> y_extent(const Particles& p, CellGrid::Range a, CellGr
     return {lo, hi + 1e-12};
 }
 
+/// A particle looking for partners: its centre and radius, and the skin.
+struct NearPoint {
+    double x, y, radius, skin;
+};
+
+/// The members k of `grid` in the 3 x 3 cells around `a` with keep(k) that are closer to
+/// it than a.radius + r_k + a.skin, in increasing index order, in found[0, count); returns count.
+/// Branch-free: every candidate is written, and the count advances when it qualifies (the
+/// test passes for about a third of them, in no predictable pattern).
+template <class Keep>
+std::size_t near_members(const CellGrid& grid, const NearPoint& a,
+                         std::vector<std::uint32_t>& found, Keep keep) {
+    CellGrid::Slots runs[3];
+    const int n_runs = grid.neighbourhood(grid.cell_x(a.x), grid.cell_y(a.y), runs);
+    std::size_t candidates = 0;
+    for (int r = 0; r < n_runs; ++r) candidates += runs[r].end - runs[r].begin;
+    if (found.size() < candidates) found.resize(candidates);  // grows to the densest spot, once
+    const CellGrid::Members m = grid.members();
+    std::uint32_t* __restrict out = found.data();
+    std::size_t count = 0;
+    for (int r = 0; r < n_runs; ++r) {
+        for (std::uint32_t slot = runs[r].begin; slot < runs[r].end; ++slot) {
+            const double dx = a.x - m.x[slot], dy = a.y - m.y[slot];
+            const double reach = a.radius + m.radius[slot] + a.skin;
+            const std::uint32_t k = m.index[slot];
+            out[count] = k;
+            count += static_cast<std::size_t>((dx * dx + dy * dy < reach * reach) & keep(k));
+        }
+    }
+    // Insertion sort: a handful of partners, most of them already in order.
+    for (std::size_t q = 1; q < count; ++q) {
+        const std::uint32_t v = out[q];
+        std::size_t r = q;
+        for (; r > 0 && out[r - 1] > v; --r) out[r] = out[r - 1];
+        out[r] = v;
+    }
+    return count;
+}
+
+/// Appends the pairs (i, found[k]) for k < count.
+void append_partners(PairList& list, std::uint32_t i, const std::vector<std::uint32_t>& found,
+                     std::size_t count) {
+    list.i.insert(list.i.end(), count, i);
+    list.j.insert(list.j.end(), found.begin(), found.begin() + static_cast<std::ptrdiff_t>(count));
+}
+
 }  // namespace
 
 void NeighborList::build_lists(const Particles& p) {
@@ -186,53 +232,42 @@ void NeighborList::build_lists(const Particles& p) {
     const std::size_t wall_ghosts_end = p.grain_ghost_begin();
     const CellGrid::Range grains{0, grains_end}, grain_ghosts{wall_ghosts_end, n};
     const CellGrid::Range walls{grains_end, walls_end}, wall_ghosts{walls_end, wall_ghosts_end};
+    const CellGrid::Points points{p.x, p.y, p.radius};
     {
         const auto [y_lo, y_hi] = y_extent(p, grains, grain_ghosts);
-        grid_.build(p.x, p.y, grains, grain_ghosts, -reach_, length_ + reach_, y_lo, y_hi, reach_);
+        grid_.build(points, grains, grain_ghosts, -reach_, length_ + reach_, y_lo, y_hi, reach_);
     }
     if (!wall_grid_valid_ || wall_grid_key_ != std::pair{walls_end, wall_ghosts_end}) {
         const auto [y_lo, y_hi] = y_extent(p, walls, wall_ghosts);
-        wall_grid_.build(p.x, p.y, walls, wall_ghosts, -reach_, length_ + reach_, y_lo, y_hi,
-                         reach_);
+        wall_grid_.build(points, walls, wall_ghosts, -reach_, length_ + reach_, y_lo, y_hi, reach_);
         wall_grid_key_ = {walls_end, wall_ghosts_end};
         wall_grid_valid_ = true;
     }
-    auto close = [&](std::size_t a, std::size_t b) {
-        const double dx = p.x[a] - p.x[b], dy = p.y[a] - p.y[b];
-        const double reach = p.radius[a] + p.radius[b] + skin_;
-        return dx * dx + dy * dy < reach * reach;
-    };
-    auto scan = [&](const CellGrid& grid, std::size_t a, auto&& accept) {
-        const int cx = grid.cell_x(p.x[a]), cy = grid.cell_y(p.y[a]);
-        for (int ix = std::max(cx - 1, 0); ix <= std::min(cx + 1, grid.nx() - 1); ++ix) {
-            for (int iy = std::max(cy - 1, 0); iy <= std::min(cy + 1, grid.ny() - 1); ++iy) {
-                for (std::uint32_t b : grid.cell(ix, iy)) accept(b);
-            }
-        }
-    };
     // The pairs of particles [b, e), appended to `grain` and `wall` (both grouped by
     // increasing i). The order of the pairs of one particle must not depend on the cell
     // layout: its partners are sorted by index, so a restart (or another grid) rebuilds
     // identical lists.
+    const double* __restrict x = p.x.data();
+    const double* __restrict y = p.y.data();
+    const double* __restrict radius = p.radius.data();
     auto list_range = [&](std::size_t b, std::size_t e, PairList& grain, PairList& wall,
                           std::vector<std::uint32_t>& found) {
         for (std::size_t i = b; i < e; ++i) {
             const auto ii = static_cast<std::uint32_t>(i);
+            const NearPoint a{x[i], y[i], radius[i], skin_};
             if (i < grains_end) {
-                found.clear();
-                scan(grid_, i, [&](std::uint32_t k) {
-                    if ((k > i || k >= wall_ghosts_end) && close(i, k)) found.push_back(k);
-                });
-                std::sort(found.begin(), found.end());
-                for (std::uint32_t k : found) grain.push(ii, k);
+                // Each grain pair once (from its lower index), every pair with a ghost.
+                const auto ghosts = static_cast<std::uint32_t>(wall_ghosts_end);
+                const std::size_t count = near_members(
+                    grid_, a, found, [=](std::uint32_t k) { return (k > ii) | (k >= ghosts); });
+                append_partners(grain, ii, found, count);
             }
-            found.clear();
-            scan(wall_grid_, i, [&](std::uint32_t k) {
-                // A grain ghost meets wall grains only (wall images meet its original).
-                if ((i < grains_end || k < walls_end) && close(i, k)) found.push_back(k);
-            });
-            std::sort(found.begin(), found.end());
-            for (std::uint32_t k : found) wall.push(ii, k);
+            // A grain ghost meets wall grains only (wall images meet its original).
+            const std::uint32_t wall_limit =
+                i < grains_end ? UINT32_MAX : static_cast<std::uint32_t>(walls_end);
+            const std::size_t count =
+                near_members(wall_grid_, a, found, [=](std::uint32_t k) { return k < wall_limit; });
+            append_partners(wall, ii, found, count);
         }
     };
     // The owned grains cut into one chunk per thread, the grain ghosts (few: those within

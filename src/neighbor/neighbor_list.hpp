@@ -100,7 +100,10 @@ class NeighborList {
     bool wall_grid_valid_ = false;
     std::pair<std::size_t, std::size_t> wall_grid_key_{0, 0};  // (n_local, ghost begin)
     std::vector<double> x_ref_, y_ref_;  // owned-grain positions at the last rebuild
-    struct Chunk {                       // one thread's share of a list build
+    // One thread's share of a list build, on cache lines of its own: the threads append
+    // to their lists at every pair (two chunks on one line made two threads no faster
+    // than one).
+    struct alignas(128) Chunk {
         PairList grain, wall;
         std::vector<std::uint32_t> found;  // partners of one particle
     };

@@ -223,7 +223,7 @@ TEST(CellGrid, CellOfAPointIsItsFlooredColumnClampedToTheGrid) {
     // grid, and on the cell edges themselves.
     CellGrid grid;
     const std::vector<double> none;
-    grid.build(none, none, 0, -0.25, 3.75, 0.0, 0.05, 0.5);  // 8 x 1 cells, 0.5 wide
+    grid.build({none, none, none}, 0, -0.25, 3.75, 0.0, 0.05, 0.5);  // 8 x 1 cells, 0.5 wide
     ASSERT_EQ(grid.nx(), 8);
     ASSERT_EQ(grid.ny(), 1);
     auto oracle = [&](double x) {
@@ -247,6 +247,50 @@ TEST(CellGrid, CellOfAPointIsItsFlooredColumnClampedToTheGrid) {
     EXPECT_EQ(grid.cell_x(1e300), 7);
     EXPECT_EQ(grid.cell_x(std::nan("")), 0);
     EXPECT_EQ(grid.cell_y(0.049), 0);
+}
+
+TEST(CellGrid, NeighbourhoodRunsHoldExactlyTheMembersOfTheNineCells) {
+    // Oracle: every point's cell from cell_x and cell_y; the runs of a cell's
+    // neighbourhood must hold exactly the points within one column and one row of it,
+    // each once, with its own coordinates and radius. Grids one, two, three and seven
+    // rows high: the single-run case (rows span the height) and the three-run case.
+    for (const double height : {0.05, 0.09, 0.12, 0.30}) {
+        Random rng(29);
+        const std::size_t n = 600;
+        std::vector<double> x(n), y(n), r(n);
+        for (std::size_t k = 0; k < n; ++k) {
+            x[k] = rng.uniform(-0.1, 1.1);  // some outside, clamped to the border cells
+            y[k] = rng.uniform(0.0, height);
+            r[k] = rng.uniform(0.005, 0.013);
+        }
+        CellGrid grid;
+        grid.build({x, y, r}, n, 0.0, 1.0, 0.0, height, 0.04);
+        int wrong = 0;
+        for (int cx = 0; cx < grid.nx(); ++cx) {
+            for (int cy = 0; cy < grid.ny(); ++cy) {
+                std::vector<std::uint32_t> expected, got;
+                for (std::size_t k = 0; k < n; ++k) {
+                    if (std::abs(grid.cell_x(x[k]) - cx) <= 1 &&
+                        std::abs(grid.cell_y(y[k]) - cy) <= 1) {
+                        expected.push_back(static_cast<std::uint32_t>(k));
+                    }
+                }
+                CellGrid::Slots runs[3];
+                const int n_runs = grid.neighbourhood(cx, cy, runs);
+                const CellGrid::Members m = grid.members();
+                for (int q = 0; q < n_runs; ++q) {
+                    for (std::uint32_t s = runs[q].begin; s < runs[q].end; ++s) {
+                        const std::uint32_t k = m.index[s];
+                        got.push_back(k);
+                        wrong += m.x[s] != x[k] || m.y[s] != y[k] || m.radius[s] != r[k];
+                    }
+                }
+                std::sort(got.begin(), got.end());
+                wrong += got != expected;
+            }
+        }
+        EXPECT_EQ(wrong, 0) << "height " << height << ", " << grid.ny() << " rows";
+    }
 }
 
 }  // namespace
