@@ -1,9 +1,5 @@
 // Uniform cell grid over a rectangle, filled by a counting sort: the O(N) spatial index
 // behind the Verlet lists. Not periodic: periodicity comes from ghost particles.
-//
-// The grid keeps its own copies of the members' coordinates and radii, in cell order, so
-// that a search reads its candidates from consecutive memory instead of gathering them
-// from the particle store (neighbor/neighbor_list.cpp).
 #pragma once
 
 #include <cstddef>
@@ -15,38 +11,27 @@ namespace granpipe {
 
 class CellGrid {
   public:
-    /// The particle arrays the grid is built from: centres and radii.
-    struct Points {
-        std::span<const double> x, y, radius;
-    };
-    /// Bins the points k < count into cells at least min_cell wide, covering
+    /// Bins points (x[k], y[k]) for k < count into cells at least min_cell wide, covering
     /// [x_lo, x_hi) x [y_lo, y_hi). Points outside are clamped to the border cells.
-    void build(Points points, std::size_t count, double x_lo, double x_hi, double y_lo, double y_hi,
-               double min_cell);
+    void build(std::span<const double> x, std::span<const double> y, std::size_t count, double x_lo,
+               double x_hi, double y_lo, double y_hi, double min_cell);
     /// The same for the points with index in [first.begin, first.end) or
     /// [second.begin, second.end) (first before second, not overlapping): a grid of one
     /// kind of particle only (mobile grains and their ghosts, or the static walls).
     struct Range {
         std::size_t begin, end;
     };
-    void build(Points points, Range first, Range second, double x_lo, double x_hi, double y_lo,
-               double y_hi, double min_cell);
+    void build(std::span<const double> x, std::span<const double> y, Range first, Range second,
+               double x_lo, double x_hi, double y_lo, double y_hi, double min_cell);
 
     int nx() const { return nx_; }
     int ny() const { return ny_; }
     /// The column (row) of x (y), clamped to the grid; NaN goes to the first.
     int cell_x(double x) const { return cell_index((x - x_lo_) * inv_wx_, nx_); }
     int cell_y(double y) const { return cell_index((y - y_lo_) * inv_wy_, ny_); }
-    /// The binned points in cell order: slot m holds point index[m] with its centre and
-    /// radius. Cells are stored column by column (cx, then cy), the points of one cell in
-    /// increasing index order.
-    struct Members {
-        const std::uint32_t* index;
-        const double *x, *y, *radius;
-    };
-    Members members() const {
-        return {members_.data(), member_x_.data(), member_y_.data(), member_r_.data()};
-    }
+    /// The indices of the binned points in cell order: cells stored column by column (cx,
+    /// then cy), the points of one cell in increasing index order.
+    const std::uint32_t* members() const { return members_.data(); }
     /// The slots of the 3 x 3 cells around (cx, cy) that lie in the grid, as at most
     /// three runs of consecutive slots (one per column; a single run when the three rows
     /// span the grid's height, as in a narrow pipe). Returns the number of runs.
@@ -81,11 +66,10 @@ class CellGrid {
 
     int nx_ = 1, ny_ = 1;
     double x_lo_ = 0, y_lo_ = 0, inv_wx_ = 1, inv_wy_ = 1;
-    std::vector<std::uint32_t> start_;                    // nx*ny + 1 offsets into members_
-    std::vector<std::uint32_t> members_;                  // point indices grouped by cell
-    std::vector<double> member_x_, member_y_, member_r_;  // their centres and radii
-    std::vector<std::uint32_t> cell_of_;                  // scratch: cell index per binned point
-    std::vector<std::uint32_t> fill_;                     // scratch: next free slot per cell
+    std::vector<std::uint32_t> start_;    // nx*ny + 1 offsets into members_
+    std::vector<std::uint32_t> members_;  // point indices grouped by cell
+    std::vector<std::uint32_t> cell_of_;  // scratch: cell index per binned point
+    std::vector<std::uint32_t> fill_;     // scratch: next free slot per cell
 };
 
 }  // namespace granpipe

@@ -173,31 +173,32 @@ std::pair<double, double> y_extent(const Particles& p, CellGrid::Range a, CellGr
     return {lo, hi + 1e-12};
 }
 
-/// A particle looking for partners: its centre and radius, and the skin.
-struct NearPoint {
-    double x, y, radius, skin;
+/// The store's centres and radii, read by the search.
+struct Centres {
+    const double* __restrict x, * __restrict y, * __restrict radius;
 };
 
-/// The members k of `grid` in the 3 x 3 cells around `a` with keep(k) that are closer to
-/// it than a.radius + r_k + a.skin, in increasing index order, in found[0, count); returns count.
-/// Branch-free: every candidate is written, and the count advances when it qualifies (the
-/// test passes for about a third of them, in no predictable pattern).
+/// The members k of `grid` in the 3 x 3 cells around particle a with keep(k) that are
+/// closer to it than r_a + r_k + skin, in increasing index order, in found[0, count);
+/// returns count. Branch-free: every candidate is written, and the count advances when it
+/// qualifies (about a third do, in no predictable pattern).
 template <class Keep>
-std::size_t near_members(const CellGrid& grid, const NearPoint& a,
+std::size_t near_members(const CellGrid& grid, const Centres& c, std::size_t a, double skin,
                          std::vector<std::uint32_t>& found, Keep keep) {
+    const double ax = c.x[a], ay = c.y[a], ar = c.radius[a];
     CellGrid::Slots runs[3];
-    const int n_runs = grid.neighbourhood(grid.cell_x(a.x), grid.cell_y(a.y), runs);
+    const int n_runs = grid.neighbourhood(grid.cell_x(ax), grid.cell_y(ay), runs);
     std::size_t candidates = 0;
     for (int r = 0; r < n_runs; ++r) candidates += runs[r].end - runs[r].begin;
     if (found.size() < candidates) found.resize(candidates);  // grows to the densest spot, once
-    const CellGrid::Members m = grid.members();
+    const std::uint32_t* __restrict member = grid.members();
     std::uint32_t* __restrict out = found.data();
     std::size_t count = 0;
     for (int r = 0; r < n_runs; ++r) {
         for (std::uint32_t slot = runs[r].begin; slot < runs[r].end; ++slot) {
-            const double dx = a.x - m.x[slot], dy = a.y - m.y[slot];
-            const double reach = a.radius + m.radius[slot] + a.skin;
-            const std::uint32_t k = m.index[slot];
+            const std::uint32_t k = member[slot];
+            const double dx = ax - c.x[k], dy = ay - c.y[k];
+            const double reach = ar + c.radius[k] + skin;
             out[count] = k;
             count += static_cast<std::size_t>((dx * dx + dy * dy < reach * reach) & keep(k));
         }
@@ -232,14 +233,14 @@ void NeighborList::build_lists(const Particles& p) {
     const std::size_t wall_ghosts_end = p.grain_ghost_begin();
     const CellGrid::Range grains{0, grains_end}, grain_ghosts{wall_ghosts_end, n};
     const CellGrid::Range walls{grains_end, walls_end}, wall_ghosts{walls_end, wall_ghosts_end};
-    const CellGrid::Points points{p.x, p.y, p.radius};
     {
         const auto [y_lo, y_hi] = y_extent(p, grains, grain_ghosts);
-        grid_.build(points, grains, grain_ghosts, -reach_, length_ + reach_, y_lo, y_hi, reach_);
+        grid_.build(p.x, p.y, grains, grain_ghosts, -reach_, length_ + reach_, y_lo, y_hi, reach_);
     }
     if (!wall_grid_valid_ || wall_grid_key_ != std::pair{walls_end, wall_ghosts_end}) {
         const auto [y_lo, y_hi] = y_extent(p, walls, wall_ghosts);
-        wall_grid_.build(points, walls, wall_ghosts, -reach_, length_ + reach_, y_lo, y_hi, reach_);
+        wall_grid_.build(p.x, p.y, walls, wall_ghosts, -reach_, length_ + reach_, y_lo, y_hi,
+                         reach_);
         wall_grid_key_ = {walls_end, wall_ghosts_end};
         wall_grid_valid_ = true;
     }
@@ -247,26 +248,24 @@ void NeighborList::build_lists(const Particles& p) {
     // increasing i). The order of the pairs of one particle must not depend on the cell
     // layout: its partners are sorted by index, so a restart (or another grid) rebuilds
     // identical lists.
-    const double* __restrict x = p.x.data();
-    const double* __restrict y = p.y.data();
-    const double* __restrict radius = p.radius.data();
+    const Centres centres{p.x.data(), p.y.data(), p.radius.data()};
     auto list_range = [&](std::size_t b, std::size_t e, PairList& grain, PairList& wall,
                           std::vector<std::uint32_t>& found) {
         for (std::size_t i = b; i < e; ++i) {
             const auto ii = static_cast<std::uint32_t>(i);
-            const NearPoint a{x[i], y[i], radius[i], skin_};
             if (i < grains_end) {
                 // Each grain pair once (from its lower index), every pair with a ghost.
                 const auto ghosts = static_cast<std::uint32_t>(wall_ghosts_end);
-                const std::size_t count = near_members(
-                    grid_, a, found, [=](std::uint32_t k) { return (k > ii) | (k >= ghosts); });
+                const std::size_t count =
+                    near_members(grid_, centres, i, skin_, found,
+                                 [=](std::uint32_t k) { return (k > ii) | (k >= ghosts); });
                 append_partners(grain, ii, found, count);
             }
             // A grain ghost meets wall grains only (wall images meet its original).
             const std::uint32_t wall_limit =
                 i < grains_end ? UINT32_MAX : static_cast<std::uint32_t>(walls_end);
-            const std::size_t count =
-                near_members(wall_grid_, a, found, [=](std::uint32_t k) { return k < wall_limit; });
+            const std::size_t count = near_members(wall_grid_, centres, i, skin_, found,
+                                                   [=](std::uint32_t k) { return k < wall_limit; });
             append_partners(wall, ii, found, count);
         }
     };

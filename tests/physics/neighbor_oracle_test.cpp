@@ -223,7 +223,7 @@ TEST(CellGrid, CellOfAPointIsItsFlooredColumnClampedToTheGrid) {
     // grid, and on the cell edges themselves.
     CellGrid grid;
     const std::vector<double> none;
-    grid.build({none, none, none}, 0, -0.25, 3.75, 0.0, 0.05, 0.5);  // 8 x 1 cells, 0.5 wide
+    grid.build(none, none, 0, -0.25, 3.75, 0.0, 0.05, 0.5);  // 8 x 1 cells, 0.5 wide
     ASSERT_EQ(grid.nx(), 8);
     ASSERT_EQ(grid.ny(), 1);
     auto oracle = [&](double x) {
@@ -252,19 +252,18 @@ TEST(CellGrid, CellOfAPointIsItsFlooredColumnClampedToTheGrid) {
 TEST(CellGrid, NeighbourhoodRunsHoldExactlyTheMembersOfTheNineCells) {
     // Oracle: every point's cell from cell_x and cell_y; the runs of a cell's
     // neighbourhood must hold exactly the points within one column and one row of it,
-    // each once, with its own coordinates and radius. Grids one, two, three and seven
+    // each once. Grids one, two, three and seven
     // rows high: the single-run case (rows span the height) and the three-run case.
     for (const double height : {0.05, 0.09, 0.12, 0.30}) {
         Random rng(29);
         const std::size_t n = 600;
-        std::vector<double> x(n), y(n), r(n);
+        std::vector<double> x(n), y(n);
         for (std::size_t k = 0; k < n; ++k) {
             x[k] = rng.uniform(-0.1, 1.1);  // some outside, clamped to the border cells
             y[k] = rng.uniform(0.0, height);
-            r[k] = rng.uniform(0.005, 0.013);
         }
         CellGrid grid;
-        grid.build({x, y, r}, n, 0.0, 1.0, 0.0, height, 0.04);
+        grid.build(x, y, n, 0.0, 1.0, 0.0, height, 0.04);
         int wrong = 0;
         for (int cx = 0; cx < grid.nx(); ++cx) {
             for (int cy = 0; cy < grid.ny(); ++cy) {
@@ -277,12 +276,9 @@ TEST(CellGrid, NeighbourhoodRunsHoldExactlyTheMembersOfTheNineCells) {
                 }
                 CellGrid::Slots runs[3];
                 const int n_runs = grid.neighbourhood(cx, cy, runs);
-                const CellGrid::Members m = grid.members();
                 for (int q = 0; q < n_runs; ++q) {
                     for (std::uint32_t s = runs[q].begin; s < runs[q].end; ++s) {
-                        const std::uint32_t k = m.index[s];
-                        got.push_back(k);
-                        wrong += m.x[s] != x[k] || m.y[s] != y[k] || m.radius[s] != r[k];
+                        got.push_back(grid.members()[s]);
                     }
                 }
                 std::sort(got.begin(), got.end());
