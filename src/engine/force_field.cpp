@@ -12,7 +12,7 @@
 
 #include <algorithm>
 
-#include "integrate/parallel_range.hpp"
+#include "core/parallel_range.hpp"
 #include "physics/pair_geometry.hpp"
 
 namespace granpipe {

@@ -6,7 +6,7 @@
 
 #include "engine/wavefront.hpp"
 #include "integrate/gear.hpp"
-#include "integrate/parallel_range.hpp"
+#include "core/parallel_range.hpp"
 #include "integrate/velocity_verlet.hpp"
 
 namespace granpipe {

@@ -2,7 +2,7 @@
 
 #include <vector>
 
-#include "integrate/parallel_range.hpp"
+#include "core/parallel_range.hpp"
 
 namespace granpipe {
 

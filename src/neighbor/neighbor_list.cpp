@@ -5,7 +5,7 @@
 #include <cmath>
 #include <span>
 
-#include "integrate/parallel_range.hpp"
+#include "core/parallel_range.hpp"
 #include "state/vector_clones.hpp"
 
 namespace granpipe {
@@ -76,13 +76,25 @@ bool NeighborList::update(Particles& p, const DisplacementBounds* known) {
 }
 
 void NeighborList::wrap_grains(Particles& p) const {
-    for (std::size_t i = 0; i < p.n_grains; ++i) {
-        if (p.x[i] >= 0.0 && p.x[i] < length_) continue;
-        const double turns = std::floor(p.x[i] / length_);
-        p.x[i] -= turns * length_;
-        if (p.x[i] >= length_) p.x[i] -= length_;  // round-off at the upper edge
-        p.image[i] += static_cast<std::int64_t>(turns);
-    }
+    parallel_range(p.n_grains, [&](std::size_t b, std::size_t e) {
+        for (std::size_t i = b; i < e; ++i) {
+            if (p.x[i] >= 0.0 && p.x[i] < length_) continue;
+            const double turns = std::floor(p.x[i] / length_);
+            p.x[i] -= turns * length_;
+            if (p.x[i] >= length_) p.x[i] -= length_;  // round-off at the upper edge
+            p.image[i] += static_cast<std::int64_t>(turns);
+        }
+    });
+}
+
+void NeighborList::save_reference(const Particles& p) {
+    x_ref_.resize(p.n_grains);
+    y_ref_.resize(p.n_grains);
+    parallel_range(p.n_grains, [&](std::size_t b, std::size_t e) {
+        const auto from = static_cast<std::ptrdiff_t>(b), to = static_cast<std::ptrdiff_t>(e);
+        std::copy(p.x.begin() + from, p.x.begin() + to, x_ref_.begin() + from);
+        std::copy(p.y.begin() + from, p.y.begin() + to, y_ref_.begin() + from);
+    });
 }
 
 void NeighborList::make_grain_ghosts(Particles& p) const {
@@ -128,8 +140,7 @@ void NeighborList::rebuild(Particles& p) {
     sort_into_slabs(p);
     make_grain_ghosts(p);
     build_lists(p);
-    x_ref_.assign(p.x.begin(), p.x.begin() + static_cast<std::ptrdiff_t>(p.n_grains));
-    y_ref_.assign(p.y.begin(), p.y.begin() + static_cast<std::ptrdiff_t>(p.n_grains));
+    save_reference(p);
     ++rebuilds_;
 }
 
@@ -150,8 +161,7 @@ void NeighborList::rebuild_from_reference(Particles& p, const std::vector<double
     }
     make_grain_ghosts(p);
     build_lists(p);
-    x_ref_.assign(p.x.begin(), p.x.begin() + static_cast<std::ptrdiff_t>(p.n_grains));
-    y_ref_.assign(p.y.begin(), p.y.begin() + static_cast<std::ptrdiff_t>(p.n_grains));
+    save_reference(p);
     std::copy(x_now.begin(), x_now.end(), p.x.begin());
     std::copy(y_now.begin(), y_now.end(), p.y.begin());
     refresh_ghosts(p);
@@ -287,17 +297,27 @@ void NeighborList::build_lists(const Particles& p) {
         if (t + 1 == count) list_range(wall_ghosts_end, n, c.grain, c.wall, c.found);
     }
     chunks_.resize(used);
+    // The chunks' lists concatenated in order, each chunk copied by the thread that made
+    // it (while its lists are still in that core's cache).
     auto concatenate = [&](PairList& out, PairList Chunk::*part) {
         std::size_t total = 0;
-        for (const Chunk& c : chunks_) total += (c.*part).size();
+        for (Chunk& c : chunks_) {
+            c.offset = total;
+            total += (c.*part).size();
+        }
         out.i.resize(total);
         out.j.resize(total);
-        std::size_t at = 0;
-        for (const Chunk& c : chunks_) {
-            const PairList& l = c.*part;
-            std::copy(l.i.begin(), l.i.end(), out.i.begin() + static_cast<std::ptrdiff_t>(at));
-            std::copy(l.j.begin(), l.j.end(), out.j.begin() + static_cast<std::ptrdiff_t>(at));
-            at += l.size();
+        const int copiers = static_cast<int>(used);
+#pragma omp parallel num_threads(copiers) if (copiers > 1)
+        {
+            // Every chunk copied even if the region got fewer threads.
+            const auto step = static_cast<std::size_t>(omp_get_num_threads());
+            for (auto t = static_cast<std::size_t>(omp_get_thread_num()); t < used; t += step) {
+                const PairList& l = chunks_[t].*part;
+                const auto at = static_cast<std::ptrdiff_t>(chunks_[t].offset);
+                std::copy(l.i.begin(), l.i.end(), out.i.begin() + at);
+                std::copy(l.j.begin(), l.j.end(), out.j.begin() + at);
+            }
         }
     };
     concatenate(grain_pairs_, &Chunk::grain);

@@ -85,6 +85,7 @@ class NeighborList {
     void make_grain_ghosts(Particles& p) const;
     void sort_into_slabs(Particles& p);
     void build_lists(const Particles& p);
+    void save_reference(const Particles& p);  // x_ref_, y_ref_ = the grains' positions
 
     double length_, skin_, reach_;
     PairList grain_pairs_, wall_pairs_;
@@ -106,6 +107,7 @@ class NeighborList {
     struct alignas(128) Chunk {
         PairList grain, wall;
         std::vector<std::uint32_t> found;  // partners of one particle
+        std::size_t offset = 0;            // where its lists go in the whole lists
     };
     std::vector<Chunk> chunks_;
     std::int64_t rebuilds_ = 0;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <type_traits>
 
+#include "core/parallel_range.hpp"
+
 namespace granpipe {
 
 namespace {
@@ -11,8 +13,15 @@ template <typename T>
 void permute(std::vector<T>& a, std::span<const std::uint32_t> order, std::vector<T>& scratch) {
     const std::size_t n = order.size();
     scratch.resize(n);
-    for (std::size_t k = 0; k < n; ++k) scratch[k] = a[order[k]];
-    std::copy(scratch.begin(), scratch.end(), a.begin());
+    // Element-wise: the same result on any number of threads.
+    parallel_range(n, [&](std::size_t b, std::size_t e) {
+        for (std::size_t k = b; k < e; ++k) scratch[k] = a[order[k]];
+    });
+    parallel_range(n, [&](std::size_t b, std::size_t e) {
+        std::copy(scratch.begin() + static_cast<std::ptrdiff_t>(b),
+                  scratch.begin() + static_cast<std::ptrdiff_t>(e),
+                  a.begin() + static_cast<std::ptrdiff_t>(b));
+    });
 }
 
 }  // namespace
