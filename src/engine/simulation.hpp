@@ -131,7 +131,10 @@ class Simulation {
     std::vector<DisplacementBounds> level_moves_;  // per level and slab of a block
     // The motion at the start of a block, taken once every kBlocksPerSnapshot blocks in
     // a row (a fallback reruns from there): valid while nothing but blocks ran since.
-    static constexpr int kBlocksPerSnapshot = 4;
+    // A rebuild invalidates it, so in a flowing pipe (a rebuild every 5 or so blocks) it
+    // is taken once per rebuild interval; the bound caps a fallback's rerun when the
+    // lists hold for long (at most 16 blocks of 16 steps, run again one by one).
+    static constexpr int kBlocksPerSnapshot = 16;
     static constexpr std::int64_t kMinBlockSteps = 4;
     MotionSnapshot snapshot_;
     bool snapshot_valid_ = false;
