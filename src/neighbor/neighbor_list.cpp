@@ -297,8 +297,8 @@ void NeighborList::build_lists(const Particles& p) {
         if (t + 1 == count) list_range(wall_ghosts_end, n, c.grain, c.wall, c.found);
     }
     chunks_.resize(used);
-    // The chunks' lists concatenated in order, each chunk copied by the thread that made
-    // it (while its lists are still in that core's cache).
+    // The chunks' lists concatenated in order, chunk t copied by thread t of a second
+    // team (in parallel: at 6e5 grains the lists are about 9 MB).
     auto concatenate = [&](PairList& out, PairList Chunk::*part) {
         std::size_t total = 0;
         for (Chunk& c : chunks_) {

@@ -14,10 +14,6 @@ struct PairList {
         i.clear();
         j.clear();
     }
-    void push(std::uint32_t a, std::uint32_t b) {
-        i.push_back(a);
-        j.push_back(b);
-    }
 };
 
 }  // namespace granpipe
