@@ -4,9 +4,9 @@
 
 #include <algorithm>
 
+#include "core/parallel_range.hpp"
 #include "engine/wavefront.hpp"
 #include "integrate/gear.hpp"
-#include "core/parallel_range.hpp"
 #include "integrate/velocity_verlet.hpp"
 
 namespace granpipe {

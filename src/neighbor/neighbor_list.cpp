@@ -259,13 +259,13 @@ void NeighborList::build_lists(const Particles& p) {
     // layout: its partners are sorted by index, so a restart (or another grid) rebuilds
     // identical lists.
     const Centres centres{p.x.data(), p.y.data(), p.radius.data()};
+    const auto ghosts = static_cast<std::uint32_t>(wall_ghosts_end);
     auto list_range = [&](std::size_t b, std::size_t e, PairList& grain, PairList& wall,
                           std::vector<std::uint32_t>& found) {
         for (std::size_t i = b; i < e; ++i) {
             const auto ii = static_cast<std::uint32_t>(i);
             if (i < grains_end) {
                 // Each grain pair once (from its lower index), every pair with a ghost.
-                const auto ghosts = static_cast<std::uint32_t>(wall_ghosts_end);
                 const std::size_t count =
                     near_members(grid_, centres, i, skin_, found,
                                  [=](std::uint32_t k) { return (k > ii) | (k >= ghosts); });
@@ -299,29 +299,33 @@ void NeighborList::build_lists(const Particles& p) {
     chunks_.resize(used);
     // The chunks' lists concatenated in order, chunk t copied by thread t of a second
     // team (in parallel: at 6e5 grains the lists are about 9 MB).
-    auto concatenate = [&](PairList& out, PairList Chunk::*part) {
-        std::size_t total = 0;
-        for (Chunk& c : chunks_) {
-            c.offset = total;
-            total += (c.*part).size();
-        }
-        out.i.resize(total);
-        out.j.resize(total);
-        const int copiers = static_cast<int>(used);
-#pragma omp parallel num_threads(copiers) if (copiers > 1)
-        {
-            // Every chunk copied even if the region got fewer threads.
-            const auto step = static_cast<std::size_t>(omp_get_num_threads());
-            for (auto t = static_cast<std::size_t>(omp_get_thread_num()); t < used; t += step) {
-                const PairList& l = chunks_[t].*part;
-                const auto at = static_cast<std::ptrdiff_t>(chunks_[t].offset);
-                std::copy(l.i.begin(), l.i.end(), out.i.begin() + at);
-                std::copy(l.j.begin(), l.j.end(), out.j.begin() + at);
-            }
-        }
+    auto total = [&](PairList Chunk::*part, std::size_t chunks) {
+        std::size_t n_pairs = 0;
+        for (std::size_t t = 0; t < chunks; ++t) n_pairs += (chunks_[t].*part).size();
+        return n_pairs;
     };
-    concatenate(grain_pairs_, &Chunk::grain);
-    concatenate(wall_pairs_, &Chunk::wall);
+    auto copy_chunk = [&](PairList& out, PairList Chunk::*part, std::size_t t) {
+        const PairList& l = chunks_[t].*part;
+        const auto at = static_cast<std::ptrdiff_t>(total(part, t));  // the chunks before t
+        std::copy(l.i.begin(), l.i.end(), out.i.begin() + at);
+        std::copy(l.j.begin(), l.j.end(), out.j.begin() + at);
+    };
+    for (auto [out, part] :
+         {std::pair{&grain_pairs_, &Chunk::grain}, {&wall_pairs_, &Chunk::wall}}) {
+        const std::size_t n_pairs = total(part, used);
+        out->i.resize(n_pairs);
+        out->j.resize(n_pairs);
+    }
+    const int copiers = static_cast<int>(used);
+#pragma omp parallel num_threads(copiers) if (copiers > 1)
+    {
+        // Every chunk copied even if the region got fewer threads.
+        const auto step = static_cast<std::size_t>(omp_get_num_threads());
+        for (auto t = static_cast<std::size_t>(omp_get_thread_num()); t < used; t += step) {
+            copy_chunk(grain_pairs_, &Chunk::grain, t);
+            copy_chunk(wall_pairs_, &Chunk::wall, t);
+        }
+    }
     build_slab_ranges(slabs_, key_start_, p.n_grains, slab_width_, grain_pairs_, wall_pairs_);
 }
 

@@ -107,7 +107,6 @@ class NeighborList {
     struct alignas(128) Chunk {
         PairList grain, wall;
         std::vector<std::uint32_t> found;  // partners of one particle
-        std::size_t offset = 0;            // where its lists go in the whole lists
     };
     std::vector<Chunk> chunks_;
     std::int64_t rebuilds_ = 0;
