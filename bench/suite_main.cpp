@@ -1,7 +1,7 @@
 // Stand-alone driver of run_bench_suite (the table of `granpipe bench`), for A/B timing
 // without the CLI. Usage:
 //   granpipe_bench_suite [--quick] [--threads 1,2] [--sizes 6000,60000] [--steps N]
-//                        [--no-paper] [--warmup N] [--block-steps N]
+//                        [--rounds N] [--no-paper] [--warmup N] [--block-steps N]
 #include <cstdlib>
 #include <iostream>
 #include <string>
@@ -44,6 +44,9 @@ int main(int argc, char** argv) {
             ++a;
         } else if (arg == "--steps") {
             options.steps = std::stoll(value);
+            ++a;
+        } else if (arg == "--rounds") {
+            options.rounds = std::stoi(value);
             ++a;
         } else if (arg == "--block-steps") {
             options.block_steps = static_cast<std::size_t>(std::stoull(value));

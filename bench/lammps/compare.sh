@@ -25,7 +25,7 @@ for tiles in "$@"; do
         (cd "$work" && OMP_NUM_THREADS=1 lmp -in "$here/in.pipe" -var data "$data" \
             -var steps "$steps" -log none -screen lammps_out.txt)
         awk '/^Loop time of/ {print $9 / $4}' "$work/lammps_out.txt" >>"$work/lammps"
-        OMP_NUM_THREADS=1 "$build/bench/granpipe_bench_suite" --no-paper --threads 1 \
+        OMP_NUM_THREADS=1 "$build/bench/granpipe_bench_suite" --no-paper --threads 1 --rounds 1 \
             --sizes $((600 * tiles)) --steps "$steps" | awk '$1 == "tiled" {print $6}' \
             >>"$work/granpipe"
         rep=$((rep + 1))

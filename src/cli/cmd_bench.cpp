@@ -1,6 +1,7 @@
-// `granpipe bench [--quick] [--sizes N,...] [--steps N] [--threads T,...] [--block-steps N]`: the
-// standard speed benchmark (docs/performance.md): steps/s, grain-steps/s, ns per grain-step, peak
-// memory and threads, for the paper's system and longer pipes.
+// `granpipe bench [--quick] [--sizes N,...] [--steps N] [--threads T,...] [--rounds N]
+// [--block-steps N]`: the standard speed benchmark (docs/performance.md): steps/s,
+// grain-steps/s, ns per grain-step, peak memory and threads, for the paper's system and
+// longer pipes.
 #include <iostream>
 #include <memory>
 
@@ -16,10 +17,14 @@ void add_bench_command(CLI::App& app, Action& action) {
     cmd->add_option("--sizes", opt->sizes, "grain counts of the longer pipes (multiples of 600)")
         ->delimiter(',')
         ->check(CLI::PositiveNumber);
-    cmd->add_option("--steps", opt->steps, "timed steps per row (0: automatic)");
+    cmd->add_option("--steps", opt->steps, "timed steps per window (0: automatic)");
     cmd->add_option("--threads", opt->threads, "OpenMP thread counts, one row each")
         ->delimiter(',')
         ->check(CLI::Range(1, 256));
+    cmd->add_option("--rounds", opt->rounds,
+                    "interleaved rounds per system (one window per thread count each); "
+                    "medians and ranges over the rounds")
+        ->check(CLI::Range(1, 1000));
     cmd->add_option("--block-steps", opt->block_steps,
                     "most steps of a wavefront block (1: none; 0: the default, "
                     "engine/simulation.hpp); never changes the results")

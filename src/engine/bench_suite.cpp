@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <string_view>
@@ -20,10 +21,13 @@ namespace granpipe {
 namespace {
 
 constexpr std::int64_t kPaperGrains = 600;
+constexpr std::int64_t kReferenceGrains = 6000;  // the /6e3 column's system
 
 double median(std::vector<double> v) {
+    if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
     std::sort(v.begin(), v.end());
-    return v.empty() ? 0.0 : v[v.size() / 2];
+    const std::size_t m = v.size() / 2;
+    return v.size() % 2 == 1 ? v[m] : 0.5 * (v[m - 1] + v[m]);
 }
 
 double process_cpu_s() {
@@ -32,105 +36,169 @@ double process_cpu_s() {
     return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
-struct Rates {
-    double wall, cpu;          // steps per second of wall-clock time, of process CPU time
-    double blocked_share;      // of the timed steps, in wavefront blocks
-    std::int64_t rolled_back;  // blocks rerun step by step
+/// What one timed window of steps gave.
+struct Window {
+    double wall = 0, cpu = 0;  // steps per second of wall-clock time, of process CPU time
+    std::int64_t steps = 0, blocked = 0, rolled_back = 0;
 };
 
-/// Median steps/s of `repetitions` timed blocks of `steps` steps, after one untimed block
-/// of steps / 5 (touches every page and settles the neighbour lists). Also per second of
-/// CPU time of the process (all threads): on a loaded machine, the one-thread figure that
-/// does not count the time the thread was descheduled.
-Rates time_steps(Simulation& sim, std::int64_t steps, int repetitions) {
-    sim.run(std::max<std::int64_t>(1, steps / 5));
+/// Times `steps` steps of `sim` on `threads` OpenMP threads. CPU time is that of the
+/// process (all threads): on a loaded machine, the one-thread figure that does not count
+/// the time the thread was descheduled.
+Window time_window(Simulation& sim, int threads, std::int64_t steps) {
+    omp_set_num_threads(threads);
     const SweepStats before = sim.sweep_stats();
-    const std::int64_t first = sim.step_count();
-    std::vector<double> wall, cpu;
-    for (int r = 0; r < repetitions; ++r) {
-        const auto t0 = std::chrono::steady_clock::now();
-        const double c0 = process_cpu_s();
-        sim.run(steps);
-        const double c1 = process_cpu_s();
-        const auto t1 = std::chrono::steady_clock::now();
-        wall.push_back(static_cast<double>(steps) / std::chrono::duration<double>(t1 - t0).count());
-        cpu.push_back(static_cast<double>(steps) / std::max(c1 - c0, 1e-9));
-    }
+    const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = process_cpu_s();
+    sim.run(steps);
+    const double c1 = process_cpu_s();
+    const auto t1 = std::chrono::steady_clock::now();
     const SweepStats& after = sim.sweep_stats();
-    const auto timed = static_cast<double>(sim.step_count() - first);
-    return {median(wall), median(cpu),
-            static_cast<double>(after.blocked_steps - before.blocked_steps) / timed,
-            after.rolled_back - before.rolled_back};
+    Window w;
+    w.steps = steps;
+    w.wall = static_cast<double>(steps) / std::chrono::duration<double>(t1 - t0).count();
+    w.cpu = static_cast<double>(steps) / std::max(c1 - c0, 1e-9);
+    w.blocked = after.blocked_steps - before.blocked_steps;
+    w.rolled_back = after.rolled_back - before.rolled_back;
+    return w;
 }
 
-BenchRow make_row(const char* system, const Simulation& sim, int threads, std::int64_t steps,
-                  Rates rates) {
-    const double steps_per_s = rates.wall;
+/// A simulation timed in rounds: each round, one window per thread count.
+struct TimedSystem {
+    const char* name;
+    Simulation* sim;
+    std::int64_t steps;                        // per window
+    std::vector<std::vector<Window>> windows;  // [thread count][round]
+};
+
+/// The one-thread reference of the /6e3 column: its windows, one per round, each taken
+/// next to the one-thread window of the system it is compared with.
+struct Reference {
+    Simulation* sim = nullptr;  // null: none
+    std::int64_t steps = 0;
+    std::vector<Window> windows;  // [round]
+};
+
+double ns_per_grain_step(const Simulation& sim, const Window& w) {
+    return 1e9 / (w.wall * static_cast<double>(sim.particles().n_grains));
+}
+
+/// Runs the rounds. Round r times every thread count once, in the order given on even
+/// rounds and in reverse on odd ones (so that a drift of the host shifts no count
+/// against another), and the reference just before the one-thread window on even rounds,
+/// just after it on odd ones.
+void time_rounds(TimedSystem& system, const std::vector<int>& threads, int rounds, Reference& ref) {
+    system.sim->run(std::max<std::int64_t>(1, system.steps / 5));  // pages, lists settle
+    system.windows.assign(threads.size(), {});
+    ref.windows.clear();
+    for (int r = 0; r < rounds; ++r) {
+        const bool forward = r % 2 == 0;
+        for (std::size_t j = 0; j < threads.size(); ++j) {
+            const std::size_t k = forward ? j : threads.size() - 1 - j;
+            const bool paired = ref.sim != nullptr && threads[k] == 1;
+            if (paired && forward) ref.windows.push_back(time_window(*ref.sim, 1, ref.steps));
+            system.windows[k].push_back(time_window(*system.sim, threads[k], system.steps));
+            if (paired && !forward) ref.windows.push_back(time_window(*ref.sim, 1, ref.steps));
+        }
+    }
+}
+
+/// Row k of a system timed in rounds. A one-thread row is compared with the reference
+/// windows of its rounds; `is_reference`: the system is the reference itself (1.00).
+BenchRow make_row(const TimedSystem& system, const std::vector<int>& threads, std::size_t k,
+                  const Reference& ref, bool is_reference) {
+    const Simulation& sim = *system.sim;
+    const std::vector<Window>& ws = system.windows[k];
+    std::vector<double> wall, cpu;
+    std::int64_t steps = 0, blocked = 0;
     BenchRow row;
-    row.cpu_steps_per_s = rates.cpu;
-    row.blocked_share = rates.blocked_share;
-    row.rolled_back = rates.rolled_back;
-    row.system = system;
+    for (const Window& w : ws) {
+        wall.push_back(w.wall);
+        cpu.push_back(w.cpu);
+        steps += w.steps;
+        blocked += w.blocked;
+        row.rolled_back += w.rolled_back;
+    }
+    row.system = system.name;
     row.grains = static_cast<std::int64_t>(sim.particles().n_grains);
     row.walls = static_cast<std::int64_t>(sim.particles().n_walls);
-    row.threads = threads;
-    row.steps = steps;
-    row.steps_per_s = steps_per_s;
-    row.grain_steps_per_s = steps_per_s * static_cast<double>(row.grains);
+    row.threads = threads[k];
+    row.steps = system.steps;
+    row.rounds = static_cast<int>(ws.size());
+    row.steps_per_s = median(wall);
+    row.cpu_steps_per_s = median(cpu);
+    row.grain_steps_per_s = row.steps_per_s * static_cast<double>(row.grains);
     row.ns_per_grain_step = 1e9 / row.grain_steps_per_s;
     row.peak_rss_bytes = peak_rss_bytes();
     row.bytes_per_particle = row.peak_rss_bytes / static_cast<double>(row.grains + row.walls);
+    row.blocked_share =
+        static_cast<double>(blocked) / static_cast<double>(std::max<std::int64_t>(steps, 1));
+    const auto one = std::find(threads.begin(), threads.end(), 1);
+    if (threads[k] != 1 && one != threads.end()) {
+        std::vector<double> one_wall;
+        for (const Window& w : system.windows[static_cast<std::size_t>(one - threads.begin())]) {
+            one_wall.push_back(w.wall);
+        }
+        row.speedup = paired_ratio(wall, one_wall);
+    }
+    if (threads[k] == 1 && is_reference) row.cost_vs_6000 = {1.0, 1.0, 1.0};
+    if (threads[k] == 1 && ref.sim != nullptr) {
+        std::vector<double> cost, ref_cost;
+        for (const Window& w : ws) cost.push_back(ns_per_grain_step(sim, w));
+        for (const Window& w : ref.windows) ref_cost.push_back(ns_per_grain_step(*ref.sim, w));
+        row.cost_vs_6000 = paired_ratio(cost, ref_cost);
+    }
     return row;
 }
 
 void print_header(std::ostream& out) {
     out << fmt::format(
-        "{:<6} {:>9} {:>9} {:>3} {:>7} {:>11} {:>12} {:>8} {:>10} {:>9} {:>11} {:>8} {:>8} {:>8} "
-        "{:>6}\n",
+        "{:<6} {:>9} {:>9} {:>3} {:>7} {:>11} {:>12} {:>8} {:>10} {:>9} {:>11} {:>6} {:>11} "
+        "{:>6} {:>11} {:>8} {:>6}\n",
         "system", "grains", "walls", "thr", "steps", "steps/s", "grain-st/s", "ns/g-st", "peak MiB",
-        "B/part", "cpu-st/s", "/6e3", "x1thr", "blocked", "rerun");
+        "B/part", "cpu-st/s", "/6e3", "range", "x1thr", "range", "blocked", "rerun");
 }
 
-std::string ratio_text(double r) {
-    return std::isnan(r) ? "-" : fmt::format("{:.2f}", r);
+std::string median_text(const PairedRatio& r) {
+    return std::isnan(r.median) ? "-" : fmt::format("{:.2f}", r.median);
+}
+
+std::string range_text(const PairedRatio& r) {
+    return std::isnan(r.median) ? "-" : fmt::format("{:.2f}-{:.2f}", r.low, r.high);
 }
 
 void print_row(std::ostream& out, const BenchRow& r) {
     out << fmt::format(
         "{:<6} {:>9} {:>9} {:>3} {:>7} {:>11.0f} {:>12.3e} {:>8.2f} {:>10.1f} {:>9.0f} {:>11.0f} "
-        "{:>8} {:>8} {:>7.0f}% {:>6}\n",
+        "{:>6} {:>11} {:>6} {:>11} {:>7.0f}% {:>6}\n",
         r.system, r.grains, r.walls, r.threads, r.steps, r.steps_per_s, r.grain_steps_per_s,
         r.ns_per_grain_step, r.peak_rss_bytes / 1048576.0, r.bytes_per_particle, r.cpu_steps_per_s,
-        ratio_text(r.cost_vs_6000), ratio_text(r.speedup), 100.0 * r.blocked_share, r.rolled_back);
+        median_text(r.cost_vs_6000), range_text(r.cost_vs_6000), median_text(r.speedup),
+        range_text(r.speedup), 100.0 * r.blocked_share, r.rolled_back);
     out.flush();
 }
 
 }  // namespace
 
-void fill_ratios(const std::vector<BenchRow>& earlier, BenchRow& row) {
-    const double nan = std::numeric_limits<double>::quiet_NaN();
-    row.cost_vs_6000 = nan;
-    row.speedup = nan;
-    auto one_thread_6000 = [](const BenchRow& r) {
-        return std::string_view(r.system) == "tiled" && r.grains == 6000 && r.threads == 1;
-    };
-    if (row.threads == 1) {
-        if (one_thread_6000(row)) {
-            row.cost_vs_6000 = 1.0;
-            return;
-        }
-        for (const BenchRow& e : earlier) {
-            if (one_thread_6000(e)) row.cost_vs_6000 = row.ns_per_grain_step / e.ns_per_grain_step;
-        }
-        return;
+PairedRatio paired_ratio(const std::vector<double>& numerator,
+                         const std::vector<double>& denominator) {
+    PairedRatio r;
+    const std::size_t n = std::min(numerator.size(), denominator.size());
+    if (n == 0) return r;
+    std::vector<double> q(n);
+    for (std::size_t i = 0; i < n; ++i) q[i] = numerator[i] / denominator[i];
+    r.median = median(q);
+    r.low = *std::min_element(q.begin(), q.end());
+    r.high = *std::max_element(q.begin(), q.end());
+    return r;
+}
+
+std::vector<int> distinct_thread_counts(const std::vector<int>& threads) {
+    std::vector<int> out;
+    for (int t : threads) {
+        if (std::find(out.begin(), out.end(), t) == out.end()) out.push_back(t);
     }
-    for (auto e = earlier.rbegin(); e != earlier.rend(); ++e) {
-        if (std::string_view(e->system) == row.system && e->grains == row.grains &&
-            e->threads == 1) {
-            row.speedup = row.steps_per_s / e->steps_per_s;
-            return;
-        }
-    }
+    return out;
 }
 
 double peak_rss_bytes() {
@@ -185,12 +253,17 @@ Simulation tile_along_axis(const Particles& b, const SimulationParams& base_para
 
 std::vector<BenchRow> run_bench_suite(const BenchOptions& options, std::ostream& out) {
     const int saved_threads = omp_get_max_threads();
+    const std::vector<int> threads = distinct_thread_counts(options.threads);
+    const int rounds = std::max(1, options.rounds);
+    const bool one_thread = std::find(threads.begin(), threads.end(), 1) != threads.end();
     std::vector<BenchRow> rows;
     out << fmt::format(
         "granpipe bench: Gear integrator, dt = 1e-5 s, plug-flow state after {} steps "
-        "of the paper's run; OpenMP max threads {}; wavefront blocks of up to {} steps\n",
+        "of the paper's run; OpenMP max threads {}; wavefront blocks of up to {} steps\n"
+        "{} interleaved rounds per system, each one window per thread count; figures are "
+        "medians over the rounds, ratios medians (and ranges) of the ratios within a round\n",
         options.warmup_steps, saved_threads,
-        options.block_steps > 0 ? options.block_steps : SimulationParams{}.block_steps);
+        options.block_steps > 0 ? options.block_steps : SimulationParams{}.block_steps, rounds);
     print_header(out);
     Simulation paper = make_plug_flow_paper_system(options.warmup_steps);
     // The tiled rows start from the state after warmup_steps, whatever the paper rows run
@@ -201,30 +274,40 @@ std::vector<BenchRow> run_bench_suite(const BenchOptions& options, std::ostream&
         return options.quick ? std::max<std::int64_t>(100, 20000000 / grains)
                              : std::max<std::int64_t>(200, 120000000 / grains);
     };
-    if (options.paper_row) {
-        for (int t : options.threads) {
-            omp_set_num_threads(t);
-            const std::int64_t steps = steps_for(kPaperGrains);  // the run continues
-            BenchRow row = make_row("paper", paper, t, steps, time_steps(paper, steps, 5));
-            fill_ratios(rows, row);
-            rows.push_back(row);
+    auto emit = [&](const TimedSystem& system, const Reference& ref, bool is_reference) {
+        for (std::size_t k = 0; k < threads.size(); ++k) {
+            rows.push_back(make_row(system, threads, k, ref, is_reference));
             print_row(out, rows.back());
         }
+    };
+    if (options.paper_row) {
+        TimedSystem system{"paper", &paper, steps_for(kPaperGrains), {}};  // the run continues
+        Reference none;
+        time_rounds(system, threads, rounds, none);
+        emit(system, none, false);
     }
+    // The /6e3 reference: the 6,000-grain pipe on one thread, timed next to each
+    // one-thread window of a longer pipe.
+    constexpr std::int64_t kReferenceTiles = kReferenceGrains / kPaperGrains;
+    std::optional<Simulation> reference;
     for (std::int64_t size : options.sizes) {
         if (options.quick && size > 60000) continue;
         const std::int64_t tiles = std::max<std::int64_t>(1, size / kPaperGrains);
-        for (int t : options.threads) {
-            omp_set_num_threads(t);
-            Simulation sim = tile_along_axis(plug_flow, paper.params(), tiles, options.block_steps);
-            const std::int64_t grains = tiles * kPaperGrains;
-            const std::int64_t steps = steps_for(grains);
-            const int repetitions = grains <= 60000 ? 3 : 1;
-            BenchRow row = make_row("tiled", sim, t, steps, time_steps(sim, steps, repetitions));
-            fill_ratios(rows, row);
-            rows.push_back(row);
-            print_row(out, rows.back());
+        Simulation sim = tile_along_axis(plug_flow, paper.params(), tiles, options.block_steps);
+        TimedSystem system{"tiled", &sim, steps_for(tiles * kPaperGrains), {}};
+        Reference ref;
+        if (one_thread && tiles != kReferenceTiles) {
+            if (!reference) {
+                reference.emplace(tile_along_axis(plug_flow, paper.params(), kReferenceTiles,
+                                                  options.block_steps));
+                omp_set_num_threads(1);
+                reference->run(std::max<std::int64_t>(1, steps_for(kReferenceGrains) / 5));
+            }
+            ref.sim = &*reference;
+            ref.steps = steps_for(kReferenceGrains);
         }
+        time_rounds(system, threads, rounds, ref);
+        emit(system, ref, tiles == kReferenceTiles);
     }
     omp_set_num_threads(saved_threads);
     return rows;

@@ -1,10 +1,11 @@
 // The standard speed benchmark behind `granpipe bench` (docs/performance.md): the paper's
 // system in the plug-flow regime, and longer pipes at the paper's density, timed for each
-// thread count. Prints a table and returns its rows.
+// thread count, in interleaved rounds. Prints a table and returns its rows.
 #pragma once
 
 #include <cstdint>
 #include <iosfwd>
+#include <limits>
 #include <vector>
 
 #include "engine/simulation.hpp"
@@ -16,13 +17,26 @@ struct BenchOptions {
     /// after warmup_steps) tiled sizes[k] / 600 times along the axis: the paper's density
     /// and regime, pipe length L * sizes[k] / 600. Rounded to a multiple of 600.
     std::vector<std::int64_t> sizes{6000, 60000, 600000, 6000000};
-    /// Timed steps per row; 0 picks max(200, 1.2e8 / grains) (quick: max(100, 2e7 / grains)).
+    /// Timed steps per window; 0 picks max(200, 1.2e8 / grains) (quick: max(100, 2e7 / grains)).
     std::int64_t steps = 0;
-    std::vector<int> threads{1, 2};     ///< OpenMP thread counts, one row each
+    /// OpenMP thread counts, one row each (a count given twice is timed once).
+    std::vector<int> threads{1, 2};
+    /// Rounds per system. Each round times one window per thread count, the order reversed
+    /// every other round, and next to the one-thread window a window of the 6,000-grain
+    /// reference: every ratio is taken between windows run side by side, so that a host
+    /// whose speed drifts over minutes shifts both sides of it alike.
+    int rounds = 3;
     bool quick = false;                 ///< sizes up to 6e4 only, fewer steps
     bool paper_row = true;              ///< also time the paper's 600-grain system itself
     std::int64_t warmup_steps = 40000;  ///< steps of the paper's run before timing (plug flow)
     std::size_t block_steps = 0;  ///< SimulationParams::block_steps of the tiled rows (0: default)
+};
+
+/// A ratio measured once per round: its median over the rounds and its range.
+struct PairedRatio {
+    double median = std::numeric_limits<double>::quiet_NaN();  ///< NaN: not measured
+    double low = std::numeric_limits<double>::quiet_NaN();
+    double high = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct BenchRow {
@@ -30,26 +44,31 @@ struct BenchRow {
     std::int64_t grains = 0;
     std::int64_t walls = 0;  ///< wall grains
     int threads = 1;
-    std::int64_t steps = 0;      ///< timed steps (per repetition)
-    double steps_per_s = 0;      ///< median over repetitions (wall-clock time)
+    std::int64_t steps = 0;      ///< timed steps per window
+    int rounds = 0;              ///< windows timed (one per round)
+    double steps_per_s = 0;      ///< median over the rounds (wall-clock time)
     double cpu_steps_per_s = 0;  ///< the same per second of process CPU time (all threads)
     double grain_steps_per_s = 0;
     double ns_per_grain_step = 0;
     double peak_rss_bytes = 0;      ///< process peak RSS after the row (getrusage)
     double bytes_per_particle = 0;  ///< peak RSS / (grains + wall grains)
-    /// One thread: ns per grain-step over that of the last one-thread row of 6,000 grains
-    /// up to this one (the linear-cost target of docs/performance.md); NaN for several
-    /// threads or without one.
-    double cost_vs_6000 = 0;
-    /// steps/s over those of the last earlier one-thread row of the same system (the
-    /// thread speedup); NaN for one thread or without one.
-    double speedup = 0;
+    /// One thread: ns per grain-step over that of the 6,000-grain pipe on one thread in
+    /// the window next to it, round by round (the linear-cost target of
+    /// docs/performance.md); not measured for several threads.
+    PairedRatio cost_vs_6000;
+    /// steps/s over those of the one-thread window of the same round and system (the
+    /// thread speedup); not measured for one thread or without a one-thread row.
+    PairedRatio speedup;
     double blocked_share = 0;      ///< share of the timed steps run in wavefront blocks
     std::int64_t rolled_back = 0;  ///< blocks rerun step by step during the timing
 };
 
-/// Fills row.cost_vs_6000 and row.speedup from the rows measured before it.
-void fill_ratios(const std::vector<BenchRow>& earlier, BenchRow& row);
+/// numerator[r] / denominator[r] over the rounds both have: median, lowest, highest.
+PairedRatio paired_ratio(const std::vector<double>& numerator,
+                         const std::vector<double>& denominator);
+
+/// The thread counts in the order given, each once.
+std::vector<int> distinct_thread_counts(const std::vector<int>& threads);
 
 /// The paper's system (Config{}) after `warmup_steps` steps: the plug-flow regime.
 Simulation make_plug_flow_paper_system(std::int64_t warmup_steps);

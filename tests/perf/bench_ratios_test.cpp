@@ -1,9 +1,10 @@
-// The ratio columns of `granpipe bench` (engine/bench_suite.hpp): the cost per grain-step
-// against the one-thread 6,000-grain row, and the speedup against the last one-thread
-// row of the same system.
+// The ratio columns of `granpipe bench` (engine/bench_suite.hpp): ratios taken round by
+// round between windows timed side by side, their median and range; and the suite run
+// end to end on a small pipe.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <sstream>
 #include <vector>
 
 #include "engine/bench_suite.hpp"
@@ -11,39 +12,62 @@
 namespace granpipe {
 namespace {
 
-BenchRow row(const char* system, std::int64_t grains, int threads, double steps_per_s) {
-    BenchRow r;
-    r.system = system;
-    r.grains = grains;
-    r.threads = threads;
-    r.steps_per_s = steps_per_s;
-    r.ns_per_grain_step = 1e9 / (steps_per_s * static_cast<double>(grains));
-    return r;
+TEST(BenchRatios, PairedRatioIsTheMedianOfTheRatiosWithinARound) {
+    // The host slows down by half in round 2: each side of the ratio sees it, the ratio
+    // does not. The ratio of the medians (3000 / 1000 = 3) would be wrong.
+    const std::vector<double> two_threads = {1800, 900, 3000, 2100};
+    const std::vector<double> one_thread = {1000, 500, 1600, 1000};
+    const PairedRatio r = paired_ratio(two_threads, one_thread);
+    EXPECT_DOUBLE_EQ(r.low, 1.8);
+    EXPECT_DOUBLE_EQ(r.high, 2.1);
+    EXPECT_DOUBLE_EQ(r.median, 0.5 * (1.8 + 1.875)) << "even count: mean of the middle two";
+    const PairedRatio odd = paired_ratio({3, 10, 8}, {1, 4, 2});
+    EXPECT_DOUBLE_EQ(odd.median, 3.0);
+    EXPECT_DOUBLE_EQ(odd.low, 2.5);
+    EXPECT_DOUBLE_EQ(odd.high, 4.0);
 }
 
-TEST(BenchRatios, CostAgainstSixThousandAndSpeedupAgainstOneThread) {
-    const std::vector<BenchRow> measured = {
-        row("paper", 600, 1, 200000), row("paper", 600, 2, 190000),
-        row("tiled", 6000, 1, 20000),                                // 8.33 ns
-        row("tiled", 6000, 2, 25000), row("tiled", 60000, 1, 1000),  // 16.7 ns
-        row("tiled", 60000, 2, 1900), row("tiled", 60000, 1, 1250),
-        row("tiled", 60000, 2, 2000),
-    };
-    std::vector<BenchRow> rows;
-    for (BenchRow r : measured) {
-        fill_ratios(rows, r);
-        rows.push_back(r);
+TEST(BenchRatios, UnmatchedRoundsAreLeftOutAndNoneIsNotMeasured) {
+    const PairedRatio r = paired_ratio({2, 4, 100}, {1, 2});
+    EXPECT_DOUBLE_EQ(r.median, 2.0);
+    EXPECT_DOUBLE_EQ(r.high, 2.0);
+    EXPECT_TRUE(std::isnan(paired_ratio({}, {1.0}).median));
+}
+
+TEST(BenchRatios, EachThreadCountOnceInTheOrderGiven) {
+    EXPECT_EQ(distinct_thread_counts({2, 1, 2, 1, 3}), (std::vector<int>{2, 1, 3}));
+    EXPECT_EQ(distinct_thread_counts({1}), (std::vector<int>{1}));
+}
+
+TEST(BenchSuite, RowsCarryRoundsAndRatiosAgainstTheirPairedWindows) {
+    BenchOptions o;
+    o.sizes = {1200, 6000};
+    o.threads = {1, 2, 1};
+    o.rounds = 2;
+    o.steps = 20;
+    o.warmup_steps = 50;
+    o.paper_row = false;
+    std::ostringstream out;
+    const std::vector<BenchRow> rows = run_bench_suite(o, out);
+    ASSERT_EQ(rows.size(), 4u) << out.str();
+    EXPECT_EQ(rows[0].grains, 1200);
+    EXPECT_EQ(rows[0].threads, 1);
+    EXPECT_EQ(rows[1].threads, 2);
+    EXPECT_EQ(rows[2].grains, 6000);
+    for (const BenchRow& r : rows) {
+        EXPECT_EQ(r.rounds, 2);
+        EXPECT_GT(r.steps_per_s, 0.0);
+        EXPECT_NEAR(r.ns_per_grain_step * r.steps_per_s * static_cast<double>(r.grains), 1e9, 1e-3);
     }
-    EXPECT_TRUE(std::isnan(rows[0].cost_vs_6000)) << "no 6,000-grain row yet";
-    EXPECT_TRUE(std::isnan(rows[0].speedup)) << "one thread";
-    EXPECT_NEAR(rows[1].speedup, 0.95, 1e-12);
-    EXPECT_TRUE(std::isnan(rows[1].cost_vs_6000)) << "two threads";
-    EXPECT_EQ(rows[2].cost_vs_6000, 1.0);
-    EXPECT_NEAR(rows[3].speedup, 1.25, 1e-12);
-    EXPECT_NEAR(rows[4].cost_vs_6000, 2.0, 1e-12);
-    EXPECT_NEAR(rows[5].speedup, 1.9, 1e-12);
-    EXPECT_NEAR(rows[6].cost_vs_6000, 1.6, 1e-12);
-    EXPECT_NEAR(rows[7].speedup, 1.6, 1e-12) << "against the last one-thread row";
+    // 1,200 grains on one thread against the 6,000-grain reference: a real measurement.
+    EXPECT_GT(rows[0].cost_vs_6000.median, 0.0);
+    EXPECT_LE(rows[0].cost_vs_6000.low, rows[0].cost_vs_6000.median);
+    EXPECT_GE(rows[0].cost_vs_6000.high, rows[0].cost_vs_6000.median);
+    EXPECT_TRUE(std::isnan(rows[0].speedup.median)) << "one thread";
+    EXPECT_GT(rows[1].speedup.median, 0.0);
+    EXPECT_TRUE(std::isnan(rows[1].cost_vs_6000.median)) << "two threads";
+    EXPECT_EQ(rows[2].cost_vs_6000.median, 1.0) << "the reference itself";
+    EXPECT_NE(out.str().find("2 interleaved rounds"), std::string::npos) << out.str();
 }
 
 }  // namespace
