@@ -89,9 +89,13 @@ std::size_t Simulation::block_levels(std::int64_t room) {
     // The slabs shared out among the threads; the most levels the shares allow.
     const bool parallel = particles_.n_grains >= kParallelMinElements && omp_get_max_threads() > 1;
     const std::size_t shares = parallel ? static_cast<std::size_t>(omp_get_max_threads()) : 1;
-    shares_.resize(shares);  // allocates on the first block only
+    if (balancer_.shares() != shares) {  // allocates when the thread count changes only
+        balancer_.reset(shares);
+        shares_.resize(shares);
+        tile_seconds_.resize(shares);
+    }
     auto share_out = [&] {
-        for (std::size_t k = 0; k < shares; ++k) shares_[k] = first_slab_of_share(sp, k, shares);
+        balancer_.share_out(sp, shares_);
         return static_cast<std::int64_t>(max_wavefront_levels(slabs, shares_));
     };
     // Blocks only where they pay for themselves: in a system, and with thread shares,
@@ -148,7 +152,9 @@ void Simulation::step_block(std::size_t levels) {
         if (s == 0) neighbors_.refresh_ghosts(p);  // the ghosts follow slab 0
     };
     const bool parallel = shares_.size() > 1;
-    sweep_wavefront(slabs, shares_, levels, parallel, task);
+    sweep_wavefront(slabs, shares_, levels, parallel, task,
+                    parallel ? std::span<double>(tile_seconds_) : std::span<double>());
+    if (parallel) balancer_.observe(sp, shares_, levels, tile_seconds_);
 
     // Level t's bounds, merged into its first entry, are those of the positions of step
     // n + t + 1; the lists must hold for the steps n + 1 .. n + levels - 1 the block ran

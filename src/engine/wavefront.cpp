@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdint>
 #include <stdexcept>
 
@@ -11,6 +12,7 @@ namespace granpipe {
 namespace {
 
 using Index = std::int64_t;
+using Clock = std::chrono::steady_clock;
 
 /// One tile: at level t, contacts of the slabs [c_lo - grow t, c_hi + grow t) and
 /// finishes of [f_lo - grow t, f_hi + grow t), in unwrapped slab coordinates (the growing
@@ -82,14 +84,20 @@ void run_wavefront_tile(std::size_t slabs, std::span<const std::size_t> share_be
 }
 
 void sweep_wavefront(std::size_t slabs, std::span<const std::size_t> share_begin,
-                     std::size_t levels, bool parallel, const SlabTaskFn& task) {
+                     std::size_t levels, bool parallel, const SlabTaskFn& task,
+                     std::span<double> shrink_seconds) {
     if (levels == 0 || levels > max_wavefront_levels(slabs, share_begin)) {
         throw std::logic_error("sweep_wavefront: more levels than the shares allow");
     }
     const std::size_t shares = share_begin.size();
+    const bool timed = shrink_seconds.size() == shares;
     auto phase = [&](WavefrontPhase which, std::size_t first, std::size_t stride) {
         for (std::size_t k = first; k < shares; k += stride) {
+            const bool time_it = timed && which == WavefrontPhase::Shrinking;
+            const auto t0 = time_it ? Clock::now() : Clock::time_point{};
             run_wavefront_tile(slabs, share_begin, levels, which, k, task);
+            if (time_it)
+                shrink_seconds[k] = std::chrono::duration<double>(Clock::now() - t0).count();
         }
     };
     if (!parallel || shares == 1) {

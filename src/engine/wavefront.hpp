@@ -51,8 +51,11 @@ void run_wavefront_tile(std::size_t slabs, std::span<const std::size_t> share_be
 /// Runs every task of `levels` levels of the ring of `slabs` slabs, tile by tile as above,
 /// the tiles of a phase shared among the threads of an OpenMP team when `parallel` (the
 /// order of the tasks of one tile is fixed; the tiles of a phase touch disjoint slabs).
-/// Requires 1 <= levels <= max_wavefront_levels(slabs, share_begin).
+/// Requires 1 <= levels <= max_wavefront_levels(slabs, share_begin). When
+/// shrink_seconds is not empty (one entry per share), entry k receives the wall-clock time
+/// of share k's shrinking tile (engine/share_balancer.hpp).
 void sweep_wavefront(std::size_t slabs, std::span<const std::size_t> share_begin,
-                     std::size_t levels, bool parallel, const SlabTaskFn& task);
+                     std::size_t levels, bool parallel, const SlabTaskFn& task,
+                     std::span<double> shrink_seconds = {});
 
 }  // namespace granpipe

@@ -107,14 +107,18 @@ void build_slab_ranges(SlabPartition& sp, std::span<const std::uint32_t> key_sta
     }
 }
 
-std::size_t first_slab_of_share(const SlabPartition& sp, std::size_t t, std::size_t shares) {
+std::size_t slab_nearest_grain(const SlabPartition& sp, std::uint64_t target) {
     const std::size_t slabs = sp.count();
-    if (t >= shares) return slabs;
-    const std::uint64_t target = static_cast<std::uint64_t>(sp.grain_begin[slabs]) * t / shares;
     const auto it = std::lower_bound(sp.grain_begin.begin(), sp.grain_begin.end() - 1, target);
     auto s = static_cast<std::size_t>(it - sp.grain_begin.begin());
     if (s > 0 && (s == slabs || target - sp.grain_begin[s - 1] < sp.grain_begin[s] - target)) --s;
     return s;
+}
+
+std::size_t first_slab_of_share(const SlabPartition& sp, std::size_t t, std::size_t shares) {
+    const std::size_t slabs = sp.count();
+    if (t >= shares) return slabs;
+    return slab_nearest_grain(sp, static_cast<std::uint64_t>(sp.grain_begin[slabs]) * t / shares);
 }
 
 }  // namespace granpipe

@@ -51,6 +51,11 @@ struct SlabPartition {
     }
 };
 
+/// The slab whose first grain is nearest to grain index `target` (0 <= target <= the number
+/// of grains); never count(), so a share that starts there is not empty unless the slabs
+/// run out.
+std::size_t slab_nearest_grain(const SlabPartition& sp, std::uint64_t target);
+
 /// The first slab of share t of `shares` (t = shares gives count()): the slabs shared out
 /// in contiguous runs by their number of grains, each run cut at the slab boundary nearest
 /// to an equal share. A run may be empty when there are more shares than slabs.
