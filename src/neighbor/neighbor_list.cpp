@@ -279,52 +279,45 @@ void NeighborList::build_lists(const Particles& p) {
             append_partners(wall, ii, found, count);
         }
     };
-    // The owned grains cut into one chunk per thread, the grain ghosts (few: those within
-    // reach of x = 0) appended to the last; the chunks' lists concatenated in order are
-    // the same lists for any thread count.
-    const int max_threads = grains_end < kParallelMinElements ? 1 : omp_get_max_threads();
-    chunks_.resize(static_cast<std::size_t>(max_threads));
-    std::size_t used = 1;
-#pragma omp parallel num_threads(max_threads)
-    {
-        const auto t = static_cast<std::size_t>(omp_get_thread_num());
-        const auto count = static_cast<std::size_t>(omp_get_num_threads());
-        if (t == 0) used = count;
-        Chunk& c = chunks_[t];
+    // The owned grains cut into chunks, the grain ghosts (few: those within reach of
+    // x = 0) appended to the last. The threads take the chunks as they come free, so a
+    // thread slowed down by the machine takes fewer; the chunks' lists concatenated in
+    // order are the same lists for any thread count and any assignment.
+    const int threads = grains_end < kParallelMinElements ? 1 : omp_get_max_threads();
+    const std::size_t chunks = threads == 1
+                                   ? 1
+                                   : std::max(kChunksPerThread * static_cast<std::size_t>(threads),
+                                              grains_end / kGrainsPerChunk);
+    chunks_.resize(chunks);
+    chunk_begin_.resize(chunks + 1);
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads) if (threads > 1)
+    for (std::size_t k = 0; k < chunks; ++k) {
+        Chunk& c = chunks_[k];
         c.grain.clear();
         c.wall.clear();
-        list_range(grains_end * t / count, grains_end * (t + 1) / count, c.grain, c.wall, c.found);
-        if (t + 1 == count) list_range(wall_ghosts_end, n, c.grain, c.wall, c.found);
+        list_range(grains_end * k / chunks, grains_end * (k + 1) / chunks, c.grain, c.wall,
+                   c.found);
+        if (k + 1 == chunks) list_range(wall_ghosts_end, n, c.grain, c.wall, c.found);
     }
-    chunks_.resize(used);
-    // The chunks' lists concatenated in order, chunk t copied by thread t of a second
-    // team (in parallel: at 6e5 grains the lists are about 9 MB).
-    auto total = [&](PairList Chunk::*part, std::size_t chunks) {
-        std::size_t n_pairs = 0;
-        for (std::size_t t = 0; t < chunks; ++t) n_pairs += (chunks_[t].*part).size();
-        return n_pairs;
-    };
-    auto copy_chunk = [&](PairList& out, PairList Chunk::*part, std::size_t t) {
-        const PairList& l = chunks_[t].*part;
-        const auto at = static_cast<std::ptrdiff_t>(total(part, t));  // the chunks before t
-        std::copy(l.i.begin(), l.i.end(), out.i.begin() + at);
-        std::copy(l.j.begin(), l.j.end(), out.j.begin() + at);
-    };
-    for (auto [out, part] :
-         {std::pair{&grain_pairs_, &Chunk::grain}, {&wall_pairs_, &Chunk::wall}}) {
-        const std::size_t n_pairs = total(part, used);
-        out->i.resize(n_pairs);
-        out->j.resize(n_pairs);
+    // The chunks' lists concatenated in order, in parallel (at 6e5 grains the lists are
+    // about 9 MB).
+    chunk_begin_[0] = {0, 0};
+    for (std::size_t k = 0; k < chunks; ++k) {
+        chunk_begin_[k + 1] = {chunk_begin_[k][0] + chunks_[k].grain.size(),
+                               chunk_begin_[k][1] + chunks_[k].wall.size()};
     }
-    const int copiers = static_cast<int>(used);
-#pragma omp parallel num_threads(copiers) if (copiers > 1)
-    {
-        // Every chunk copied even if the region got fewer threads.
-        const auto step = static_cast<std::size_t>(omp_get_num_threads());
-        for (auto t = static_cast<std::size_t>(omp_get_thread_num()); t < used; t += step) {
-            copy_chunk(grain_pairs_, &Chunk::grain, t);
-            copy_chunk(wall_pairs_, &Chunk::wall, t);
-        }
+    grain_pairs_.i.resize(chunk_begin_[chunks][0]);
+    grain_pairs_.j.resize(chunk_begin_[chunks][0]);
+    wall_pairs_.i.resize(chunk_begin_[chunks][1]);
+    wall_pairs_.j.resize(chunk_begin_[chunks][1]);
+    auto copy_list = [](const PairList& from, PairList& to, std::size_t at) {
+        std::copy(from.i.begin(), from.i.end(), to.i.begin() + static_cast<std::ptrdiff_t>(at));
+        std::copy(from.j.begin(), from.j.end(), to.j.begin() + static_cast<std::ptrdiff_t>(at));
+    };
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads) if (threads > 1)
+    for (std::size_t k = 0; k < chunks; ++k) {
+        copy_list(chunks_[k].grain, grain_pairs_, chunk_begin_[k][0]);
+        copy_list(chunks_[k].wall, wall_pairs_, chunk_begin_[k][1]);
     }
     build_slab_ranges(slabs_, key_start_, p.n_grains, slab_width_, grain_pairs_, wall_pairs_);
 }

@@ -11,6 +11,7 @@
 // neighbor/displacement_bounds.hpp (relative to the walls and to each other).
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -101,14 +102,19 @@ class NeighborList {
     bool wall_grid_valid_ = false;
     std::pair<std::size_t, std::size_t> wall_grid_key_{0, 0};  // (n_local, ghost begin)
     std::vector<double> x_ref_, y_ref_;  // owned-grain positions at the last rebuild
-    // One thread's share of a list build, on cache lines of its own: the threads append
-    // to their lists at every pair (two chunks on one line made two threads no faster
-    // than one).
+    // A run of grains of a list build, taken by whichever thread comes free first, on
+    // cache lines of its own: a thread appends to its chunk's lists at every pair (two
+    // chunks on one line made two threads no faster than one).
     struct alignas(128) Chunk {
         PairList grain, wall;
         std::vector<std::uint32_t> found;  // partners of one particle
     };
+    // With several threads: at least this many chunks per thread, and chunks of at most
+    // about this many grains (enough chunks to even out threads of unequal speed).
+    static constexpr std::size_t kChunksPerThread = 4;
+    static constexpr std::size_t kGrainsPerChunk = 8192;
     std::vector<Chunk> chunks_;
+    std::vector<std::array<std::size_t, 2>> chunk_begin_;  // first grain pair, wall pair
     std::int64_t rebuilds_ = 0;
 };
 
