@@ -22,26 +22,19 @@ void CellGrid::build(std::span<const double> x, std::span<const double> y, Range
     const std::size_t n_cells = static_cast<std::size_t>(nx_) * ny_;
     const std::size_t count = (first.end - first.begin) + (second.end - second.begin);
 
-    start_.assign(n_cells + 1, 0);
-    cell_of_.resize(count);
-    std::size_t slot = 0;
-    for (const Range& r : {first, second}) {
-        for (std::size_t k = r.begin; k < r.end; ++k, ++slot) {
-            const auto c = static_cast<std::uint32_t>(cell_x(x[k]) * ny_ + cell_y(y[k]));
-            cell_of_[slot] = c;
-            ++start_[c + 1];
-        }
-    }
-    for (std::size_t c = 0; c < n_cells; ++c) start_[c + 1] += start_[c];
+    // Stable: within a cell, indices stay in increasing order.
+    const std::size_t first_count = first.end - first.begin;
+    auto point = [&](std::size_t slot) {
+        return slot < first_count ? first.begin + slot : second.begin + (slot - first_count);
+    };
+    sort_.count(count, n_cells, [&](std::size_t slot) {
+        const std::size_t k = point(slot);
+        return static_cast<std::uint32_t>(cell_x(x[k]) * ny_ + cell_y(y[k]));
+    });
+    start_.assign(sort_.start().begin(), sort_.start().end());
     members_.resize(count);
-    // Stable placement: within a cell, indices stay in increasing order.
-    fill_.assign(start_.begin(), start_.end() - 1);
-    slot = 0;
-    for (const Range& r : {first, second}) {
-        for (std::size_t k = r.begin; k < r.end; ++k, ++slot) {
-            members_[fill_[cell_of_[slot]]++] = static_cast<std::uint32_t>(k);
-        }
-    }
+    sort_.place(members_,
+                [&](std::size_t slot) { return static_cast<std::uint32_t>(point(slot)); });
 }
 
 }  // namespace granpipe

@@ -1,4 +1,5 @@
-// Uniform cell grid over a rectangle, filled by a counting sort: the O(N) spatial index
+// Uniform cell grid over a rectangle, filled by a counting sort (parallel, with the same
+// result on any thread count: neighbor/counting_sort.hpp): the O(N) spatial index
 // behind the Verlet lists. Not periodic: periodicity comes from ghost particles.
 #pragma once
 
@@ -6,6 +7,8 @@
 #include <cstdint>
 #include <span>
 #include <vector>
+
+#include "neighbor/counting_sort.hpp"
 
 namespace granpipe {
 
@@ -68,8 +71,7 @@ class CellGrid {
     double x_lo_ = 0, y_lo_ = 0, inv_wx_ = 1, inv_wy_ = 1;
     std::vector<std::uint32_t> start_;    // nx*ny + 1 offsets into members_
     std::vector<std::uint32_t> members_;  // point indices grouped by cell
-    std::vector<std::uint32_t> cell_of_;  // scratch: cell index per binned point
-    std::vector<std::uint32_t> fill_;     // scratch: next free slot per cell
+    CountingSort sort_;                   // the binning, on all threads
 };
 
 }  // namespace granpipe

@@ -130,7 +130,7 @@ void NeighborList::sort_into_slabs(Particles& p) {
     const std::size_t slabs = slab_count(p.n_grains, length_, reach_, grains_per_slab_);
     slab_width_ = length_ / static_cast<double>(slabs);
     if (slab_sort_order(p.x, p.n_grains, slabs, slab_width_, reach_, order_, key_start_,
-                        sort_scratch_)) {
+                        slab_sort_)) {
         reorder_grains(p, order_, reorder_scratch_);
     }
 }

@@ -95,7 +95,7 @@ class NeighborList {
     std::vector<std::uint32_t> key_start_;  // slab ranges found by the sort (slab_sort_order)
     SlabPartition slabs_;
     std::vector<std::uint32_t> order_;  // reordering of the last rebuild (last_order)
-    std::vector<std::uint32_t> sort_scratch_;
+    CountingSort slab_sort_;            // of the grains into slabs
     ReorderScratch reorder_scratch_;
     CellGrid grid_;       // mobile grains and grain ghosts, rebuilt with the lists
     CellGrid wall_grid_;  // wall grains and wall ghosts: static, built once

@@ -27,7 +27,7 @@ inline std::uint32_t slab_key(double x, std::size_t slabs, double width_m, doubl
 
 bool slab_sort_order(std::span<const double> x, std::size_t n, std::size_t slabs, double width_m,
                      double reach_m, std::vector<std::uint32_t>& order,
-                     std::vector<std::uint32_t>& key_start, std::vector<std::uint32_t>& scratch) {
+                     std::vector<std::uint32_t>& key_start, CountingSort& sort) {
     order.clear();
     const auto all = static_cast<std::uint32_t>(n);
     if (slabs < 2) {
@@ -35,23 +35,12 @@ bool slab_sort_order(std::span<const double> x, std::size_t n, std::size_t slabs
         return false;
     }
     // Counting sort over the 2 S keys (stable: increasing index within a key).
-    key_start.assign(2 * slabs + 1, 0);
-    bool sorted = true;
-    std::uint32_t previous = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-        const std::uint32_t key = slab_key(x[i], slabs, width_m, reach_m);
-        sorted = sorted && key >= previous;
-        previous = key;
-        ++key_start[key + 1];
-    }
-    for (std::size_t k = 0; k < 2 * slabs; ++k) key_start[k + 1] += key_start[k];
+    const bool sorted = sort.count(
+        n, 2 * slabs, [&](std::size_t i) { return slab_key(x[i], slabs, width_m, reach_m); });
+    key_start.assign(sort.start().begin(), sort.start().end());
     if (sorted) return false;
-    std::vector<std::uint32_t>& next = scratch;  // next free place of each key
-    next.assign(key_start.begin(), key_start.end() - 1);
     order.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        order[next[slab_key(x[i], slabs, width_m, reach_m)]++] = static_cast<std::uint32_t>(i);
-    }
+    sort.place(order, [](std::size_t i) { return static_cast<std::uint32_t>(i); });
     return true;
 }
 

@@ -25,6 +25,7 @@
 #include <span>
 #include <vector>
 
+#include "neighbor/counting_sort.hpp"
 #include "neighbor/pair_list.hpp"
 
 namespace granpipe {
@@ -80,7 +81,7 @@ inline std::size_t slab_of(double x, double width_m, std::size_t slabs) {
 /// is not a front grain, key_start[2 S] = n (for one slab: {0, n, n}, all front).
 bool slab_sort_order(std::span<const double> x, std::size_t n, std::size_t slabs, double width_m,
                      double reach_m, std::vector<std::uint32_t>& order,
-                     std::vector<std::uint32_t>& key_start, std::vector<std::uint32_t>& scratch);
+                     std::vector<std::uint32_t>& key_start, CountingSort& sort);
 
 /// The ranges of `sp` from the key_start of slab_sort_order (grains sorted) and the pair
 /// lists built for them (n_grains owned grains). Checks that every pair joins a slab to

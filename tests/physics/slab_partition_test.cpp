@@ -33,7 +33,8 @@ TEST(SlabSortOrder, IsAStableSortBySlabFrontFirst) {
     const double length = 1.2, width = length / slabs, reach = 0.05;
     std::vector<double> x(n);
     for (double& v : x) v = rng.uniform(0.0, length);
-    std::vector<std::uint32_t> order, key_start, scratch;
+    std::vector<std::uint32_t> order, key_start;
+    CountingSort scratch;
     ASSERT_TRUE(slab_sort_order(x, n, slabs, width, reach, order, key_start, scratch));
     ASSERT_EQ(order.size(), n);
     std::vector<std::uint32_t> seen(order);
