@@ -43,11 +43,15 @@ void ShareBalancer::observe(const SlabPartition& sp, std::span<const std::size_t
                             std::size_t levels, std::span<const double> seconds) {
     const std::size_t n = speed_.size();
     if (n < 2 || first.size() != n || seconds.size() != n) return;
-    for (std::size_t k = 0; k < n; ++k) {
+    auto work = [&](std::size_t k) {
         const std::size_t end = k + 1 < n ? first[k + 1] : sp.count();
-        const double work = static_cast<double>(shrinking_tile_grains(sp, first[k], end, levels));
-        if (!(seconds[k] > 0.0) || work <= 0.0) return;  // nothing to learn from this block
-        const double v = work / seconds[k];
+        return static_cast<double>(shrinking_tile_grains(sp, first[k], end, levels));
+    };
+    for (std::size_t k = 0; k < n; ++k) {
+        if (!(seconds[k] > 0.0) || work(k) <= 0.0) return;  // nothing to learn from this block
+    }
+    for (std::size_t k = 0; k < n; ++k) {
+        const double v = work(k) / seconds[k];
         speed_[k] = speed_[k] > 0.0 ? (1.0 - kSmoothing) * speed_[k] + kSmoothing * v : v;
     }
     levels_ = levels;

@@ -120,7 +120,17 @@ TEST(ShareBalancer, AStalledThreadKeepsAFloorAndBadTimesAreIgnored) {
     const std::vector<double> before(b.fractions().begin(), b.fractions().end());
     const std::vector<std::size_t> first = shares_of(b, sp);
     b.observe(sp, first, 16, std::vector<double>{0.01, 0.0});
+    b.observe(sp, first, 16, std::vector<double>{1e-9, -1.0});
     EXPECT_EQ(std::vector<double>(b.fractions().begin(), b.fractions().end()), before);
+    // A bad time for one share leaves the others' speeds alone too: the next good block
+    // continues from where the last good one left off.
+    ShareBalancer twin;
+    twin.reset(2);
+    run_blocks(twin, sp, {1e8, 1e5}, 16, 60);
+    run_blocks(b, sp, {1e8, 2e5}, 16, 1);
+    run_blocks(twin, sp, {1e8, 2e5}, 16, 1);
+    EXPECT_EQ(std::vector<double>(b.fractions().begin(), b.fractions().end()),
+              std::vector<double>(twin.fractions().begin(), twin.fractions().end()));
     EXPECT_GE(max_wavefront_levels(sp.count(), first), 16u) << "the floor keeps blocks possible";
 }
 
