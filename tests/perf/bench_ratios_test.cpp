@@ -14,7 +14,7 @@ namespace {
 
 TEST(BenchRatios, PairedRatioIsTheMedianOfTheRatiosWithinARound) {
     // The host slows down by half in round 2: each side of the ratio sees it, the ratio
-    // does not. The ratio of the medians (3000 / 1000 = 3) would be wrong.
+    // does not. The ratio of the medians (1950 / 1000 = 1.95) would be wrong.
     const std::vector<double> two_threads = {1800, 900, 3000, 2100};
     const std::vector<double> one_thread = {1000, 500, 1600, 1000};
     const PairedRatio r = paired_ratio(two_threads, one_thread);
