@@ -13,7 +13,7 @@ namespace granpipe::cli {
 void add_bench_command(CLI::App& app, Action& action) {
     auto opt = std::make_shared<BenchOptions>();
     auto* cmd = app.add_subcommand("bench", "Time the standard systems (docs/performance.md)");
-    cmd->add_flag("--quick", opt->quick, "sizes up to 6e4 grains, fewer steps (about a minute)");
+    cmd->add_flag("--quick", opt->quick, "sizes up to 6e4 grains, fewer steps (seconds)");
     cmd->add_option("--sizes", opt->sizes, "grain counts of the longer pipes (multiples of 600)")
         ->delimiter(',')
         ->check(CLI::PositiveNumber);
