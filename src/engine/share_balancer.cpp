@@ -8,26 +8,29 @@ namespace granpipe {
 
 void ShareBalancer::reset(std::size_t shares) {
     levels_ = 0;
+    first_.assign(shares, 0);
+    seconds_.assign(shares, 0.0);
     speed_.assign(shares, 0.0);  // 0: not measured yet
     fraction_.assign(shares, shares > 0 ? 1.0 / static_cast<double>(shares) : 0.0);
 }
 
-void ShareBalancer::share_out(const SlabPartition& sp, std::span<std::size_t> first) const {
+std::span<const std::size_t> ShareBalancer::share_out(const SlabPartition& sp) {
     const std::size_t slabs = sp.count();
     const double grains = sp.grain_begin.empty() ? 0.0 : static_cast<double>(sp.grain_begin.back());
     // A shrinking tile of w slabs over T levels covers T w - T (T - 1) slab-levels: for
     // tiles in proportion to the speeds, each share gets T - 1 slabs, and the rest of the
     // ring in proportion.
-    const double n = static_cast<double>(first.size());
+    const double n = static_cast<double>(first_.size());
     const double per_share = slabs > 0 ? static_cast<double>(levels_ > 0 ? levels_ - 1 : 0) *
                                              grains / static_cast<double>(slabs)
                                        : 0.0;
     const double rest = grains - n * per_share;
     double before = 0.0;  // the grains of the shares below k
-    for (std::size_t k = 0; k < first.size(); ++k) {
-        first[k] = k == 0 ? 0 : slab_nearest_grain(sp, static_cast<std::uint64_t>(before + 0.5));
+    for (std::size_t k = 0; k < first_.size(); ++k) {
+        first_[k] = k == 0 ? 0 : slab_nearest_grain(sp, static_cast<std::uint64_t>(before + 0.5));
         before += rest > 0.0 ? per_share + rest * fraction_[k] : grains * fraction_[k];
     }
+    return first_;
 }
 
 std::size_t shrinking_tile_grains(const SlabPartition& sp, std::size_t lo, std::size_t hi,
@@ -39,10 +42,11 @@ std::size_t shrinking_tile_grains(const SlabPartition& sp, std::size_t lo, std::
     return grains;
 }
 
-void ShareBalancer::observe(const SlabPartition& sp, std::span<const std::size_t> first,
-                            std::size_t levels, std::span<const double> seconds) {
+void ShareBalancer::observe(const SlabPartition& sp, std::size_t levels) {
     const std::size_t n = speed_.size();
-    if (n < 2 || first.size() != n || seconds.size() != n) return;
+    if (n < 2) return;
+    const std::span<const std::size_t> first = first_;
+    const std::span<const double> seconds = seconds_;
     auto work = [&](std::size_t k) {
         const std::size_t end = k + 1 < n ? first[k + 1] : sp.count();
         return static_cast<double>(shrinking_tile_grains(sp, first[k], end, levels));

@@ -29,16 +29,20 @@ class ShareBalancer {
     void reset(std::size_t shares);
     std::size_t shares() const { return fraction_.size(); }
 
-    /// The first slab of each share (first.size() == shares()), cut at the slab boundaries
-    /// nearest to shares whose shrinking tiles, at the levels of the last block, cover
-    /// grains in the proportions fractions(); before any block, the equal shares of the
-    /// grains (first_slab_of_share).
-    void share_out(const SlabPartition& sp, std::span<std::size_t> first) const;
+    /// Cuts the shares of the next block and returns the first slab of each (also first()
+    /// until the next cut): at the slab boundaries nearest to shares whose shrinking
+    /// tiles, at the levels of the last block, cover grains in the proportions
+    /// fractions(); before any block, the equal shares of the grains (first_slab_of_share).
+    std::span<const std::size_t> share_out(const SlabPartition& sp);
+    std::span<const std::size_t> first() const { return first_; }
 
-    /// One block of `levels` levels run on the shares `first`: share k's shrinking tile
-    /// took seconds[k]. Its work is the grains its tile's contacts covered.
-    void observe(const SlabPartition& sp, std::span<const std::size_t> first, std::size_t levels,
-                 std::span<const double> seconds);
+    /// Where the block run on first() writes the time of each share's shrinking tile
+    /// (sweep_wavefront's shrink_seconds).
+    std::span<double> tile_seconds() { return seconds_; }
+
+    /// After a block of `levels` levels on first(), learns from tile_seconds(): share k's
+    /// work is the grains its tile's contacts covered.
+    void observe(const SlabPartition& sp, std::size_t levels);
 
     /// Each share's part of the work, in proportion to its thread's smoothed speed (they
     /// add up to 1).
@@ -52,10 +56,12 @@ class ShareBalancer {
 
   private:
     void update_fractions();
-    std::vector<double> speed_;     // grains per second of each share's thread, smoothed
-    std::vector<double> fraction_;  // of the work
-    std::vector<bool> floored_;     // scratch of update_fractions
-    std::size_t levels_ = 0;        // of the last block observed
+    std::vector<std::size_t> first_;  // first slab of each share of the last cut
+    std::vector<double> seconds_;     // time of each share's shrinking tile, last block
+    std::vector<double> speed_;       // grains per second of each share's thread, smoothed
+    std::vector<double> fraction_;    // of the work
+    std::vector<bool> floored_;       // scratch of update_fractions
+    std::size_t levels_ = 0;          // of the last block observed
 };
 
 /// Grains covered by the contacts of the shrinking tile of share [lo, hi) over `levels`

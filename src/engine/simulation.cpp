@@ -89,14 +89,9 @@ std::size_t Simulation::block_levels(std::int64_t room) {
     // The slabs shared out among the threads; the most levels the shares allow.
     const bool parallel = particles_.n_grains >= kParallelMinElements && omp_get_max_threads() > 1;
     const std::size_t shares = parallel ? static_cast<std::size_t>(omp_get_max_threads()) : 1;
-    if (balancer_.shares() != shares) {  // allocates when the thread count changes only
-        balancer_.reset(shares);
-        shares_.resize(shares);
-        tile_seconds_.resize(shares);
-    }
+    if (balancer_.shares() != shares) balancer_.reset(shares);  // allocates only then
     auto share_out = [&] {
-        balancer_.share_out(sp, shares_);
-        return static_cast<std::int64_t>(max_wavefront_levels(slabs, shares_));
+        return static_cast<std::int64_t>(max_wavefront_levels(slabs, balancer_.share_out(sp)));
     };
     // Blocks only where they pay for themselves: in a system, and with thread shares,
     // wide enough for blocks of kMinBlockSteps (smaller systems stay in cache anyway).
@@ -151,10 +146,10 @@ void Simulation::step_block(std::size_t levels) {
             neighbors_.displacement_since_rebuild(p.x.data() + b, p.y.data() + b, b, e);
         if (s == 0) neighbors_.refresh_ghosts(p);  // the ghosts follow slab 0
     };
-    const bool parallel = shares_.size() > 1;
-    sweep_wavefront(slabs, shares_, levels, parallel, task,
-                    parallel ? std::span<double>(tile_seconds_) : std::span<double>());
-    if (parallel) balancer_.observe(sp, shares_, levels, tile_seconds_);
+    const bool parallel = balancer_.shares() > 1;
+    sweep_wavefront(slabs, balancer_.first(), levels, parallel, task,
+                    parallel ? balancer_.tile_seconds() : std::span<double>());
+    if (parallel) balancer_.observe(sp, levels);
 
     // Level t's bounds, merged into its first entry, are those of the positions of step
     // n + t + 1; the lists must hold for the steps n + 1 .. n + levels - 1 the block ran

@@ -128,9 +128,7 @@ class Simulation {
     bool wall_forces_zero_ = false;  // wall entries of fx, fy, torque are zero (force_field)
     // The wavefront blocks.
     StaleForecast forecast_;
-    ShareBalancer balancer_;                       // the slabs shared by the threads' speeds
-    std::vector<std::size_t> shares_;              // first slab of each tile pair
-    std::vector<double> tile_seconds_;             // time of each share's shrinking tile
+    ShareBalancer balancer_;  // the ring's shares among the threads (first slab of each tile pair)
     std::vector<DisplacementBounds> level_moves_;  // per level and slab of a block
     // The motion at the start of a block, taken once every kBlocksPerSnapshot blocks in
     // a row (a fallback reruns from there): valid while nothing but blocks ran since.

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdint>
 #include <numeric>
+#include <span>
 #include <vector>
 
 #include "engine/wavefront.hpp"
@@ -30,10 +31,16 @@ SlabPartition uneven_partition(std::size_t slabs) {
     return sp;
 }
 
-std::vector<std::size_t> shares_of(const ShareBalancer& b, const SlabPartition& sp) {
-    std::vector<std::size_t> first(b.shares());
-    b.share_out(sp, first);
-    return first;
+std::vector<std::size_t> shares_of(ShareBalancer& b, const SlabPartition& sp) {
+    const std::span<const std::size_t> first = b.share_out(sp);
+    return {first.begin(), first.end()};
+}
+
+/// A block observed with the given tile times.
+void observe_times(ShareBalancer& b, const SlabPartition& sp, std::size_t levels,
+                   const std::vector<double>& seconds) {
+    std::copy(seconds.begin(), seconds.end(), b.tile_seconds().begin());
+    b.observe(sp, levels);
 }
 
 std::size_t end_of(const std::vector<std::size_t>& first, std::size_t k, std::size_t slabs) {
@@ -86,7 +93,7 @@ std::vector<double> run_blocks(ShareBalancer& b, const SlabPartition& sp,
                              sp, first[k], end_of(first, k, sp.count()), levels)) /
                          speed[k];
         }
-        b.observe(sp, first, levels, seconds);
+        observe_times(b, sp, levels, seconds);
     }
     return seconds;
 }
@@ -119,8 +126,8 @@ TEST(ShareBalancer, AStalledThreadKeepsAFloorAndBadTimesAreIgnored) {
     EXPECT_NEAR(b.fractions()[1], ShareBalancer::kLeastOfEqual / 2.0, 1e-3);
     const std::vector<double> before(b.fractions().begin(), b.fractions().end());
     const std::vector<std::size_t> first = shares_of(b, sp);
-    b.observe(sp, first, 16, std::vector<double>{0.01, 0.0});
-    b.observe(sp, first, 16, std::vector<double>{1e-9, -1.0});
+    observe_times(b, sp, 16, {0.01, 0.0});
+    observe_times(b, sp, 16, {1e-9, -1.0});
     EXPECT_EQ(std::vector<double>(b.fractions().begin(), b.fractions().end()), before);
     // A bad time for one share leaves the others' speeds alone too: the next good block
     // continues from where the last good one left off.
