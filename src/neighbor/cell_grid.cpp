@@ -31,7 +31,6 @@ void CellGrid::build(std::span<const double> x, std::span<const double> y, Range
         const std::size_t k = point(slot);
         return static_cast<std::uint32_t>(cell_x(x[k]) * ny_ + cell_y(y[k]));
     });
-    start_.assign(sort_.start().begin(), sort_.start().end());
     members_.resize(count);
     sort_.place(members_,
                 [&](std::size_t slot) { return static_cast<std::uint32_t>(point(slot)); });

@@ -45,8 +45,8 @@ class CellGrid {
         const int ix_lo = cx > 0 ? cx - 1 : 0, ix_hi = cx + 1 < nx_ ? cx + 1 : nx_ - 1;
         const int iy_lo = cy > 0 ? cy - 1 : 0, iy_hi = cy + 1 < ny_ ? cy + 1 : ny_ - 1;
         auto slot = [&](int ix, int iy) {
-            return start_[static_cast<std::size_t>(ix) * static_cast<std::size_t>(ny_) +
-                          static_cast<std::size_t>(iy)];
+            return sort_.start()[static_cast<std::size_t>(ix) * static_cast<std::size_t>(ny_) +
+                                 static_cast<std::size_t>(iy)];
         };
         if (iy_lo == 0 && iy_hi == ny_ - 1) {  // whole columns: one run
             runs[0] = {slot(ix_lo, 0), slot(ix_hi + 1, 0)};
@@ -69,9 +69,8 @@ class CellGrid {
 
     int nx_ = 1, ny_ = 1;
     double x_lo_ = 0, y_lo_ = 0, inv_wx_ = 1, inv_wy_ = 1;
-    std::vector<std::uint32_t> start_;    // nx*ny + 1 offsets into members_
     std::vector<std::uint32_t> members_;  // point indices grouped by cell
-    CountingSort sort_;                   // the binning, on all threads
+    CountingSort sort_;  // the binning, on all threads; start(): nx*ny + 1 offsets into members_
 };
 
 }  // namespace granpipe
