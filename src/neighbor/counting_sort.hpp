@@ -34,25 +34,19 @@ class CountingSort {
         counts_.assign(runs_ * keys, 0);
         sorted_.assign(runs_, 1);
         start_.resize(keys + 1);
-#pragma omp parallel num_threads(static_cast <int>(runs_)) if (runs_ > 1)
-        {
-            // The runs are fixed by the item count; a team smaller than asked still
-            // counts every run.
-            const auto team = static_cast<std::size_t>(omp_get_num_threads());
-            for (auto r = static_cast<std::size_t>(omp_get_thread_num()); r < runs_; r += team) {
-                std::uint32_t* c = counts_.data() + r * keys;
-                std::uint32_t previous = 0;
-                bool in_order = true;
-                for (std::size_t i = begin(r); i < begin(r + 1); ++i) {
-                    const std::uint32_t k = key(i);
-                    key_[i] = k;
-                    in_order = in_order && k >= previous;
-                    previous = k;
-                    ++c[k];
-                }
-                sorted_[r] = in_order ? 1 : 0;
+        for_each_run([&](std::size_t r) {
+            std::uint32_t* c = counts_.data() + r * keys;
+            std::uint32_t previous = 0;
+            bool in_order = true;
+            for (std::size_t i = begin(r); i < begin(r + 1); ++i) {
+                const std::uint32_t k = key(i);
+                key_[i] = k;
+                in_order = in_order && k >= previous;
+                previous = k;
+                ++c[k];
             }
-        }
+            sorted_[r] = in_order ? 1 : 0;
+        });
         bool sorted = true;  // every run in order, and each run's first key after the last
         for (std::size_t r = 0; r < runs_; ++r) {
             sorted = sorted && sorted_[r] != 0;
@@ -76,26 +70,28 @@ class CountingSort {
     /// After count(): out[slot] = value(i) for every item, in key order, stable.
     template <typename ValueFn>
     void place(std::span<std::uint32_t> out, ValueFn&& value) {
+        for_each_run([&](std::size_t r) {
+            std::uint32_t* next = counts_.data() + r * keys_;
+            for (std::size_t i = begin(r); i < begin(r + 1); ++i) out[next[key_[i]]++] = value(i);
+        });
+    }
+
+    /// keys + 1 offsets of the last count().
+    const std::vector<std::uint32_t>& start() const { return start_; }
+
+  private:
+    std::size_t begin(std::size_t r) const { return n_ * r / runs_; }
+    /// body(r) for every run r, one thread per run; the runs are fixed by the item count,
+    /// so a team smaller than asked still does every run.
+    template <typename Body>
+    void for_each_run(Body&& body) const {
 #pragma omp parallel num_threads(static_cast <int>(runs_)) if (runs_ > 1)
         {
             const auto team = static_cast<std::size_t>(omp_get_num_threads());
             for (auto r = static_cast<std::size_t>(omp_get_thread_num()); r < runs_; r += team) {
-                std::uint32_t* next = counts_.data() + r * keys_;
-                for (std::size_t i = begin(r); i < begin(r + 1); ++i) {
-                    out[next[key_[i]]++] = value(i);
-                }
+                body(r);
             }
         }
-    }
-
-    /// keys + 1 offsets of the last count().
-    const std::vector<std::uint32_t>& start() const {
-        return start_;
-    }
-
-  private:
-    std::size_t begin(std::size_t r) const {
-        return n_ * r / runs_;
     }
 
     std::size_t n_ = 0, keys_ = 0, runs_ = 1;
