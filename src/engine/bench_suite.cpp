@@ -39,7 +39,7 @@ double process_cpu_s() {
 /// What one timed window of steps gave.
 struct Window {
     double wall = 0, cpu = 0;  // steps per second of wall-clock time, of process CPU time
-    std::int64_t steps = 0, blocked = 0, rolled_back = 0;
+    std::int64_t blocked = 0, rolled_back = 0;  // steps in blocks, blocks rerun
 };
 
 /// Times `steps` steps of `sim` on `threads` OpenMP threads. CPU time is that of the
@@ -55,7 +55,6 @@ Window time_window(Simulation& sim, int threads, std::int64_t steps) {
     const auto t1 = std::chrono::steady_clock::now();
     const SweepStats& after = sim.sweep_stats();
     Window w;
-    w.steps = steps;
     w.wall = static_cast<double>(steps) / std::chrono::duration<double>(t1 - t0).count();
     w.cpu = static_cast<double>(steps) / std::max(c1 - c0, 1e-9);
     w.blocked = after.blocked_steps - before.blocked_steps;
@@ -110,12 +109,11 @@ BenchRow make_row(const TimedSystem& system, const std::vector<int>& threads, st
     const Simulation& sim = *system.sim;
     const std::vector<Window>& ws = system.windows[k];
     std::vector<double> wall, cpu;
-    std::int64_t steps = 0, blocked = 0;
+    std::int64_t blocked = 0;
     BenchRow row;
     for (const Window& w : ws) {
         wall.push_back(w.wall);
         cpu.push_back(w.cpu);
-        steps += w.steps;
         blocked += w.blocked;
         row.rolled_back += w.rolled_back;
     }
@@ -131,8 +129,9 @@ BenchRow make_row(const TimedSystem& system, const std::vector<int>& threads, st
     row.ns_per_grain_step = 1e9 / row.grain_steps_per_s;
     row.peak_rss_bytes = peak_rss_bytes();
     row.bytes_per_particle = row.peak_rss_bytes / static_cast<double>(row.grains + row.walls);
+    const auto timed = static_cast<std::int64_t>(ws.size()) * system.steps;
     row.blocked_share =
-        static_cast<double>(blocked) / static_cast<double>(std::max<std::int64_t>(steps, 1));
+        static_cast<double>(blocked) / static_cast<double>(std::max<std::int64_t>(timed, 1));
     const auto one = std::find(threads.begin(), threads.end(), 1);
     if (threads[k] != 1 && one != threads.end()) {
         std::vector<double> one_wall;
