@@ -39,7 +39,8 @@ double process_cpu_s() {
 /// What one timed window of steps gave.
 struct Window {
     double wall = 0, cpu = 0;  // steps per second of wall-clock time, of process CPU time
-    std::int64_t blocked = 0, rolled_back = 0;  // steps in blocks, blocks rerun
+    std::int64_t blocked = 0, rolled_back = 0;       // steps in blocks, blocks rerun
+    double seconds = 0, rebuild_s = 0, plain_s = 0;  // the window; rebuilds; plain steps
 };
 
 /// Times `steps` steps of `sim` on `threads` OpenMP threads. CPU time is that of the
@@ -55,10 +56,13 @@ Window time_window(Simulation& sim, int threads, std::int64_t steps) {
     const auto t1 = std::chrono::steady_clock::now();
     const SweepStats& after = sim.sweep_stats();
     Window w;
-    w.wall = static_cast<double>(steps) / std::chrono::duration<double>(t1 - t0).count();
+    w.seconds = std::chrono::duration<double>(t1 - t0).count();
+    w.wall = static_cast<double>(steps) / w.seconds;
     w.cpu = static_cast<double>(steps) / std::max(c1 - c0, 1e-9);
     w.blocked = after.blocked_steps - before.blocked_steps;
     w.rolled_back = after.rolled_back - before.rolled_back;
+    w.rebuild_s = after.rebuild_s - before.rebuild_s;
+    w.plain_s = after.single_s - before.single_s;
     return w;
 }
 
@@ -110,12 +114,16 @@ BenchRow make_row(const TimedSystem& system, const std::vector<int>& threads, st
     const std::vector<Window>& ws = system.windows[k];
     std::vector<double> wall, cpu;
     std::int64_t blocked = 0;
+    double seconds = 0, rebuild_s = 0, plain_s = 0;
     BenchRow row;
     for (const Window& w : ws) {
         wall.push_back(w.wall);
         cpu.push_back(w.cpu);
         blocked += w.blocked;
         row.rolled_back += w.rolled_back;
+        seconds += w.seconds;
+        rebuild_s += w.rebuild_s;
+        plain_s += w.plain_s;
     }
     row.system = system.name;
     row.grains = static_cast<std::int64_t>(sim.particles().n_grains);
@@ -132,6 +140,8 @@ BenchRow make_row(const TimedSystem& system, const std::vector<int>& threads, st
     const auto timed = static_cast<std::int64_t>(ws.size()) * system.steps;
     row.blocked_share =
         static_cast<double>(blocked) / static_cast<double>(std::max<std::int64_t>(timed, 1));
+    row.rebuild_time_share = rebuild_s / std::max(seconds, 1e-12);
+    row.plain_time_share = plain_s / std::max(seconds, 1e-12);
     const auto one = std::find(threads.begin(), threads.end(), 1);
     if (threads[k] != 1 && one != threads.end()) {
         std::vector<double> one_wall;
@@ -153,9 +163,10 @@ BenchRow make_row(const TimedSystem& system, const std::vector<int>& threads, st
 void print_header(std::ostream& out) {
     out << fmt::format(
         "{:<6} {:>9} {:>9} {:>3} {:>7} {:>11} {:>12} {:>8} {:>10} {:>9} {:>11} {:>6} {:>11} "
-        "{:>6} {:>11} {:>8} {:>6}\n",
+        "{:>6} {:>11} {:>8} {:>6} {:>7} {:>6}\n",
         "system", "grains", "walls", "thr", "steps", "steps/s", "grain-st/s", "ns/g-st", "peak MiB",
-        "B/part", "cpu-st/s", "/6e3", "range", "x1thr", "range", "blocked", "rerun");
+        "B/part", "cpu-st/s", "/6e3", "range", "x1thr", "range", "blocked", "rerun", "rebuild",
+        "plain");
 }
 
 std::string median_text(const PairedRatio& r) {
@@ -169,11 +180,12 @@ std::string range_text(const PairedRatio& r) {
 void print_row(std::ostream& out, const BenchRow& r) {
     out << fmt::format(
         "{:<6} {:>9} {:>9} {:>3} {:>7} {:>11.0f} {:>12.3e} {:>8.2f} {:>10.1f} {:>9.0f} {:>11.0f} "
-        "{:>6} {:>11} {:>6} {:>11} {:>7.0f}% {:>6}\n",
+        "{:>6} {:>11} {:>6} {:>11} {:>7.0f}% {:>6} {:>6.1f}% {:>5.1f}%\n",
         r.system, r.grains, r.walls, r.threads, r.steps, r.steps_per_s, r.grain_steps_per_s,
         r.ns_per_grain_step, r.peak_rss_bytes / 1048576.0, r.bytes_per_particle, r.cpu_steps_per_s,
         median_text(r.cost_vs_6000), range_text(r.cost_vs_6000), median_text(r.speedup),
-        range_text(r.speedup), 100.0 * r.blocked_share, r.rolled_back);
+        range_text(r.speedup), 100.0 * r.blocked_share, r.rolled_back, 100.0 * r.rebuild_time_share,
+        100.0 * r.plain_time_share);
     out.flush();
 }
 

@@ -59,7 +59,11 @@ struct BenchRow {
     /// steps/s over those of the one-thread window of the same round and system (the
     /// thread speedup); not measured for one thread or without a one-thread row.
     PairedRatio speedup;
-    double blocked_share = 0;      ///< share of the timed steps run in wavefront blocks
+    double blocked_share = 0;  ///< share of the timed steps run in wavefront blocks
+    /// Shares of the timed wall-clock time (all rounds) spent in list rebuilds and in steps
+    /// run on their own, outside blocks, rebuilds excluded (SweepStats); the rest is blocks.
+    double rebuild_time_share = 0;
+    double plain_time_share = 0;
     std::int64_t rolled_back = 0;  ///< blocks rerun step by step during the timing
 };
 

@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <chrono>
 
 #include "core/parallel_range.hpp"
 #include "engine/wavefront.hpp"
@@ -65,20 +66,31 @@ Forecast& forecast_scratch() {
 }  // namespace
 
 void Simulation::advance(std::int64_t steps, const FunctionRef<bool()>& stop) {
+    using Clock = std::chrono::steady_clock;
+    // The time split of sweep_stats(): each part's wall-clock time less its rebuilds'.
+    auto timed = [&](double& seconds, auto&& part) {
+        const double rebuilt = neighbors_.rebuild_seconds();
+        const auto t0 = Clock::now();
+        part();
+        const double span = std::chrono::duration<double>(Clock::now() - t0).count();
+        seconds += span - (neighbors_.rebuild_seconds() - rebuilt);
+    };
+    const double rebuilt_before = neighbors_.rebuild_seconds();
     std::int64_t k = 0;
     while (k < steps) {
         const bool last = k + 1 == steps || (stop && stop());
         // The call's last step is a step of its own (it corrects only).
         const std::size_t levels = last ? 0 : block_levels(steps - k - 1);
         if (levels > 0) {
-            step_block(levels);
+            timed(stats_.block_s, [&] { step_block(levels); });
             k += static_cast<std::int64_t>(levels);
             continue;
         }
-        step_once(last);
-        if (last) return;
+        timed(stats_.single_s, [&] { step_once(last); });
+        if (last) break;
         ++k;
     }
+    stats_.rebuild_s += neighbors_.rebuild_seconds() - rebuilt_before;
 }
 
 std::size_t Simulation::block_levels(std::int64_t room) {

@@ -64,6 +64,10 @@ struct SweepStats {
     std::int64_t blocked_steps = 0;  ///< steps inside those blocks
     std::int64_t rolled_back = 0;    ///< fallbacks: a block needed a rebuild inside
     std::int64_t rerun_steps = 0;    ///< steps rerun one by one in those fallbacks
+    // Where the wall-clock time of advance() went, in seconds (the bench's time split):
+    double block_s = 0.0;    ///< in blocks (fallback reruns included), rebuilds excluded
+    double single_s = 0.0;   ///< in steps run on their own, rebuilds excluded
+    double rebuild_s = 0.0;  ///< in list rebuilds (NeighborList::rebuild)
 };
 
 class Simulation {

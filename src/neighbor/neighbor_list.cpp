@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <span>
 
@@ -136,12 +137,15 @@ void NeighborList::sort_into_slabs(Particles& p) {
 }
 
 void NeighborList::rebuild(Particles& p) {
+    const auto t0 = std::chrono::steady_clock::now();
     wrap_grains(p);
     sort_into_slabs(p);
     make_grain_ghosts(p);
     build_lists(p);
     save_reference(p);
     ++rebuilds_;
+    rebuild_seconds_ +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 void NeighborList::rebuild_from_reference(Particles& p, const std::vector<double>& x_ref,

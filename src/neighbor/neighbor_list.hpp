@@ -76,6 +76,8 @@ class NeighborList {
     const std::vector<double>& x_ref() const { return x_ref_; }
     const std::vector<double>& y_ref() const { return y_ref_; }
     std::int64_t rebuilds() const { return rebuilds_; }
+    /// Wall-clock seconds spent in rebuild() so far (the bench's time split).
+    double rebuild_seconds() const { return rebuild_seconds_; }
     void set_rebuilds(std::int64_t n) { rebuilds_ = n; }
     double reach() const { return reach_; }
     double skin() const { return skin_; }
@@ -116,6 +118,7 @@ class NeighborList {
     std::vector<Chunk> chunks_;
     std::vector<std::array<std::size_t, 2>> chunk_begin_;  // first grain pair, wall pair
     std::int64_t rebuilds_ = 0;
+    double rebuild_seconds_ = 0.0;
 };
 
 }  // namespace granpipe

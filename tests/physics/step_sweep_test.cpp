@@ -188,6 +188,10 @@ TEST_P(StepSweep, GivesTheBitsOfThePlainLoop) {
         if (plain.lists.slabs().count() > 1 && g.front() == kSteps) {
             // One long call: the wavefront must have run, and (blocks forced) fallen back.
             EXPECT_GE(w.blocks, 5) << name;
+            // Its time split: blocks, the call's own steps, rebuilds, each counted once.
+            EXPECT_GT(w.block_s, 0.0) << name;
+            EXPECT_GT(w.single_s, 0.0) << name << ": the call's last step runs on its own";
+            EXPECT_GT(w.rebuild_s, 0.0) << name;
             if (!c.forecast_blocks) {
                 EXPECT_GE(w.rolled_back, 5) << name;
                 // On one thread every block is block_steps long: more steps rerun than
