@@ -9,18 +9,29 @@ namespace granpipe {
 
 namespace {
 
+/// The positions k with order[k] != k, in increasing order. A slab sort between two
+/// rebuilds moves a few grains across slab edges: order is the identity but for short
+/// runs behind each of them (about 5 % of the positions in a flowing pipe).
+void moved_positions(std::span<const std::uint32_t> order, std::vector<std::uint32_t>& moved) {
+    moved.clear();
+    for (std::size_t k = 0; k < order.size(); ++k) {
+        if (order[k] != k) moved.push_back(static_cast<std::uint32_t>(k));
+    }
+}
+
+/// a[k] = a[order[k]] at the moved positions (the others keep their entry): every entry
+/// gathered before any is written, each element on its own, so the result is the same on
+/// any number of threads.
 template <typename T>
-void permute(std::vector<T>& a, std::span<const std::uint32_t> order, std::vector<T>& scratch) {
-    const std::size_t n = order.size();
+void permute(std::vector<T>& a, std::span<const std::uint32_t> order,
+             std::span<const std::uint32_t> moved, std::vector<T>& scratch) {
+    const std::size_t n = moved.size();
     scratch.resize(n);
-    // Element-wise: the same result on any number of threads.
     parallel_range(n, [&](std::size_t b, std::size_t e) {
-        for (std::size_t k = b; k < e; ++k) scratch[k] = a[order[k]];
+        for (std::size_t m = b; m < e; ++m) scratch[m] = a[order[moved[m]]];
     });
     parallel_range(n, [&](std::size_t b, std::size_t e) {
-        std::copy(scratch.begin() + static_cast<std::ptrdiff_t>(b),
-                  scratch.begin() + static_cast<std::ptrdiff_t>(e),
-                  a.begin() + static_cast<std::ptrdiff_t>(b));
+        for (std::size_t m = b; m < e; ++m) a[moved[m]] = scratch[m];
     });
 }
 
@@ -34,18 +45,22 @@ std::vector<std::size_t> grain_index_by_id(const Particles& p) {
 
 void reorder_array(std::vector<double>& a, std::span<const std::uint32_t> order,
                    std::vector<double>& scratch) {
-    permute(a, order, scratch);
+    std::vector<std::uint32_t> moved;
+    moved_positions(order, moved);
+    permute(a, order, moved, scratch);
 }
 
 void reorder_grains(Particles& p, std::span<const std::uint32_t> order, ReorderScratch& scratch) {
+    moved_positions(order, scratch.moved);
+    const std::span<const std::uint32_t> moved = scratch.moved;
     auto move = [&](auto& a) {
         using T = typename std::decay_t<decltype(a)>::value_type;
         if constexpr (std::is_same_v<T, double>) {
-            permute(a, order, scratch.real);
+            permute(a, order, moved, scratch.real);
         } else if constexpr (std::is_same_v<T, std::uint32_t>) {
-            permute(a, order, scratch.u32);
+            permute(a, order, moved, scratch.u32);
         } else {
-            permute(a, order, scratch.i64);
+            permute(a, order, moved, scratch.i64);
         }
     };
     p.for_each_particle_array(move);

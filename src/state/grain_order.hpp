@@ -15,6 +15,7 @@ namespace granpipe {
 
 /// Scratch memory of reorder_grains, kept by the caller so that repeated reorders reuse it.
 struct ReorderScratch {
+    std::vector<std::uint32_t> moved;  // the positions the order changes
     std::vector<double> real;
     std::vector<std::uint32_t> u32;
     std::vector<std::int64_t> i64;
@@ -23,6 +24,8 @@ struct ReorderScratch {
 /// Moves every per-grain entry (the first n_grains entries of the per-particle arrays and
 /// the whole motion history) from index order[k] to index k. order is a permutation of
 /// [0, n_grains). Wall grains and ghosts are not touched (ghosts are rebuilt after a sort).
+/// Only the positions the order changes are read and written (time in proportion to
+/// them, after one scan of order): a rebuild's slab sort moves a few per cent of them.
 void reorder_grains(Particles& p, std::span<const std::uint32_t> order, ReorderScratch& scratch);
 
 /// Index in the store of each grain id (ids are 0 .. n_grains - 1, a permutation).
