@@ -14,6 +14,7 @@
 #include <string>
 #include <string_view>
 
+#include "engine/host_yardstick.hpp"
 #include "engine/system_builder.hpp"
 
 namespace granpipe {
@@ -72,6 +73,9 @@ struct TimedSystem {
     Simulation* sim;
     std::int64_t steps;                        // per window
     std::vector<std::vector<Window>> windows;  // [thread count][round]
+    // The host yardstick (engine/host_yardstick.hpp) after each round's windows, per
+    // thread count and round: arithmetic operations and bytes streamed per second.
+    std::vector<std::vector<double>> arithmetic, streaming;
 };
 
 /// The one-thread reference of the /6e3 column: its windows, one per round, each taken
@@ -93,6 +97,8 @@ double ns_per_grain_step(const Simulation& sim, const Window& w) {
 void time_rounds(TimedSystem& system, const std::vector<int>& threads, int rounds, Reference& ref) {
     system.sim->run(std::max<std::int64_t>(1, system.steps / 5));  // pages, lists settle
     system.windows.assign(threads.size(), {});
+    system.arithmetic.assign(threads.size(), {});
+    system.streaming.assign(threads.size(), {});
     ref.windows.clear();
     for (int r = 0; r < rounds; ++r) {
         const bool forward = r % 2 == 0;
@@ -102,6 +108,12 @@ void time_rounds(TimedSystem& system, const std::vector<int>& threads, int round
             if (paired && forward) ref.windows.push_back(time_window(*ref.sim, 1, ref.steps));
             system.windows[k].push_back(time_window(*system.sim, threads[k], system.steps));
             if (paired && !forward) ref.windows.push_back(time_window(*ref.sim, 1, ref.steps));
+        }
+        // What the host gave each thread count in this round, in the same order.
+        for (std::size_t j = 0; j < threads.size(); ++j) {
+            const std::size_t k = forward ? j : threads.size() - 1 - j;
+            system.arithmetic[k].push_back(host_arithmetic_rate(threads[k]));
+            system.streaming[k].push_back(host_streaming_rate(system.sim->particles(), threads[k]));
         }
     }
 }
@@ -149,6 +161,9 @@ BenchRow make_row(const TimedSystem& system, const std::vector<int>& threads, st
             one_wall.push_back(w.wall);
         }
         row.speedup = paired_ratio(wall, one_wall);
+        const auto one_k = static_cast<std::size_t>(one - threads.begin());
+        row.host_arithmetic = paired_ratio(system.arithmetic[k], system.arithmetic[one_k]);
+        row.host_streaming = paired_ratio(system.streaming[k], system.streaming[one_k]);
     }
     if (threads[k] == 1 && is_reference) row.cost_vs_6000 = {1.0, 1.0, 1.0};
     if (threads[k] == 1 && ref.sim != nullptr) {
@@ -163,10 +178,10 @@ BenchRow make_row(const TimedSystem& system, const std::vector<int>& threads, st
 void print_header(std::ostream& out) {
     out << fmt::format(
         "{:<6} {:>9} {:>9} {:>3} {:>7} {:>11} {:>12} {:>8} {:>10} {:>9} {:>11} {:>6} {:>11} "
-        "{:>6} {:>11} {:>8} {:>6} {:>7} {:>6}\n",
+        "{:>6} {:>11} {:>8} {:>6} {:>7} {:>6} {:>6} {:>6}\n",
         "system", "grains", "walls", "thr", "steps", "steps/s", "grain-st/s", "ns/g-st", "peak MiB",
         "B/part", "cpu-st/s", "/6e3", "range", "x1thr", "range", "blocked", "rerun", "rebuild",
-        "plain");
+        "plain", "h-arit", "h-strm");
 }
 
 std::string median_text(const PairedRatio& r) {
@@ -180,12 +195,12 @@ std::string range_text(const PairedRatio& r) {
 void print_row(std::ostream& out, const BenchRow& r) {
     out << fmt::format(
         "{:<6} {:>9} {:>9} {:>3} {:>7} {:>11.0f} {:>12.3e} {:>8.2f} {:>10.1f} {:>9.0f} {:>11.0f} "
-        "{:>6} {:>11} {:>6} {:>11} {:>7.0f}% {:>6} {:>6.1f}% {:>5.1f}%\n",
+        "{:>6} {:>11} {:>6} {:>11} {:>7.0f}% {:>6} {:>6.1f}% {:>5.1f}% {:>6} {:>6}\n",
         r.system, r.grains, r.walls, r.threads, r.steps, r.steps_per_s, r.grain_steps_per_s,
         r.ns_per_grain_step, r.peak_rss_bytes / 1048576.0, r.bytes_per_particle, r.cpu_steps_per_s,
         median_text(r.cost_vs_6000), range_text(r.cost_vs_6000), median_text(r.speedup),
         range_text(r.speedup), 100.0 * r.blocked_share, r.rolled_back, 100.0 * r.rebuild_time_share,
-        100.0 * r.plain_time_share);
+        100.0 * r.plain_time_share, median_text(r.host_arithmetic), median_text(r.host_streaming));
     out.flush();
 }
 
@@ -272,7 +287,10 @@ std::vector<BenchRow> run_bench_suite(const BenchOptions& options, std::ostream&
         "granpipe bench: Gear integrator, dt = 1e-5 s, plug-flow state after {} steps "
         "of the paper's run; OpenMP max threads {}; wavefront blocks of up to {} steps\n"
         "{} interleaved rounds per system, each one window per thread count; figures are "
-        "medians over the rounds, ratios medians (and ranges) of the ratios within a round\n",
+        "medians over the rounds, ratios medians (and ranges) of the ratios within a round\n"
+        "rebuild, plain: shares of the time in list rebuilds and in steps outside blocks; "
+        "h-arit, h-strm: the host's own speedup in the same rounds (register-only "
+        "arithmetic; reading this system's store)\n",
         options.warmup_steps, saved_threads,
         options.block_steps > 0 ? options.block_steps : SimulationParams{}.block_steps, rounds);
     print_header(out);
@@ -292,7 +310,8 @@ std::vector<BenchRow> run_bench_suite(const BenchOptions& options, std::ostream&
         }
     };
     if (options.paper_row) {
-        TimedSystem system{"paper", &paper, steps_for(kPaperGrains), {}};  // the run continues
+        TimedSystem system{"paper", &paper, steps_for(kPaperGrains),
+                           {},      {},     {}};  // the run continues
         Reference none;
         time_rounds(system, threads, rounds, none);
         emit(system, none, false);
@@ -305,7 +324,7 @@ std::vector<BenchRow> run_bench_suite(const BenchOptions& options, std::ostream&
         if (options.quick && size > 60000) continue;
         const std::int64_t tiles = std::max<std::int64_t>(1, size / kPaperGrains);
         Simulation sim = tile_along_axis(plug_flow, paper.params(), tiles, options.block_steps);
-        TimedSystem system{"tiled", &sim, steps_for(tiles * kPaperGrains), {}};
+        TimedSystem system{"tiled", &sim, steps_for(tiles * kPaperGrains), {}, {}, {}};
         Reference ref;
         if (one_thread && tiles != kReferenceTiles) {
             if (!reference) {

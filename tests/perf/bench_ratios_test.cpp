@@ -1,6 +1,6 @@
 // The ratio columns of `granpipe bench` (engine/bench_suite.hpp): ratios taken round by
-// round between windows timed side by side, their median and range; and the suite run
-// end to end on a small pipe.
+// round between windows timed side by side, their median and range; the host yardstick
+// timed next to them; and the suite run end to end on a small pipe.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "engine/bench_suite.hpp"
+#include "engine/host_yardstick.hpp"
 
 namespace granpipe {
 namespace {
@@ -32,6 +33,18 @@ TEST(BenchRatios, UnmatchedRoundsAreLeftOutAndNoneIsNotMeasured) {
     EXPECT_DOUBLE_EQ(r.median, 2.0);
     EXPECT_DOUBLE_EQ(r.high, 2.0);
     EXPECT_TRUE(std::isnan(paired_ratio({}, {1.0}).median));
+}
+
+TEST(HostYardstick, RatesAreFiniteAndPositiveOnAnyTeam) {
+    Particles p;
+    p.resize(5000, 10);
+    for (int threads : {1, 2, 3}) {
+        const double ops = host_arithmetic_rate(threads);
+        const double bytes = host_streaming_rate(p, threads);
+        EXPECT_TRUE(std::isfinite(ops) && ops > 0.0) << threads;
+        EXPECT_TRUE(std::isfinite(bytes) && bytes > 0.0) << threads;
+    }
+    EXPECT_EQ(host_streaming_rate(Particles{}, 2), 0.0) << "nothing to stream";
 }
 
 TEST(BenchRatios, EachThreadCountOnceInTheOrderGiven) {
@@ -73,6 +86,11 @@ TEST(BenchSuite, RowsCarryRoundsAndRatiosAgainstTheirPairedWindows) {
     EXPECT_GE(rows[0].cost_vs_6000.high, rows[0].cost_vs_6000.median);
     EXPECT_TRUE(std::isnan(rows[0].speedup.median)) << "one thread";
     EXPECT_GT(rows[1].speedup.median, 0.0);
+    // The host yardstick of the same rounds, for the rows that have a speedup.
+    EXPECT_TRUE(std::isnan(rows[0].host_arithmetic.median)) << "one thread";
+    EXPECT_GT(rows[1].host_arithmetic.median, 0.0);
+    EXPECT_GT(rows[1].host_streaming.median, 0.0);
+    EXPECT_LE(rows[1].host_streaming.low, rows[1].host_streaming.high);
     EXPECT_TRUE(std::isnan(rows[1].cost_vs_6000.median)) << "two threads";
     EXPECT_EQ(rows[2].cost_vs_6000.median, 1.0) << "the reference itself";
     EXPECT_NE(out.str().find("2 interleaved rounds"), std::string::npos) << out.str();
