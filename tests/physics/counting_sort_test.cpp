@@ -41,7 +41,9 @@ class CountingSortTest : public ::testing::Test {
 TEST_F(CountingSortTest, PlacesLikeAStableSortOnAnyThreadCount) {
     Random rng(11);
     for (std::size_t n : {0u, 1u, 100u, 4095u, 4096u, 20000u}) {
-        for (std::size_t keys : {1u, 3u, 1000u}) {
+        // Few keys, many, and more keys than items (a cell grid: the key blocks of the
+        // offsets pass are then mostly empty cells).
+        for (std::size_t keys : {1u, 3u, 1000u, 50000u}) {
             std::vector<std::uint32_t> key(n);
             for (auto& k : key) k = static_cast<std::uint32_t>(rng.uniform(0.0, 1.0) * keys) % keys;
             std::vector<std::uint32_t> expected(n);
