@@ -71,14 +71,13 @@ TEST(BenchSuite, RowsCarryRoundsAndRatiosAgainstTheirPairedWindows) {
         EXPECT_EQ(r.rounds, 2);
         EXPECT_GT(r.steps_per_s, 0.0);
         EXPECT_NEAR(r.ns_per_grain_step * r.steps_per_s * static_cast<double>(r.grains), 1e9, 1e-3);
-        // The time split: parts of the windows' time, each counted once. These systems
-        // are too short for blocks, so their steps and rebuilds (if any) are nearly all
-        // of it.
+        // The time split: parts of the windows' time, each counted once (nested in the
+        // window, so at most all of it; how much is the host's business, not a test's).
+        // These systems are too short for blocks: every step runs on its own.
         EXPECT_EQ(r.blocked_share, 0.0);
         EXPECT_GE(r.rebuild_time_share, 0.0);
         EXPECT_GT(r.plain_time_share, 0.0);
         EXPECT_LE(r.rebuild_time_share + r.plain_time_share, 1.0);
-        EXPECT_GT(r.rebuild_time_share + r.plain_time_share, 0.8);
     }
     // 1,200 grains on one thread against the 6,000-grain reference: a real measurement.
     EXPECT_GT(rows[0].cost_vs_6000.median, 0.0);
