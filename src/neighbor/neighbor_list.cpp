@@ -310,10 +310,8 @@ void NeighborList::build_lists(const Particles& p) {
         chunk_begin_[k + 1] = {chunk_begin_[k][0] + chunks_[k].grain.size(),
                                chunk_begin_[k][1] + chunks_[k].wall.size()};
     }
-    grain_pairs_.i.resize(chunk_begin_[chunks][0]);
-    grain_pairs_.j.resize(chunk_begin_[chunks][0]);
-    wall_pairs_.i.resize(chunk_begin_[chunks][1]);
-    wall_pairs_.j.resize(chunk_begin_[chunks][1]);
+    grain_pairs_.resize_with_headroom(chunk_begin_[chunks][0]);
+    wall_pairs_.resize_with_headroom(chunk_begin_[chunks][1]);
     auto copy_list = [](const PairList& from, PairList& to, std::size_t at) {
         std::copy(from.i.begin(), from.i.end(), to.i.begin() + static_cast<std::ptrdiff_t>(at));
         std::copy(from.j.begin(), from.j.end(), to.j.begin() + static_cast<std::ptrdiff_t>(at));

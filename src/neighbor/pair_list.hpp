@@ -14,6 +14,18 @@ struct PairList {
         i.clear();
         j.clear();
     }
+    /// Sets the size to n pairs (entries beyond the old size are then overwritten). When n
+    /// outgrows the capacity, it reserves an eighth more: the pair count of a flowing
+    /// system wanders by a per cent or so between rebuilds, and each new high would
+    /// otherwise reallocate (and fault in) the lists again, or double them.
+    void resize_with_headroom(std::size_t n) {
+        if (n > i.capacity()) {
+            i.reserve(n + n / 8);
+            j.reserve(n + n / 8);
+        }
+        i.resize(n);
+        j.resize(n);
+    }
 };
 
 }  // namespace granpipe

@@ -14,6 +14,7 @@
 #include "engine/simulation.hpp"
 #include "geometry/rough_wall.hpp"
 #include "neighbor/cell_grid.hpp"
+#include "neighbor/pair_list.hpp"
 #include "support/brute_force_contacts.hpp"
 #include "support/particle_factory.hpp"
 
@@ -291,3 +292,28 @@ TEST(CellGrid, NeighbourhoodRunsHoldExactlyTheMembersOfTheNineCells) {
 
 }  // namespace
 }  // namespace granpipe::test
+
+namespace granpipe {
+namespace {
+
+TEST(PairList, GrowsWithHeadroomAndKeepsItsEntries) {
+    PairList list;
+    list.resize_with_headroom(800);
+    for (std::uint32_t k = 0; k < 800; ++k) list.i[k] = list.j[k] = k;
+    EXPECT_EQ(list.size(), 800u);
+    EXPECT_GE(list.i.capacity(), 900u) << "an eighth more than asked";
+    EXPECT_GE(list.j.capacity(), 900u);
+    // The next rebuilds wander around that count: no reallocation while within it.
+    const std::uint32_t* at = list.i.data();
+    list.resize_with_headroom(780);
+    list.resize_with_headroom(890);
+    EXPECT_EQ(list.i.data(), at);
+    EXPECT_EQ(list.size(), 890u);
+    for (std::uint32_t k = 0; k < 780; ++k) ASSERT_EQ(list.i[k], k);
+    list.resize_with_headroom(2000);  // outgrown: a new high, with headroom again
+    EXPECT_GE(list.i.capacity(), 2250u);
+    EXPECT_EQ(list.j.size(), 2000u);
+}
+
+}  // namespace
+}  // namespace granpipe
