@@ -95,7 +95,14 @@ double ns_per_grain_step(const Simulation& sim, const Window& w) {
 /// against another), and the reference just before the one-thread window on even rounds,
 /// just after it on odd ones.
 void time_rounds(TimedSystem& system, const std::vector<int>& threads, int rounds, Reference& ref) {
-    system.sim->run(std::max<std::int64_t>(1, system.steps / 5));  // pages, lists settle
+    // Warm-up: pages faulted in, and two list rebuilds, so that the lists, the reorder
+    // scratch and the saved motion have grown to their working size before any window
+    // (at most 4 windows' worth of steps).
+    system.sim->run(std::max<std::int64_t>(1, system.steps / 5));
+    const std::int64_t rebuilt = system.sim->neighbors().rebuilds();
+    for (std::int64_t k = 0; k < 40 && system.sim->neighbors().rebuilds() < rebuilt + 2; ++k) {
+        system.sim->run(std::max<std::int64_t>(1, system.steps / 10));
+    }
     system.windows.assign(threads.size(), {});
     system.arithmetic.assign(threads.size(), {});
     system.streaming.assign(threads.size(), {});
