@@ -67,12 +67,10 @@ double host_arithmetic_rate(int threads) {
 
 double host_streaming_rate(const Particles& p, int threads) {
     const std::size_t n = p.n_grains;
-    const std::vector<const double*> arrays = {
-        p.x.data(),  p.y.data(),     p.vx.data(),    p.vy.data(),    p.omega.data(), p.ax.data(),
-        p.ay.data(), p.x3.data(),    p.y3.data(),    p.x4.data(),    p.y4.data(),    p.x5.data(),
-        p.y5.data(), p.angle.data(), p.alpha.data(), p.angle3.data()};
-    const double pass_bytes = static_cast<double>(arrays.size() * n * sizeof(double));
     if (n == 0) return 0.0;
+    std::vector<const double*> arrays;
+    p.for_each_motion_array([&](const std::vector<double>& a) { arrays.push_back(a.data()); });
+    const double pass_bytes = static_cast<double>(arrays.size() * n * sizeof(double));
     const auto passes = static_cast<int>(std::max(1.0, kStreamBytes / pass_bytes));
     std::vector<double> sink(static_cast<std::size_t>(threads), 0.0);
     const auto t0 = Clock::now();

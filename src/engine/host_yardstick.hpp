@@ -3,8 +3,8 @@
 // host gives less than n times one thread even to work that shares nothing:
 //   arithmetic: every thread runs the same register-only floating-point loop (no memory
 //               traffic at all: what the cores themselves give);
-//   streaming:  the threads read the timed system's own store (positions, velocities and
-//               motion history of its grains), each its share of every pass: the memory
+//   streaming:  the threads read the timed system's own store (its grains' motion arrays,
+//               Particles::for_each_motion_array), each its share of every pass: the memory
 //               level that system lives in, cache for small systems, DRAM for large ones.
 // Rates are work per second of wall-clock time, so rate(n) / rate(1) is the host's speedup.
 #pragma once

@@ -75,15 +75,27 @@ struct Particles {
     /// which every step recomputes before it reads them).
     template <typename F>
     void for_each_motion_array(F&& f) {
-        for (std::vector<double>* a : {&x, &y, &vx, &vy, &omega, &ax, &ay, &x3, &y3, &x4, &y4, &x5,
-                                       &y5, &angle, &alpha, &angle3})
-            f(*a);
+        motion_arrays(*this, f);
+    }
+    template <typename F>
+    void for_each_motion_array(F&& f) const {
+        motion_arrays(*this, f);
     }
 
     /// Sizes the per-grain and per-local arrays; ghosts are added by the neighbour search.
     void resize(std::size_t grains, std::size_t walls);
     /// Sets the number of ghost slots after the local particles (capacity is reused).
     void resize_ghosts(std::size_t wall_ghosts, std::size_t grain_ghosts);
+
+  private:
+    /// The one list of the motion arrays, for a store or a const store.
+    template <typename Self, typename F>
+    static void motion_arrays(Self& self, F& f) {
+        for (auto* a : {&self.x, &self.y, &self.vx, &self.vy, &self.omega, &self.ax, &self.ay,
+                        &self.x3, &self.y3, &self.x4, &self.y4, &self.x5, &self.y5, &self.angle,
+                        &self.alpha, &self.angle3})
+            f(*a);
+    }
 };
 
 }  // namespace granpipe
