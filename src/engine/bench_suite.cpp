@@ -40,8 +40,8 @@ double process_cpu_s() {
 /// What one timed window of steps gave.
 struct Window {
     double wall = 0, cpu = 0;  // steps per second of wall-clock time, of process CPU time
-    std::int64_t blocked = 0, rolled_back = 0;       // steps in blocks, blocks rerun
-    double seconds = 0, rebuild_s = 0, plain_s = 0;  // the window; rebuilds; plain steps
+    std::int64_t blocked = 0, rolled_back = 0;  // steps in blocks, blocks rerun
+    double rebuild_s = 0, plain_s = 0;          // seconds in rebuilds, in plain steps
 };
 
 /// Times `steps` steps of `sim` on `threads` OpenMP threads. CPU time is that of the
@@ -57,8 +57,7 @@ Window time_window(Simulation& sim, int threads, std::int64_t steps) {
     const auto t1 = std::chrono::steady_clock::now();
     const SweepStats& after = sim.sweep_stats();
     Window w;
-    w.seconds = std::chrono::duration<double>(t1 - t0).count();
-    w.wall = static_cast<double>(steps) / w.seconds;
+    w.wall = static_cast<double>(steps) / std::chrono::duration<double>(t1 - t0).count();
     w.cpu = static_cast<double>(steps) / std::max(c1 - c0, 1e-9);
     w.blocked = after.blocked_steps - before.blocked_steps;
     w.rolled_back = after.rolled_back - before.rolled_back;
@@ -71,11 +70,11 @@ Window time_window(Simulation& sim, int threads, std::int64_t steps) {
 struct TimedSystem {
     const char* name;
     Simulation* sim;
-    std::int64_t steps;                        // per window
-    std::vector<std::vector<Window>> windows;  // [thread count][round]
+    std::int64_t steps;                             // per window
+    std::vector<std::vector<Window>> windows = {};  // [thread count][round]
     // The host yardstick (engine/host_yardstick.hpp) after each round's windows, per
     // thread count and round: arithmetic operations and bytes streamed per second.
-    std::vector<std::vector<double>> arithmetic, streaming;
+    std::vector<std::vector<double>> arithmetic = {}, streaming = {};
 };
 
 /// The one-thread reference of the /6e3 column: its windows, one per round, each taken
@@ -109,8 +108,9 @@ void time_rounds(TimedSystem& system, const std::vector<int>& threads, int round
     ref.windows.clear();
     for (int r = 0; r < rounds; ++r) {
         const bool forward = r % 2 == 0;
+        auto nth = [&](std::size_t j) { return forward ? j : threads.size() - 1 - j; };
         for (std::size_t j = 0; j < threads.size(); ++j) {
-            const std::size_t k = forward ? j : threads.size() - 1 - j;
+            const std::size_t k = nth(j);
             const bool paired = ref.sim != nullptr && threads[k] == 1;
             if (paired && forward) ref.windows.push_back(time_window(*ref.sim, 1, ref.steps));
             system.windows[k].push_back(time_window(*system.sim, threads[k], system.steps));
@@ -118,7 +118,7 @@ void time_rounds(TimedSystem& system, const std::vector<int>& threads, int round
         }
         // What the host gave each thread count in this round, in the same order.
         for (std::size_t j = 0; j < threads.size(); ++j) {
-            const std::size_t k = forward ? j : threads.size() - 1 - j;
+            const std::size_t k = nth(j);
             system.arithmetic[k].push_back(host_arithmetic_rate(threads[k]));
             system.streaming[k].push_back(host_streaming_rate(system.sim->particles(), threads[k]));
         }
@@ -140,7 +140,7 @@ BenchRow make_row(const TimedSystem& system, const std::vector<int>& threads, st
         cpu.push_back(w.cpu);
         blocked += w.blocked;
         row.rolled_back += w.rolled_back;
-        seconds += w.seconds;
+        seconds += static_cast<double>(system.steps) / w.wall;
         rebuild_s += w.rebuild_s;
         plain_s += w.plain_s;
     }
@@ -317,8 +317,8 @@ std::vector<BenchRow> run_bench_suite(const BenchOptions& options, std::ostream&
         }
     };
     if (options.paper_row) {
-        TimedSystem system{"paper", &paper, steps_for(kPaperGrains),
-                           {},      {},     {}};  // the run continues
+        TimedSystem system{.name = "paper", .sim = &paper, .steps = steps_for(kPaperGrains)};
+        // (the run continues)
         Reference none;
         time_rounds(system, threads, rounds, none);
         emit(system, none, false);
@@ -331,7 +331,7 @@ std::vector<BenchRow> run_bench_suite(const BenchOptions& options, std::ostream&
         if (options.quick && size > 60000) continue;
         const std::int64_t tiles = std::max<std::int64_t>(1, size / kPaperGrains);
         Simulation sim = tile_along_axis(plug_flow, paper.params(), tiles, options.block_steps);
-        TimedSystem system{"tiled", &sim, steps_for(tiles * kPaperGrains), {}, {}, {}};
+        TimedSystem system{.name = "tiled", .sim = &sim, .steps = steps_for(tiles * kPaperGrains)};
         Reference ref;
         if (one_thread && tiles != kReferenceTiles) {
             if (!reference) {
