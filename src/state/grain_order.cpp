@@ -11,7 +11,7 @@ namespace {
 
 /// The positions k with order[k] != k, in increasing order. A slab sort between two
 /// rebuilds moves a few grains across slab edges: order is the identity but for short
-/// runs behind each of them (about 5 % of the positions in a flowing pipe).
+/// runs behind each of them (0.2-0.5 % of the positions in the bench's pipes).
 void moved_positions(std::span<const std::uint32_t> order, std::vector<std::uint32_t>& moved) {
     moved.clear();
     for (std::size_t k = 0; k < order.size(); ++k) {

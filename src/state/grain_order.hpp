@@ -25,7 +25,8 @@ struct ReorderScratch {
 /// the whole motion history) from index order[k] to index k. order is a permutation of
 /// [0, n_grains). Wall grains and ghosts are not touched (ghosts are rebuilt after a sort).
 /// Only the positions the order changes are read and written (time in proportion to
-/// them, after one scan of order): a rebuild's slab sort moves a few per cent of them.
+/// them, after one scan of order): a rebuild's slab sort changes well under 1 % of them
+/// (but nearly all when a grain crosses the seam x = L: docs/performance.md).
 void reorder_grains(Particles& p, std::span<const std::uint32_t> order, ReorderScratch& scratch);
 
 /// Index in the store of each grain id (ids are 0 .. n_grains - 1, a permutation).

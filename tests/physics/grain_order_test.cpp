@@ -70,23 +70,26 @@ std::vector<std::uint32_t> slab_crossings() {
     return order;
 }
 
+/// Every double array of the store, per particle then per grain, in the store's order.
+std::vector<const std::vector<double>*> real_arrays(Particles& p) {
+    std::vector<const std::vector<double>*> arrays;
+    auto keep = [&](auto& a) {
+        if constexpr (std::is_same_v<std::decay_t<decltype(a)>, std::vector<double>>)
+            arrays.push_back(&a);
+    };
+    p.for_each_particle_array(keep);
+    p.for_each_grain_array(keep);
+    return arrays;
+}
+
 void expect_reordered(const std::vector<std::uint32_t>& order, int threads) {
     omp_set_num_threads(threads);
     Particles before = labelled();
     Particles after = labelled();
     ReorderScratch scratch;
     reorder_grains(after, order, scratch);
-    std::vector<const std::vector<double>*> was, now;
-    before.for_each_particle_array([&](auto& a) { was.push_back(&a); });
-    before.for_each_grain_array([&](auto& a) {
-        if constexpr (std::is_same_v<std::decay_t<decltype(a)>, std::vector<double>>)
-            was.push_back(&a);
-    });
-    after.for_each_particle_array([&](auto& a) { now.push_back(&a); });
-    after.for_each_grain_array([&](auto& a) {
-        if constexpr (std::is_same_v<std::decay_t<decltype(a)>, std::vector<double>>)
-            now.push_back(&a);
-    });
+    const std::vector<const std::vector<double>*> was = real_arrays(before);
+    const std::vector<const std::vector<double>*> now = real_arrays(after);
     ASSERT_EQ(was.size(), now.size());
     for (std::size_t a = 0; a < was.size(); ++a) {
         for (std::size_t k = 0; k < kGrains; ++k) {
