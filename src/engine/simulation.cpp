@@ -59,9 +59,17 @@ namespace {
 struct Forecast {
     std::vector<double> x, y;
 };
-Forecast& forecast_scratch() {
-    thread_local Forecast f;
-    return f;
+
+/// A call's last step for the grains [b, e): corrects them only (the store then holds the
+/// corrected state observers read) and bounds the displacements of the positions the
+/// predictor will give them next.
+DisplacementBounds correct_only(const Integrator& integrator, Particles& p,
+                                const NeighborList& lists, std::size_t b, std::size_t e) {
+    thread_local Forecast next;
+    next.x.resize(e - b);
+    next.y.resize(e - b);
+    integrator.correct_range(p, b, e, next.x.data(), next.y.data());
+    return lists.displacement_since_rebuild(next.x.data(), next.y.data(), b, e);
 }
 }  // namespace
 
@@ -79,10 +87,10 @@ void Simulation::advance(std::int64_t steps, const FunctionRef<bool()>& stop) {
     std::int64_t k = 0;
     while (k < steps) {
         const bool last = k + 1 == steps || (stop && stop());
-        // The call's last step is a step of its own (it corrects only).
-        const std::size_t levels = last ? 0 : block_levels(steps - k - 1);
+        const std::size_t levels = last ? 0 : block_levels(steps - k);
         if (levels > 0) {
-            timed(stats_.block_s, [&] { step_block(levels); });
+            const bool closes = k + static_cast<std::int64_t>(levels) == steps;
+            timed(stats_.block_s, [&] { step_block(levels, closes); });
             k += static_cast<std::int64_t>(levels);
             continue;
         }
@@ -96,8 +104,9 @@ void Simulation::advance(std::int64_t steps, const FunctionRef<bool()>& stop) {
 std::size_t Simulation::block_levels(std::int64_t room) {
     const SlabPartition& sp = neighbors_.slabs();
     const std::size_t slabs = sp.count();
-    // The store must hold this step's prediction.
-    if (params_.block_steps < 2 || room < 2 || !predicted_ || !moves_known_) return 0;
+    // The bounds of this step's positions must be known (the store holds its prediction,
+    // or the corrected state of the step before when the block opens a call).
+    if (params_.block_steps < 2 || room < 2 || !moves_known_) return 0;
     // The slabs shared out among the threads; the most levels the shares allow.
     const bool parallel = particles_.n_grains >= kParallelMinElements && omp_get_max_threads() > 1;
     const std::size_t shares = parallel ? static_cast<std::size_t>(omp_get_max_threads()) : 1;
@@ -117,9 +126,13 @@ std::size_t Simulation::block_levels(std::int64_t room) {
     if (params_.forecast_blocks) levels = std::min(levels, holding);
     if (levels < 2) return 0;
     if (rebuild) {
-        // This step's rebuild, as update() would do it in step_once; the block then
-        // starts from the new lists, with no displacement since. The rebuild may have
-        // moved grains between slabs: the shares and the widest block again.
+        // This step's rebuild, as step_once would do it (every grain predicted first);
+        // the block then starts from the new lists, with no displacement since. The
+        // rebuild may have moved grains between slabs: the shares and the widest block again.
+        if (!predicted_) {
+            integrator_->predict(particles_);
+            predicted_ = true;
+        }
         neighbors_.rebuild(particles_);
         moves_ = DisplacementBounds{};
         snapshot_valid_ = false;  // the grains may have been reordered
@@ -129,11 +142,26 @@ std::size_t Simulation::block_levels(std::int64_t room) {
     return static_cast<std::size_t>(levels);
 }
 
-void Simulation::step_block(std::size_t levels) {
+void Simulation::step_block(std::size_t levels, bool closes_call) {
     Particles& p = particles_;
     const Integrator& integrator = *integrator_;
     const SlabPartition& sp = neighbors_.slabs();
     const std::size_t slabs = sp.count();
+    const std::span<const std::size_t> shares = balancer_.first();
+    auto predict_slab = [&](std::size_t s) {
+        integrator.predict_range(p, sp.grain_begin[s], sp.grain_begin[s + 1]);
+    };
+    // A block that opens a call starts from the corrected state, as step_once does: each
+    // slab is predicted just before the first contacts that read it. Those are C_0(s - 1),
+    // in the same shrinking tile, except for the first slab of each share, read by the
+    // tile of the share before: those are predicted here, before the tiles run.
+    const bool opens_call = !predicted_;
+    auto starts_share = [&](std::size_t s) {
+        return std::find(shares.begin(), shares.end(), s) != shares.end();
+    };
+    if (opens_call) {
+        for (const std::size_t s : shares) predict_slab(s);
+    }
     const bool save = !snapshot_valid_ || blocks_since_snapshot_ >= kBlocksPerSnapshot;
     if (save) {
         snapshot_.reserve_for(p);
@@ -147,19 +175,27 @@ void Simulation::step_block(std::size_t levels) {
     const SlabForceSum sum(p, neighbors_, params_.forces);
     auto task = [&](SlabTask kind, std::size_t s, std::size_t level) {
         if (kind == SlabTask::Contacts) {
+            const std::size_t next = s + 1 == slabs ? 0 : s + 1;
+            if (opens_call && level == 0 && !starts_share(next)) predict_slab(next);
             sum.contacts(s);
             return;
         }
         const std::size_t b = sp.grain_begin[s], e = sp.grain_begin[s + 1];
         sum.complete(s);
         if (save && level == 0) snapshot_.save(p, b, e);
+        DisplacementBounds& moved = level_moves_[level * slabs + s];
+        if (closes_call && level + 1 == levels) {
+            // The call's last step corrects only, its next positions forecast, as in
+            // step_once(true); no contacts read the ghosts after it.
+            moved = correct_only(integrator, p, neighbors_, b, e);
+            return;
+        }
         integrator.correct_and_predict_range(p, b, e);
-        level_moves_[level * slabs + s] =
-            neighbors_.displacement_since_rebuild(p.x.data() + b, p.y.data() + b, b, e);
+        moved = neighbors_.displacement_since_rebuild(p.x.data() + b, p.y.data() + b, b, e);
         if (s == 0) neighbors_.refresh_ghosts(p);  // the ghosts follow slab 0
     };
     const bool parallel = balancer_.shares() > 1;
-    sweep_wavefront(slabs, balancer_.first(), levels, parallel, task,
+    sweep_wavefront(slabs, shares, levels, parallel, task,
                     parallel ? balancer_.tile_seconds() : std::span<double>());
     if (parallel) balancer_.observe(sp, levels);
 
@@ -183,7 +219,8 @@ void Simulation::step_block(std::size_t levels) {
             step_ = snapshot_step_;
             ++stats_.rolled_back;
             stats_.rerun_steps += end - step_;
-            while (step_ < end) step_once(false);
+            predicted_ = true;  // the saved motion holds its step's prediction
+            while (step_ < end) step_once(closes_call && step_ + 1 == end);
             return;
         }
     }
@@ -191,6 +228,7 @@ void Simulation::step_block(std::size_t levels) {
         forecast_.observe(level_bounds(level), neighbors_.rebuilds());
     }
     moves_ = level_bounds(levels - 1);
+    predicted_ = !closes_call;
     step_ += static_cast<std::int64_t>(levels);
     snapshot_valid_ = true;
     ++blocks_since_snapshot_;
@@ -211,11 +249,7 @@ void Simulation::step_once(bool last) {
             neighbors_.displacement_since_rebuild(p.x.data() + b, p.y.data() + b, b, e);
     };
     auto correct = [&](std::size_t s, std::size_t b, std::size_t e) {
-        Forecast& next = forecast_scratch();
-        next.x.resize(e - b);
-        next.y.resize(e - b);
-        integrator.correct_range(p, b, e, next.x.data(), next.y.data());
-        slab_moves_[s] = neighbors_.displacement_since_rebuild(next.x.data(), next.y.data(), b, e);
+        slab_moves_[s] = correct_only(integrator, p, neighbors_, b, e);
     };
     const SlabHook finish = last ? SlabHook(correct) : SlabHook(correct_and_predict);
     // Each slab predicted just ahead of the first contacts that read it; the ghosts follow

@@ -20,8 +20,9 @@
 // block's positions tell: a block is run when the lists are forecast to hold for all of
 // its steps (neighbor/stale_forecast.hpp). The motion is saved as a block goes, at the
 // start of every few blocks in a row, and if a step of a block would have rebuilt after
-// all, the motion is put back and the steps since the save rerun one by one. The bits are
-// those of the plain loop either way.
+// all, the motion is put back and the steps since the save rerun one by one. A block may
+// open a call (predicting each slab just before the first contacts that read it) and
+// close it (its last step corrects only). The bits are those of the plain loop either way.
 // Observation, output and scheduling live outside (run/run_driver.cpp).
 #pragma once
 
@@ -121,7 +122,9 @@ class Simulation {
     /// the new lists).
     std::size_t block_levels(std::int64_t room);
     /// Runs `levels` steps as one wavefront block, or step by step if one needs a rebuild.
-    void step_block(std::size_t levels);
+    /// The block opens the call when the store holds the corrected state (it predicts
+    /// slab by slab first) and closes it when closes_call (its last step corrects only).
+    void step_block(std::size_t levels, bool closes_call);
 
     std::unique_ptr<Integrator> integrator_;
     std::int64_t step_ = 0;

@@ -190,7 +190,7 @@ TEST_P(StepSweep, GivesTheBitsOfThePlainLoop) {
             EXPECT_GE(w.blocks, 5) << name;
             // Its time split: blocks, the call's own steps, rebuilds, each counted once.
             EXPECT_GT(w.block_s, 0.0) << name;
-            EXPECT_GT(w.single_s, 0.0) << name << ": the call's last step runs on its own";
+            EXPECT_GT(w.single_s, 0.0) << name << ": the first step runs on its own";
             EXPECT_GT(w.rebuild_s, 0.0) << name;
             if (!c.forecast_blocks) {
                 EXPECT_GE(w.rolled_back, 5) << name;
@@ -237,6 +237,34 @@ TEST(StepSweepStop, EndsTheCallAfterTheStepAsked) {
     single.advance(50);
     EXPECT_EQ(stopped.step_count(), at + 50);
     EXPECT_EQ(first_difference(stopped.particles(), single.particles()), -1);
+}
+
+TEST(StepSweepCalls, OpenAndCloseInsideBlocks) {
+    // Grains at rest (gravity alone moves them a micrometre in 100 steps): the lists hold
+    // for every step, so after the first call (whose first step knows no bounds yet) every
+    // step of a call runs in a wavefront block, its first step (predicting slab by slab)
+    // and its last (correcting only) included, with the bits of single steps.
+    SweepSystem s = make_setup(IntegratorKind::Gear, 140, true);
+    for (std::size_t i = 0; i < s.initial.n_grains; ++i) s.initial.vx[i] = s.initial.vy[i] = 0.0;
+    const int saved = omp_get_max_threads();
+    for (const int threads : {1, 2}) {
+        omp_set_num_threads(threads);
+        Simulation calls(s.initial, s.params), single(s.initial, s.params);
+        calls.advance(20);
+        for (int call = 0; call < 3; ++call) {
+            const SweepStats before = calls.sweep_stats();
+            calls.advance(40);
+            const SweepStats& after = calls.sweep_stats();
+            EXPECT_EQ(after.blocked_steps - before.blocked_steps, 40)
+                << threads << " thread(s), call " << call;
+            EXPECT_EQ(after.single_s, before.single_s) << "no step of the call ran on its own";
+        }
+        EXPECT_EQ(calls.neighbors().rebuilds(), 1) << "the lists should have held throughout";
+        for (int k = 0; k < 140; ++k) single.step();
+        EXPECT_EQ(first_difference(calls.particles(), single.particles()), -1)
+            << threads << " thread(s)";
+    }
+    omp_set_num_threads(saved);
 }
 
 INSTANTIATE_TEST_SUITE_P(
