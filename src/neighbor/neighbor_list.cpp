@@ -14,11 +14,19 @@ namespace granpipe {
 NeighborList::NeighborList(double length_m, double skin_m, double max_radius_m)
     : length_(length_m), skin_(skin_m), reach_(2.0 * max_radius_m + skin_m) {}
 
+double NeighborList::overhang_allowance(std::size_t n_grains) const {
+    const std::size_t slabs = slab_count(n_grains, length_, reach_, grains_per_slab_);
+    if (slabs < 2) return 0.0;  // nothing to save: one slab is never reordered
+    return 0.5 * (length_ / static_cast<double>(slabs) - reach_);
+}
+
 void NeighborList::setup_walls(Particles& p) {
     wall_grid_valid_ = false;
+    wall_overhang_ = overhang_allowance(p.n_grains);
+    // Wall images across the seam for the grain ghosts' and the overhanging grains' reach.
     std::vector<std::uint32_t> near_seam;
     for (std::size_t w = p.n_grains; w < p.n_local(); ++w) {
-        if (p.x[w] < reach_) near_seam.push_back(static_cast<std::uint32_t>(w));
+        if (p.x[w] < reach_ + wall_overhang_) near_seam.push_back(static_cast<std::uint32_t>(w));
     }
     p.resize_ghosts(near_seam.size(), 0);
     for (std::size_t k = 0; k < near_seam.size(); ++k) {
@@ -77,9 +85,21 @@ bool NeighborList::update(Particles& p, const DisplacementBounds* known) {
 }
 
 void NeighborList::wrap_grains(Particles& p) const {
+    // Grains past x = L stay in the last slab while they overhang by less than the
+    // allowance; once one is past it, all of them are wrapped at once.
+    const double overhang = std::min(wall_overhang_, overhang_allowance(p.n_grains));
+    std::atomic<bool> beyond{false};
+    if (overhang > 0.0) {
+        parallel_range(p.n_grains, [&](std::size_t b, std::size_t e) {
+            bool any = false;
+            for (std::size_t i = b; i < e; ++i) any |= p.x[i] >= length_ + overhang;
+            if (any) beyond.store(true, std::memory_order_relaxed);
+        });
+    }
+    const double upper = beyond.load() ? length_ : length_ + overhang;
     parallel_range(p.n_grains, [&](std::size_t b, std::size_t e) {
         for (std::size_t i = b; i < e; ++i) {
-            if (p.x[i] >= 0.0 && p.x[i] < length_) continue;
+            if (p.x[i] >= 0.0 && p.x[i] < upper) continue;
             const double turns = std::floor(p.x[i] / length_);
             p.x[i] -= turns * length_;
             if (p.x[i] >= length_) p.x[i] -= length_;  // round-off at the upper edge
@@ -98,13 +118,17 @@ void NeighborList::save_reference(const Particles& p) {
     });
 }
 
-void NeighborList::make_grain_ghosts(Particles& p) const {
+void NeighborList::make_grain_ghosts(Particles& p) {
+    // Ghosts of the grains within reach of x = 0, and of the overhanging grains' reach.
+    double beyond = 0.0;
+    for (std::size_t i = 0; i < p.n_grains; ++i) beyond = std::max(beyond, p.x[i] - length_);
+    ghost_reach_ = reach_ + beyond;
     std::size_t count = 0;
-    for (std::size_t i = 0; i < p.n_grains; ++i) count += p.x[i] < reach_ ? 1 : 0;
+    for (std::size_t i = 0; i < p.n_grains; ++i) count += p.x[i] < ghost_reach_ ? 1 : 0;
     p.resize_ghosts(p.n_wall_ghosts, count);
     std::size_t g = p.grain_ghost_begin();
     for (std::size_t i = 0; i < p.n_grains; ++i) {
-        if (p.x[i] >= reach_) continue;
+        if (p.x[i] >= ghost_reach_) continue;
         p.ghost_owner[g] = static_cast<std::uint32_t>(i);
         p.radius[g] = p.radius[i];
         p.mass[g] = p.mass[i];
@@ -249,12 +273,13 @@ void NeighborList::build_lists(const Particles& p) {
     const CellGrid::Range walls{grains_end, walls_end}, wall_ghosts{walls_end, wall_ghosts_end};
     {
         const auto [y_lo, y_hi] = y_extent(p, grains, grain_ghosts);
-        grid_.build(p.x, p.y, grains, grain_ghosts, -reach_, length_ + reach_, y_lo, y_hi, reach_);
+        grid_.build(p.x, p.y, grains, grain_ghosts, -reach_, length_ + ghost_reach_, y_lo, y_hi,
+                    reach_);
     }
     if (!wall_grid_valid_ || wall_grid_key_ != std::pair{walls_end, wall_ghosts_end}) {
         const auto [y_lo, y_hi] = y_extent(p, walls, wall_ghosts);
-        wall_grid_.build(p.x, p.y, walls, wall_ghosts, -reach_, length_ + reach_, y_lo, y_hi,
-                         reach_);
+        wall_grid_.build(p.x, p.y, walls, wall_ghosts, -reach_, length_ + reach_ + wall_overhang_,
+                         y_lo, y_hi, reach_);
         wall_grid_key_ = {walls_end, wall_ghosts_end};
         wall_grid_valid_ = true;
     }

@@ -6,6 +6,12 @@
 // closer than r_i + r_j + skin, each exactly once:
 //   grain pairs: owned grain i with owned grain j > i, or with any grain ghost;
 //   wall pairs:  owned grain with wall grain or wall ghost; grain ghost with wall grain.
+// With several slabs, a grain that crossed x = L is not wrapped at once: wrapped, it would
+// move from the last slab to the first, and every grain between would move up one place
+// in the store (the reorder would then move nearly all of them). It stays in the last
+// slab, at x in [L, L + seam_overhang()), until one grain is past the allowance; then all
+// of them are wrapped together. The ghosts then cover x < reach + the deepest overhang,
+// and the wall images the allowance (half a slab less reach: ghosts stay in slab 0).
 // Between rebuilds, ghosts follow their originals and the lists stay valid while the
 // grains' displacements since the rebuild stay within the bounds of
 // neighbor/displacement_bounds.hpp (relative to the walls and to each other).
@@ -80,17 +86,23 @@ class NeighborList {
     double rebuild_seconds() const { return rebuild_seconds_; }
     void set_rebuilds(std::int64_t n) { rebuilds_ = n; }
     double reach() const { return reach_; }
+    /// How far past x = L a grain may stay unwrapped, in the last slab (0 for one slab).
+    double seam_overhang() const { return wall_overhang_; }
     double skin() const { return skin_; }
 
   private:
     bool needs_rebuild(const Particles& p) const;
     void wrap_grains(Particles& p) const;
-    void make_grain_ghosts(Particles& p) const;
+    void make_grain_ghosts(Particles& p);
+    /// How far past x = L a grain may stay in the last slab (0 for one slab).
+    double overhang_allowance(std::size_t n_grains) const;
     void sort_into_slabs(Particles& p);
     void build_lists(const Particles& p);
     void save_reference(const Particles& p);  // x_ref_, y_ref_ = the grains' positions
 
     double length_, skin_, reach_;
+    double wall_overhang_ = 0.0;  // the allowance the wall images cover (setup_walls)
+    double ghost_reach_ = 0.0;    // grain ghosts are made of the grains with x below this
     PairList grain_pairs_, wall_pairs_;
     std::size_t grains_per_slab_ = kGrainsPerSlab;
     double slab_width_ = 0.0;               // set by sort_into_slabs

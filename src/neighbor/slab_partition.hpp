@@ -68,7 +68,8 @@ std::size_t first_slab_of_share(const SlabPartition& sp, std::size_t t, std::siz
 std::size_t slab_count(std::size_t n_grains, double length_m, double reach_m,
                        std::size_t grains_per_slab);
 
-/// The slab of a wrapped position x in [0, L).
+/// The slab of a position x in [0, L + overhang): past L, the last
+/// (neighbor/neighbor_list.hpp).
 inline std::size_t slab_of(double x, double width_m, std::size_t slabs) {
     const auto s = static_cast<std::size_t>(x / width_m);
     return s < slabs ? s : slabs - 1;

@@ -26,7 +26,8 @@ struct ReorderScratch {
 /// [0, n_grains). Wall grains and ghosts are not touched (ghosts are rebuilt after a sort).
 /// Only the positions the order changes are read and written (time in proportion to
 /// them, after one scan of order): a rebuild's slab sort changes well under 1 % of them
-/// (but nearly all when a grain crosses the seam x = L: docs/performance.md).
+/// (nearly all only when the grains past the seam x = L are wrapped together, rarely:
+/// neighbor/neighbor_list.hpp).
 void reorder_grains(Particles& p, std::span<const std::uint32_t> order, ReorderScratch& scratch);
 
 /// Index in the store of each grain id (ids are 0 .. n_grains - 1, a permutation).

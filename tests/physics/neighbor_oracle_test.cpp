@@ -187,6 +187,50 @@ TEST(NeighborOracle, ListsMatchBruteForceAlongARun) {
     }
 }
 
+TEST(NeighborOracle, ListsMatchBruteForceWithGrainsPastTheSeam) {
+    // Several slabs (20 grains each): a grain that crosses x = L stays in the last slab,
+    // unwrapped, while it overhangs by less than the allowance; once one is past it, all of
+    // them are wrapped at once (neighbor/neighbor_list.hpp). The lists must stay the
+    // oracle's, the overhang within the allowance at every rebuild.
+    SimulationParams params = pipe_params(9.81 * 40);
+    params.grains_per_slab = 20;
+    Simulation sim(dense_pipe(9, Radii::Poly, 0.01 * kR, 100), params);
+    const NeighborList& lists = sim.neighbors();
+    ASSERT_GE(lists.slabs().count(), 4u);
+    ASSERT_GT(lists.seam_overhang(), lists.reach());
+    const Particles& p = sim.particles();
+    std::vector<std::int64_t> image_of(p.n_grains, 0);  // by id
+    double deepest = 0.0;
+    int batch_wraps = 0;
+    std::int64_t rebuilds = lists.rebuilds();
+    for (int n = 0; n < 4000; ++n) {
+        sim.step();
+        if (lists.rebuilds() != rebuilds) {
+            rebuilds = lists.rebuilds();
+            double beyond = 0.0;
+            int wrapped = 0;
+            for (std::size_t i = 0; i < p.n_grains; ++i) {
+                beyond = std::max(beyond, lists.x_ref()[i] - kLength);
+                wrapped += p.image[i] > image_of[p.id[i]] ? 1 : 0;
+                image_of[p.id[i]] = p.image[i];
+            }
+            EXPECT_LT(beyond, lists.seam_overhang()) << "step " << n;
+            deepest = std::max(deepest, beyond);
+            batch_wraps += wrapped >= 2 ? 1 : 0;
+        }
+        if (n % 2 != 0) continue;
+        bool ok = true;
+        compare(sim, "run past the seam", &ok);
+        if (!ok) break;
+    }
+    std::printf(
+        "[neighbours past the seam] rebuilds %lld, deepest overhang %.4f m of %.4f m, "
+        "%d rebuilds wrapping several grains at once\n",
+        static_cast<long long>(lists.rebuilds()), deepest, lists.seam_overhang(), batch_wraps);
+    EXPECT_GT(deepest, lists.reach()) << "grains should have stayed well past the seam";
+    EXPECT_GE(batch_wraps, 1) << "the overhanging grains should have been wrapped together";
+}
+
 TEST(NeighborOracle, ForcesAreInvariantUnderAxialShift) {
     for (Radii radii : {Radii::Mono, Radii::Poly}) {
         const Particles base = dense_pipe(5, radii, 0.2 * kR);
