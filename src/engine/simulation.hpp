@@ -116,7 +116,8 @@ class Simulation {
     NeighborList neighbors_;
 
     void step_once(bool last);
-    /// Steps the next wavefront block may take, at most `room` (0: no block; a block may
+    /// Steps the next wavefront block may take, at most `room` and not room - 1 when it can be
+    /// shorter (the call's last step is not left on its own) (0: no block; a block may
     /// be as short as 2 steps before a rebuild, in a system wide enough for kMinBlockSteps). When
     /// this step needs a rebuild, it rebuilds (the block, or the plain step then taken, starts from
     /// the new lists).

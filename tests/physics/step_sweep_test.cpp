@@ -243,8 +243,9 @@ TEST(StepSweepCalls, OpenAndCloseInsideBlocks) {
     // Grains at rest (gravity alone moves them a micrometre in 100 steps): the lists hold
     // for every step, so after the first call (whose first step knows no bounds yet) every
     // step of a call runs in a wavefront block, its first step (predicting slab by slab)
-    // and its last (correcting only) included, with the bits of single steps.
-    SweepSystem s = make_setup(IntegratorKind::Gear, 140, true);
+    // and its last (correcting only) included, with the bits of single steps. 60 slabs:
+    // even the least share a slow thread keeps (ShareBalancer) is wide enough for blocks.
+    SweepSystem s = make_setup(IntegratorKind::Gear, 70, true);
     for (std::size_t i = 0; i < s.initial.n_grains; ++i) s.initial.vx[i] = s.initial.vy[i] = 0.0;
     const int saved = omp_get_max_threads();
     for (const int threads : {1, 2}) {
