@@ -40,6 +40,7 @@ void Simulation::reinitialise() {
     moves_known_ = false;
     neighbors_.setup_walls(particles_);  // walls may have been edited too
     neighbors_.rebuild(particles_);
+    particles_.prefer_huge_pages();  // the store now holds its ghosts too
     compute_forces(particles_, neighbors_, params_.forces);
     wall_forces_zero_ = true;
     integrator_->initialise(particles_);

@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "state/huge_pages.hpp"
+
 namespace granpipe {
 
 struct PairList {
@@ -22,6 +24,8 @@ struct PairList {
         if (n > i.capacity()) {
             i.reserve(n + n / 8);
             j.reserve(n + n / 8);
+            prefer_huge_pages(i);
+            prefer_huge_pages(j);
         }
         i.resize(n);
         j.resize(n);

@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "state/huge_pages.hpp"
 #include "state/particles.hpp"
 
 namespace granpipe {
@@ -21,6 +22,10 @@ class MotionSnapshot {
         std::size_t arrays = 0;
         p.for_each_motion_array([&](const std::vector<double>&) { ++arrays; });
         grains_ = p.n_grains;
+        if (data_.capacity() < arrays * grains_) {
+            data_.reserve(arrays * grains_);
+            prefer_huge_pages(data_);
+        }
         data_.resize(arrays * grains_);
     }
     /// Saves the motion of the grains [b, e). The copy bypasses the caches (streaming

@@ -1,5 +1,7 @@
 #include "state/particles.hpp"
 
+#include "state/huge_pages.hpp"
+
 namespace granpipe {
 
 void Particles::resize(std::size_t grains, std::size_t walls) {
@@ -17,6 +19,13 @@ void Particles::resize_ghosts(std::size_t wall_ghosts, std::size_t grain_ghosts)
     n_grain_ghosts = grain_ghosts;
     for_each_particle_array([&](auto& a) { a.resize(n_total()); });
     ghost_owner.resize(n_total());
+}
+
+void Particles::prefer_huge_pages() {
+    auto advise = [](const auto& a) { granpipe::prefer_huge_pages(a); };
+    for_each_particle_array(advise);
+    for_each_grain_array(advise);
+    advise(ghost_owner);
 }
 
 }  // namespace granpipe

@@ -86,6 +86,9 @@ struct Particles {
     void resize(std::size_t grains, std::size_t walls);
     /// Sets the number of ghost slots after the local particles (capacity is reused).
     void resize_ghosts(std::size_t wall_ghosts, std::size_t grain_ghosts);
+    /// Asks for huge pages under every array (state/huge_pages.hpp): the store of a
+    /// simulation, once it holds its particles.
+    void prefer_huge_pages();
 
   private:
     /// The one list of the motion arrays, for a store or a const store.

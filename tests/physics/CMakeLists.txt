@@ -4,7 +4,8 @@
 # numbers measured. Helpers: support/*.hpp (header-only).
 set(physics_unit_tests free_fall collision rolling contact_law conservation
     integrator_order neighbor_oracle geometry determinism slab_partition
-    displacement_bounds step_sweep wavefront share_balancer counting_sort grain_order)
+    displacement_bounds step_sweep wavefront share_balancer counting_sort grain_order
+    huge_pages)
 foreach(t ${physics_unit_tests})
   granpipe_test(physics_${t}_test SOURCES ${t}_test.cpp LIBS granpipe_engine fmt::fmt LABELS unit)
 endforeach()
