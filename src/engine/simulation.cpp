@@ -125,8 +125,6 @@ std::size_t Simulation::block_levels(std::int64_t room) {
     std::int64_t levels =
         std::min<std::int64_t>({static_cast<std::int64_t>(params_.block_steps), room, widest});
     if (params_.forecast_blocks) levels = std::min(levels, holding);
-    // One step short, so as not to leave the call a last step on its own.
-    if (levels == room - 1 && levels > 2) --levels;
     if (levels < 2) return 0;
     if (rebuild) {
         // This step's rebuild, as step_once would do it (every grain predicted first);
@@ -140,9 +138,10 @@ std::size_t Simulation::block_levels(std::int64_t room) {
         moves_ = DisplacementBounds{};
         snapshot_valid_ = false;  // the grains may have been reordered
         levels = std::min(levels, share_out());
-        if (levels == room - 1 && levels > 2) --levels;
         if (levels < 2) return 0;  // the step runs on its own, on the new lists
     }
+    // One step shorter rather than leave the call's last step on its own.
+    if (levels == room - 1 && levels > 2) --levels;
     return static_cast<std::size_t>(levels);
 }
 

@@ -120,14 +120,19 @@ void NeighborList::save_reference(const Particles& p) {
 
 void NeighborList::make_grain_ghosts(Particles& p) {
     // Ghosts of the grains within reach of x = 0, and of the overhanging grains' reach.
+    // The grains are sorted into slabs (key_start_): the overhanging ones are all in the
+    // last slab, and the ghosts' originals all in slab 0 (ghost_reach_ is below the slab
+    // width: overhang_allowance), so only the two ends of the ring are read.
+    const std::size_t first_end = key_start_[2], last_begin = key_start_[key_start_.size() - 3];
     double beyond = 0.0;
-    for (std::size_t i = 0; i < p.n_grains; ++i) beyond = std::max(beyond, p.x[i] - length_);
+    for (std::size_t i = last_begin; i < p.n_grains; ++i)
+        beyond = std::max(beyond, p.x[i] - length_);
     ghost_reach_ = reach_ + beyond;
     std::size_t count = 0;
-    for (std::size_t i = 0; i < p.n_grains; ++i) count += p.x[i] < ghost_reach_ ? 1 : 0;
+    for (std::size_t i = 0; i < first_end; ++i) count += p.x[i] < ghost_reach_ ? 1 : 0;
     p.resize_ghosts(p.n_wall_ghosts, count);
     std::size_t g = p.grain_ghost_begin();
-    for (std::size_t i = 0; i < p.n_grains; ++i) {
+    for (std::size_t i = 0; i < first_end; ++i) {
         if (p.x[i] >= ghost_reach_) continue;
         p.ghost_owner[g] = static_cast<std::uint32_t>(i);
         p.radius[g] = p.radius[i];
