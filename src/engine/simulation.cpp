@@ -198,9 +198,10 @@ void Simulation::step_block(std::size_t levels, bool closes_call) {
         if (s == 0) neighbors_.refresh_ghosts(p);  // the ghosts follow slab 0
     };
     const bool parallel = balancer_.shares() > 1;
+    const bool balance = parallel && params_.balance_shares;
     sweep_wavefront(slabs, shares, levels, parallel, task,
-                    parallel ? balancer_.tile_seconds() : std::span<double>());
-    if (parallel) balancer_.observe(sp, levels);
+                    balance ? balancer_.tile_seconds() : std::span<double>());
+    if (balance) balancer_.observe(sp, levels);
 
     // Level t's bounds, merged into its first entry, are those of the positions of step
     // n + t + 1; the lists must hold for the steps n + 1 .. n + levels - 1 the block ran

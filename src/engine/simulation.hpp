@@ -57,6 +57,10 @@ struct SimulationParams {
     /// Block only when the lists are forecast to hold for the whole block (true), or
     /// always (false: tests, to exercise the fallback at every rebuild).
     bool forecast_blocks = true;
+    /// Share the ring among the threads by their measured speeds (true), or in equal
+    /// parts (false: a schedule that does not depend on timing, for tests that count
+    /// blocks and fallbacks). Speed only: either gives the same bits.
+    bool balance_shares = true;
 };
 
 /// What the wavefront did so far (Simulation::sweep_stats).

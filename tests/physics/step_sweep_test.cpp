@@ -35,8 +35,11 @@ struct SweepSystem {
     SimulationParams params;
 };
 
+/// The threads' shares are equal unless `balanced`: the balancer follows measured
+/// speeds, so with it the schedule (how many blocks, how many fall back) depends on the
+/// machine's load. The bits never do.
 SweepSystem make_setup(IntegratorKind integrator, std::size_t grains_per_slab,
-                       bool forecast_blocks = true) {
+                       bool forecast_blocks = true, bool balanced = false) {
     SweepSystem s;
     s.config.grains.count = 4200;
     s.config.pipe.length_m = 6.66 * 7;
@@ -56,6 +59,7 @@ SweepSystem make_setup(IntegratorKind integrator, std::size_t grains_per_slab,
     s.params.integrator = integrator;
     s.params.grains_per_slab = grains_per_slab;
     s.params.forecast_blocks = forecast_blocks;
+    s.params.balance_shares = balanced;
     return s;
 }
 
@@ -143,6 +147,7 @@ struct Case {
     std::size_t grains_per_slab;
     int threads;
     bool forecast_blocks = true;  // false: wavefront blocks regardless, rolled back often
+    bool balanced = false;        // shares by measured speed: only the bits are asserted
 };
 
 class StepSweep : public ::testing::TestWithParam<Case> {};
@@ -151,7 +156,8 @@ TEST_P(StepSweep, GivesTheBitsOfThePlainLoop) {
     const Case c = GetParam();
     const int saved = omp_get_max_threads();
     omp_set_num_threads(c.threads);
-    const SweepSystem s = make_setup(c.integrator, c.grains_per_slab, c.forecast_blocks);
+    const SweepSystem s =
+        make_setup(c.integrator, c.grains_per_slab, c.forecast_blocks, c.balanced);
 
     PlainLoop plain(s);
     std::int64_t reorders = 0, seam_contacts = 0;
@@ -185,7 +191,7 @@ TEST_P(StepSweep, GivesTheBitsOfThePlainLoop) {
                     name.c_str(), static_cast<long long>(w.blocks),
                     static_cast<long long>(w.blocked_steps), static_cast<long long>(w.rolled_back),
                     static_cast<long long>(w.rerun_steps));
-        if (plain.lists.slabs().count() > 1 && g.front() == kSteps) {
+        if (plain.lists.slabs().count() > 1 && g.front() == kSteps && !c.balanced) {
             // One long call: the wavefront must have run, and (blocks forced) fallen back.
             EXPECT_GE(w.blocks, 5) << name;
             // Its time split: blocks, the call's own steps, rebuilds, each counted once.
@@ -243,8 +249,8 @@ TEST(StepSweepCalls, OpenAndCloseInsideBlocks) {
     // Grains at rest (gravity alone moves them a micrometre in 100 steps): the lists hold
     // for every step, so after the first call (whose first step knows no bounds yet) every
     // step of a call runs in a wavefront block, its first step (predicting slab by slab)
-    // and its last (correcting only) included, with the bits of single steps. 60 slabs:
-    // even the least share a slow thread keeps (ShareBalancer) is wide enough for blocks.
+    // and its last (correcting only) included, with the bits of single steps. Equal
+    // shares (make_setup), so that the count does not depend on the threads' speeds.
     SweepSystem s = make_setup(IntegratorKind::Gear, 70, true);
     for (std::size_t i = 0; i < s.initial.n_grains; ++i) s.initial.vx[i] = s.initial.vy[i] = 0.0;
     const int saved = omp_get_max_threads();
@@ -274,6 +280,7 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{IntegratorKind::Gear, 140, 1},                   // 30 slabs
                       Case{IntegratorKind::Gear, 140, 2}, Case{IntegratorKind::Gear, 140, 1, false},
                       Case{IntegratorKind::Gear, 140, 3, false},
+                      Case{IntegratorKind::Gear, 140, 2, false, true},
                       Case{IntegratorKind::VelocityVerlet, std::size_t{1} << 30, 1},
                       Case{IntegratorKind::VelocityVerlet, 140, 2}),
     [](const ::testing::TestParamInfo<Case>& param_info) {
@@ -281,7 +288,8 @@ INSTANTIATE_TEST_SUITE_P(
                                                                                : "Verlet") +
                (param_info.param.grains_per_slab > 100000 ? "OneSlab" : "ThirtySlabs") +
                std::to_string(param_info.param.threads) + "Threads" +
-               (param_info.param.forecast_blocks ? "" : "BlocksForced");
+               (param_info.param.forecast_blocks ? "" : "BlocksForced") +
+               (param_info.param.balanced ? "Balanced" : "");
     });
 
 }  // namespace
