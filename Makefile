@@ -11,7 +11,7 @@ EXTRA_PACKAGES ?=
 # Debian 12 packages the build needs (see README.md, "Dependencies").
 DEB_PACKAGES := g++ cmake make pkg-config libtomlplusplus-dev libcli11-dev libfmt-dev \
   nlohmann-json3-dev libcairo2-dev libplplot-dev plplot-driver-cairo libfftw3-dev \
-  libgsl-dev libgtest-dev libgmock-dev libbenchmark-dev ffmpeg
+  libgsl-dev libgtest-dev libgmock-dev libbenchmark-dev ffmpeg zlib1g-dev python3-vtk9
 
 .PHONY: all deps build run test asan validate bench bench-lammps reproduce format clean
 
