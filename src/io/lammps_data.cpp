@@ -5,8 +5,10 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <optional>
@@ -278,10 +280,36 @@ void write_lammps_data(const std::filesystem::path& path, const LammpsData& data
     file.commit();
 }
 
+namespace {
+
+/// The lowest edge of a disc at `centre` with `radius`, below the centre even when the
+/// radius is lost in rounding.
+double edge_below(double centre, double radius) {
+    const double edge = centre - radius;
+    return edge < centre ? edge : std::nextafter(centre, -std::numeric_limits<double>::infinity());
+}
+
+double edge_above(double centre, double radius) {
+    const double edge = centre + radius;
+    return edge > centre ? edge : std::nextafter(centre, std::numeric_limits<double>::infinity());
+}
+
+}  // namespace
+
+LammpsBox enclose_particles(LammpsBox box, const ParticleTable& particles) {
+    for (const ParticleRecord& p : particles) {
+        box.ylo = std::min(box.ylo, edge_below(p.y, p.radius));
+        box.yhi = std::max(box.yhi, edge_above(p.y, p.radius));
+        box.zlo = std::min(box.zlo, edge_below(0.0, p.radius));
+        box.zhi = std::max(box.zhi, edge_above(0.0, p.radius));
+    }
+    return box;
+}
+
 LammpsData make_lammps_data(const ParticleTable& particles, const LammpsBox& box,
                             double default_density_kg_m3, int grain_type, int wall_type) {
     LammpsData data;
-    data.box = box;
+    data.box = enclose_particles(box, particles);
     data.particles = particles;
     data.ids.resize(particles.size());
     std::iota(data.ids.begin(), data.ids.end(), std::int64_t{1});

@@ -58,9 +58,17 @@ void write_lammps_data(const std::filesystem::path& path, const LammpsData& data
 /// The same text to a stream.
 void write_lammps_data(std::ostream& out, const LammpsData& data);
 
+/// `box` grown in y and z, where needed, until every particle lies inside it with its
+/// radius: ylo <= y - r, y + r <= yhi, zlo <= -r, r <= zhi (z = 0), and each centre
+/// strictly inside. LAMMPS drops the atoms outside a fixed (non-periodic) boundary, so
+/// a box through the wall grains' centres loses half of them. x is the periodic axis and
+/// is left as it is.
+LammpsBox enclose_particles(LammpsBox box, const ParticleTable& particles);
+
 /// Wraps a ParticleTable for writing: ids 1..n in table order, type `grain_type` for
 /// mobile grains and `wall_type` for fixed ones; particles with density 0 get
-/// `default_density_kg_m3` (the scenario's grains.density_kg_m3).
+/// `default_density_kg_m3` (the scenario's grains.density_kg_m3). The box is `box`
+/// grown by enclose_particles().
 LammpsData make_lammps_data(const ParticleTable& particles, const LammpsBox& box,
                             double default_density_kg_m3, int grain_type = 1, int wall_type = 2);
 

@@ -13,6 +13,7 @@
 #include <utility>
 
 #include "core/error.hpp"
+#include "io/lammps_data.hpp"
 #include "io/number_text.hpp"
 #include "io/text_location.hpp"
 
@@ -209,12 +210,16 @@ void LammpsDumpWriter::write_frame(std::int64_t step, const ParticleTable& parti
             fmt::format("LammpsDumpWriter: step {} does not follow step {}", step, *last_step_));
 
     const double h = half_thickness(particles, box_ylo, box_yhi);
+    // LAMMPS' read_dump drops atoms outside the fixed y bounds: grow them to enclose
+    // every particle with its radius.
+    const LammpsBox box =
+        enclose_particles(LammpsBox{box_xlo, box_xhi, box_ylo, box_yhi, -h, h}, particles);
     std::string text = fmt::format(
         "ITEM: TIMESTEP\n{}\nITEM: NUMBER OF ATOMS\n{}\nITEM: BOX BOUNDS pp ff pp\n{} {}\n{} "
         "{}\n{} {}\n{}\n",
-        step, particles.size(), format_double(box_xlo), format_double(box_xhi),
-        format_double(box_ylo), format_double(box_yhi), format_double(-h), format_double(h),
-        kAtomsHeader);
+        step, particles.size(), format_double(box.xlo), format_double(box.xhi),
+        format_double(box.ylo), format_double(box.yhi), format_double(box.zlo),
+        format_double(box.zhi), kAtomsHeader);
     text.reserve(text.size() + particles.size() * 160);
     for (std::size_t i = 0; i < particles.size(); ++i) {
         const auto& p = particles[i];

@@ -43,7 +43,9 @@ class LammpsDumpWriter {
     explicit LammpsDumpWriter(std::filesystem::path file);
 
     /// Appends one frame. `ids[i]` is the granpipe id of `particles[i]` (written as
-    /// ids[i] + 1); an empty span means ids 0..n-1 in table order. Box bounds in m.
+    /// ids[i] + 1); an empty span means ids 0..n-1 in table order. Box bounds in m;
+    /// x is periodic, y is widened where needed so that every particle lies inside with
+    /// its radius (enclose_particles), as LAMMPS' read_dump requires of fixed bounds.
     /// Throws std::invalid_argument if ids has another size or step does not exceed the
     /// previous frame's; std::logic_error after finish(); std::system_error on a write
     /// failure.

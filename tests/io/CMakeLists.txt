@@ -5,3 +5,4 @@ granpipe_test(io_lammps_data_test SOURCES lammps_data_test.cpp LIBS granpipe_io 
 granpipe_test(io_csv_table_test SOURCES csv_table_test.cpp LIBS granpipe_io LABELS unit)
 granpipe_test(io_vtk_trajectory_test SOURCES vtk_trajectory_test.cpp LIBS granpipe_io LABELS unit)
 granpipe_test(io_lammps_dump_test SOURCES lammps_dump_test.cpp LIBS granpipe_io LABELS unit)
+granpipe_test(io_lammps_data_writer_test SOURCES lammps_data_writer_test.cpp LIBS granpipe_io LABELS unit)

@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "support/input_error_util.hpp"
+#include "support/pipe_table.hpp"
 
 namespace granpipe {
 namespace {
@@ -70,7 +71,7 @@ TEST(LammpsDump, WritesTheStandardLayout) {
     writer.finish();
     EXPECT_EQ(read_file(dir.path() / "run.dump"),
               "ITEM: TIMESTEP\n100\nITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS pp ff pp\n"
-              "0 6.66\n-0.01 0.06\n-0.02 0.02\n"
+              "0 6.66\n-0.02 0.26\n-0.02 0.02\n"  // y grown to enclose both particles
               "ITEM: ATOMS id type radius x y z vx vy vz omegaz angle\n"
               "1 1 0.01 0.5 0.25 0 1 -2 0 3 0.5\n"
               "2 2 0.02 0 0 0 0 0 0 0 0\n");
@@ -80,7 +81,7 @@ TEST(LammpsDump, RoundTripGivesTheSameBits) {
     test::ScratchDir dir;
     const ParticleTable t = awkward_table(0.0);
     LammpsDumpWriter writer(dir.path() / "run.dump");
-    writer.write_frame(7, t, kIds, -0.1, 6.66, 1.0 / 3.0, 0.7);
+    writer.write_frame(7, t, kIds, -0.1, 6.66, -0.1, 0.7);
     writer.finish();
 
     const auto frames = read_lammps_dump(dir.path() / "run.dump");
@@ -89,11 +90,33 @@ TEST(LammpsDump, RoundTripGivesTheSameBits) {
     EXPECT_EQ(f.step, 7);
     EXPECT_EQ(f.box[0], -0.1);
     EXPECT_EQ(f.box[1], 6.66);
-    EXPECT_EQ(f.box[2], 1.0 / 3.0);
+    EXPECT_EQ(f.box[2], -0.1);
     EXPECT_EQ(f.box[3], 0.7);
     EXPECT_EQ(f.id, (std::vector<std::int64_t>{5, 1, 10}));  // granpipe id + 1
     EXPECT_EQ(f.type, (std::vector<int>{1, 1, 2}));
     expect_same_state(f.particles, t);
+}
+
+TEST(LammpsDump, EveryParticleLiesInsideTheWrittenBox) {
+    // The box through the wall grains' centres (0 .. D) would put them on LAMMPS' fixed
+    // y boundary, where read_dump drops them.
+    test::ScratchDir dir;
+    ParticleTable t = test::pipe_table();
+    t.push_back({0.5, test::kPipeWidth_m - 0.002, 0.0, 0.0, 0.0, 0.0, 0.0, false, 0.0});  // a point
+    LammpsDumpWriter writer(dir.path() / "run.dump");
+    writer.write_frame(0, t, {}, 0.0, 1.0, 0.0, 0.05);
+    writer.finish();
+    const auto frames = read_lammps_dump(dir.path() / "run.dump");
+    ASSERT_EQ(frames.size(), 1u);
+    const double* box = frames[0].box;
+    for (const ParticleRecord& p : frames[0].particles) {
+        EXPECT_LE(box[2], p.y - p.radius) << "y = " << p.y;
+        EXPECT_GE(box[3], p.y + p.radius) << "y = " << p.y;
+        EXPECT_LT(box[2], p.y);
+        EXPECT_GT(box[3], p.y);
+        EXPECT_LE(box[0], p.x);
+        EXPECT_LT(p.x, box[1]);
+    }
 }
 
 TEST(LammpsDump, MultiFrameFileStreamsThroughPart) {
