@@ -14,6 +14,7 @@
 #include "io/lammps_data.hpp"
 #include "observe/energies.hpp"
 #include "run/checkpoint.hpp"
+#include "run/final_lammps_data.hpp"
 #include "run/post_run.hpp"
 #include "run/progress.hpp"
 #include "run/run_files.hpp"
@@ -154,6 +155,7 @@ RunOutcome execute_run(const RunRequest& request) {
     trajectories.finish();
     write_state_csv(dir / run_files::kFinal,
                     particles_to_table(sim->particles(), sim->params().length_m));
+    write_final_lammps_data(dir / run_files::kFinalData, *sim, config);
     if (outcome.exit_code != 0) return outcome;  // no summary.json: the run is incomplete
     post_run(dir, request.figures && config.output.figures, request.analysis, request.quiet,
              config.output.figure_format);

@@ -9,6 +9,7 @@ inline constexpr const char* kDensity = "density.csv";        ///< area fraction
 inline constexpr const char* kProfile = "profile.csv";        ///< axial velocity across y
 inline constexpr const char* kWindows = "windows.csv";        ///< grains in fixed windows
 inline constexpr const char* kFinal = "final.csv";            ///< final state (an input too)
+inline constexpr const char* kFinalData = "final.data";       ///< final state for LAMMPS
 inline constexpr const char* kCheckpoint = "checkpoint.bin";  ///< restart file
 inline constexpr const char* kSummary = "summary.json";       ///< written last
 inline constexpr const char* kAnalysis = "analysis.json";     ///< granpipe analyze

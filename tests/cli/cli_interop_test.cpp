@@ -1,0 +1,134 @@
+// Files that other programs read: the LAMMPS dump and final.data hold every particle
+// inside their box (LAMMPS drops atoms outside a fixed boundary), final.data is the same
+// state as final.csv, and LAMMPS itself, when installed, keeps every atom of both.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <regex>
+
+#include "cli_test_util.hpp"
+#include "io/csv_state.hpp"
+#include "io/lammps_data.hpp"
+#include "io/lammps_dump.hpp"
+
+namespace granpipe::testing {
+namespace {
+
+const std::string kQuick = " -q --no-figures --no-analysis";
+
+/// One short run of the paper's scenario with trajectories in both formats, shared by
+/// the tests of this file.
+class Interop : public ::testing::Test {
+  protected:
+    static void SetUpTestSuite() {
+        scratch_ = new ScratchDir("interop");
+        const CliResult r = run_cli(
+            "run --steps 2000 --out r --set output.trajectory_every=1000"
+            " --set output.trajectory_format=both --set output.snapshot_every=1000" +
+                kQuick,
+            scratch_->path());
+        ASSERT_EQ(r.status, 0) << r.output;
+    }
+    static void TearDownTestSuite() {
+        delete scratch_;
+        scratch_ = nullptr;
+    }
+    static fs::path run_dir() { return scratch_->path() / "r"; }
+    static ScratchDir* scratch_;
+};
+
+ScratchDir* Interop::scratch_ = nullptr;
+
+void expect_inside_y(double ylo, double yhi, const ParticleTable& particles) {
+    for (const ParticleRecord& p : particles) {
+        ASSERT_LE(ylo, p.y - p.radius) << "y = " << p.y << ", r = " << p.radius;
+        ASSERT_GE(yhi, p.y + p.radius) << "y = " << p.y << ", r = " << p.radius;
+    }
+}
+
+TEST_F(Interop, EveryDumpFrameEnclosesEveryParticle) {
+    const auto frames = read_lammps_dump(run_dir() / "trajectory" / "trajectory.lammpstrj");
+    ASSERT_EQ(frames.size(), 3u);
+    for (const auto& f : frames) {
+        ASSERT_EQ(f.particles.size(), read_state_csv(run_dir() / "final.csv").size());
+        expect_inside_y(f.box[2], f.box[3], f.particles);
+        for (const auto& p : f.particles) {
+            ASSERT_LE(f.box[0], p.x);
+            ASSERT_LT(p.x, f.box[1]);
+        }
+    }
+}
+
+TEST_F(Interop, FinalDataIsFinalCsvInsideItsBox) {
+    const LammpsData data = read_lammps_data(run_dir() / "final.data");
+    const ParticleTable csv = read_state_csv(run_dir() / "final.csv");
+    ASSERT_EQ(data.particles.size(), csv.size());
+    for (std::size_t i = 0; i < csv.size(); ++i) {
+        const ParticleRecord& a = data.particles[i];
+        const ParticleRecord& b = csv[i];
+        ASSERT_EQ(a.x, b.x) << i;
+        ASSERT_EQ(a.y, b.y) << i;
+        ASSERT_EQ(a.radius, b.radius) << i;
+        ASSERT_EQ(a.vx, b.vx) << i;
+        ASSERT_EQ(a.vy, b.vy) << i;
+        ASSERT_EQ(a.omega, b.omega) << i;
+        ASSERT_EQ(a.fixed, b.fixed) << i;
+        ASSERT_EQ(data.types[i], b.fixed ? 2 : 1) << i;
+        ASSERT_EQ(a.density, 1.0) << i;  // grains.density_kg_m3 of poschel1992
+    }
+    EXPECT_EQ(data.box.xlo, 0.0);
+    EXPECT_EQ(data.box.xhi, 6.66);
+    expect_inside_y(data.box.ylo, data.box.yhi, data.particles);
+}
+
+TEST_F(Interop, ARunFromFinalDataIsTheRunFromFinalCsv) {
+    ScratchDir dir;
+    const fs::path r = run_dir();
+    ASSERT_EQ(run_cli("run --steps 500 --out a --set grains.initial_state=" +
+                          (r / "final.data").string() + kQuick,
+                      dir.path())
+                  .status,
+              0);
+    ASSERT_EQ(run_cli("run --steps 500 --out b --set grains.initial_state=" +
+                          (r / "final.csv").string() + kQuick,
+                      dir.path())
+                  .status,
+              0);
+    EXPECT_EQ(read_text(dir / "a" / "energies.csv"), read_text(dir / "b" / "energies.csv"));
+    EXPECT_EQ(read_text(dir / "a" / "final.data"), read_text(dir / "b" / "final.data"));
+}
+
+/// LAMMPS' count of atoms after `commands` and `run 0` (which drops the atoms outside a
+/// fixed boundary), from its own output.
+long lammps_atoms_after(const std::string& commands, const fs::path& cwd) {
+    const fs::path input = cwd / "in.count";
+    std::ofstream(input) << "units si\ndimension 2\nboundary p f p\natom_style sphere\n"
+                         << commands << "thermo_modify lost warn\nrun 0\n"
+                         << "print \"ATOMS_LEFT $(atoms)\"\n";
+    const fs::path log = cwd / "lmp.out";
+    const std::string cmd =
+        "cd '" + cwd.string() + "' && lmp -in in.count -log none > '" + log.string() + "' 2>&1";
+    if (std::system(cmd.c_str()) != 0) return -1;
+    std::smatch m;
+    const std::string out = read_text(log);
+    static const std::regex count("ATOMS_LEFT ([0-9]+)");
+    return std::regex_search(out, m, count) ? std::stol(m[1]) : -1;
+}
+
+TEST_F(Interop, LammpsKeepsEveryAtomOfTheDumpAndOfFinalData) {
+    if (std::system("command -v lmp > /dev/null 2>&1") != 0)
+        GTEST_SKIP() << "LAMMPS (lmp) is not installed; the box tests above still ran";
+    const long atoms = static_cast<long>(read_state_csv(run_dir() / "final.csv").size());
+    const std::string dump = (run_dir() / "trajectory" / "trajectory.lammpstrj").string();
+    EXPECT_EQ(lammps_atoms_after("region b block 0 6.66 0 0.05 -0.01 0.01\ncreate_box 2 b\n"
+                                 "read_dump " +
+                                     dump + " 2000 x y vx vy box yes add yes\n",
+                                 scratch_->path()),
+              atoms);
+    EXPECT_EQ(lammps_atoms_after("read_data " + (run_dir() / "final.data").string() + "\n",
+                                 scratch_->path()),
+              atoms);
+}
+
+}  // namespace
+}  // namespace granpipe::testing
