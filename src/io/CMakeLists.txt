@@ -1,5 +1,5 @@
 # I/O layer: crash-safe output files, state CSV, LAMMPS data files, numeric tables,
-# trajectories (VTK XML for ParaView, LAMMPS dumps for OVITO).
+# trajectories (VTK XML with zlib-compressed data for ParaView, LAMMPS dumps for OVITO).
 add_library(granpipe_io STATIC
   atomic_file.cpp
   csv_state.cpp
@@ -7,7 +7,8 @@ add_library(granpipe_io STATIC
   lammps_data.cpp
   lammps_dump.cpp
   number_text.cpp
+  vtk_appended.cpp
   vtk_trajectory.cpp)
 target_link_libraries(granpipe_io
   PUBLIC granpipe_engine
-  PRIVATE fmt::fmt nlohmann_json::nlohmann_json granpipe_flags)
+  PRIVATE fmt::fmt nlohmann_json::nlohmann_json ZLIB::ZLIB granpipe_flags)

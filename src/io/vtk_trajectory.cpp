@@ -1,4 +1,5 @@
-// VTK XML PolyData frames (.vtp) and their ParaView collection (.pvd).
+// VTK XML PolyData frames (.vtp, zlib-compressed appended data), the static walls once,
+// and their ParaView collection (.pvd).
 #include "io/vtk_trajectory.hpp"
 
 #include <fmt/format.h>
@@ -16,6 +17,7 @@
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
 #include "io/number_text.hpp"
+#include "io/vtk_appended.hpp"
 
 namespace granpipe {
 namespace {
@@ -145,102 +147,151 @@ void remove_file(const fs::path& path) {
     if (ec) throw std::system_error(ec, "cannot remove '" + path.string() + "'");
 }
 
-// --- one frame as VTK XML PolyData ------------------------------------------------
+// --- one set of particles as VTK XML PolyData, appended binary data -----------------
 
-void open_array(std::string& out, std::string_view type, std::string_view name, int components) {
-    out += fmt::format("        <DataArray type=\"{}\" Name=\"{}\"", type, name);
-    if (components > 1) out += fmt::format(" NumberOfComponents=\"{}\"", components);
-    out += " format=\"ascii\">\n";
+std::string data_array_tag(std::string_view type, std::string_view name, int components,
+                           std::uint64_t offset) {
+    const std::string width =
+        components > 1 ? fmt::format(" NumberOfComponents=\"{}\"", components) : std::string();
+    return fmt::format(
+        "        <DataArray type=\"{}\" Name=\"{}\"{} format=\"appended\" offset=\"{}\"/>\n", type,
+        name, width, offset);
 }
 
-void close_array(std::string& out) {
-    out += "        </DataArray>\n";
-}
+/// The arrays of one Piece, compressed into one appended block as they are added.
+class PieceArrays {
+  public:
+    explicit PieceArrays(std::size_t n) : n_(n) {}
 
-template <typename ValueOf>
-void scalar_array(std::string& out, std::string_view type, std::string_view name, std::size_t n,
-                  ValueOf value_of) {
-    open_array(out, type, name, 1);
-    for (std::size_t i = 0; i < n; ++i) {
-        out += "          ";
-        out += value_of(i);
-        out += '\n';
+    /// Adds the array whose row i `append_row(raw, i)` writes; returns its tag.
+    template <typename AppendRow>
+    std::string add(std::string_view type, std::string_view name, int components,
+                    AppendRow append_row) {
+        raw_.clear();
+        for (std::size_t i = 0; i < n_; ++i) append_row(raw_, i);
+        return data_array_tag(type, name, components, data_.append(raw_));
     }
-    close_array(out);
-}
 
-/// A 3-component array; `row_of(p)` gives one particle's "a b c".
-template <typename RowOf>
-void vector_array(std::string& out, std::string_view name, const ParticleTable& particles,
-                  RowOf row_of) {
-    open_array(out, "Float64", name, 3);
-    for (const auto& p : particles) {
-        out += "          ";
-        out += row_of(p);
-        out += '\n';
-    }
-    close_array(out);
-}
+    const std::string& appended() const { return data_.bytes(); }
 
-std::string frame_text(std::int64_t step, double time_s, const ParticleTable& particles,
-                       std::span<const std::uint32_t> ids) {
-    const std::size_t n = particles.size();
-    const auto id_of = [&](std::size_t i) {
-        return std::to_string(ids.empty() ? static_cast<std::uint32_t>(i) : ids[i]);
-    };
-    std::string out;
-    out.reserve(256 + n * 200);
-    out += "<?xml version=\"1.0\"?>\n";
-    out += "<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n";
-    out += "  <PolyData>\n";
-    out += "    <FieldData>\n";
-    out += fmt::format(
+  private:
+    std::size_t n_;
+    std::string raw_;
+    VtkAppendedData data_;
+};
+
+/// The time and step of a frame, ASCII in FieldData so that resume() reads them back
+/// without decompressing anything.
+struct FrameStamp {
+    std::int64_t step = 0;
+    double time_s = 0.0;
+};
+
+std::string field_data(const FrameStamp& stamp) {
+    return fmt::format(
+        "    <FieldData>\n"
         "      <DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" "
-        "format=\"ascii\">{}</DataArray>\n",
-        format_double(time_s));
-    out += fmt::format(
+        "format=\"ascii\">{}</DataArray>\n"
         "      <DataArray type=\"Int64\" Name=\"step\" NumberOfTuples=\"1\" "
-        "format=\"ascii\">{}</DataArray>\n",
-        step);
-    out += "    </FieldData>\n";
+        "format=\"ascii\">{}</DataArray>\n"
+        "    </FieldData>\n",
+        format_double(stamp.time_s), stamp.step);
+}
+
+std::string polydata_text(const ParticleTable& particles, std::span<const std::uint32_t> ids,
+                          const std::optional<FrameStamp>& stamp) {
+    const std::size_t n = particles.size();
+    const auto& p = particles;
+    PieceArrays arrays(n);
+    std::string point_data;
+    point_data += arrays.add("Int64", "id", 1, [&](std::string& raw, std::size_t i) {
+        append_int64(raw, ids.empty() ? static_cast<std::int64_t>(i) : ids[i]);
+    });
+    point_data += arrays.add("Int32", "kind", 1, [&](std::string& raw, std::size_t i) {
+        append_int32(raw, p[i].fixed ? 1 : 0);
+    });
+    point_data += arrays.add("Float64", "radius", 1, [&](std::string& raw, std::size_t i) {
+        append_float64(raw, p[i].radius);
+    });
+    point_data += arrays.add("Float64", "velocity", 3, [&](std::string& raw, std::size_t i) {
+        append_float64(raw, p[i].vx);
+        append_float64(raw, p[i].vy);
+        append_float64(raw, 0.0);
+    });
+    point_data += arrays.add("Float64", "omega", 1, [&](std::string& raw, std::size_t i) {
+        append_float64(raw, p[i].omega);
+    });
+    point_data +=
+        arrays.add("Float64", "angular_velocity", 3, [&](std::string& raw, std::size_t i) {
+            append_float64(raw, 0.0);
+            append_float64(raw, 0.0);
+            append_float64(raw, p[i].omega);
+        });
+    point_data += arrays.add("Float64", "angle", 1, [&](std::string& raw, std::size_t i) {
+        append_float64(raw, p[i].angle);
+    });
+    const std::string points =
+        arrays.add("Float64", "Points", 3, [&](std::string& raw, std::size_t i) {
+            append_float64(raw, p[i].x);
+            append_float64(raw, p[i].y);
+            append_float64(raw, 0.0);
+        });
+    // One vertex cell per grain, so ParaView renders the points without a filter.
+    std::string verts;
+    verts += arrays.add("Int64", "connectivity", 1, [](std::string& raw, std::size_t i) {
+        append_int64(raw, static_cast<std::int64_t>(i));
+    });
+    verts += arrays.add("Int64", "offsets", 1, [](std::string& raw, std::size_t i) {
+        append_int64(raw, static_cast<std::int64_t>(i + 1));
+    });
+
+    std::string out;
+    out.reserve(4096 + arrays.appended().size());
+    out += "<?xml version=\"1.0\"?>\n";
+    out +=
+        "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" "
+        "header_type=\"UInt64\" compressor=\"vtkZLibDataCompressor\">\n";
+    out += "  <PolyData>\n";
+    if (stamp) out += field_data(*stamp);
     out += fmt::format(
         "    <Piece NumberOfPoints=\"{0}\" NumberOfVerts=\"{0}\" NumberOfLines=\"0\" "
         "NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n",
         n);
-
     out += "      <PointData Scalars=\"radius\" Vectors=\"velocity\">\n";
-    scalar_array(out, "Int64", "id", n, id_of);
-    scalar_array(out, "Int32", "kind", n,
-                 [&](std::size_t i) { return std::string(particles[i].fixed ? "1" : "0"); });
-    scalar_array(out, "Float64", "radius", n,
-                 [&](std::size_t i) { return format_double(particles[i].radius); });
-    vector_array(out, "velocity", particles, [](const ParticleRecord& p) {
-        return fmt::format("{} {} 0", format_double(p.vx), format_double(p.vy));
-    });
-    scalar_array(out, "Float64", "omega", n,
-                 [&](std::size_t i) { return format_double(particles[i].omega); });
-    vector_array(out, "angular_velocity", particles, [](const ParticleRecord& p) {
-        return fmt::format("0 0 {}", format_double(p.omega));
-    });
-    scalar_array(out, "Float64", "angle", n,
-                 [&](std::size_t i) { return format_double(particles[i].angle); });
+    out += point_data;
     out += "      </PointData>\n";
-
-    out += "      <Points>\n";
-    vector_array(out, "Points", particles, [](const ParticleRecord& p) {
-        return fmt::format("{} {} 0", format_double(p.x), format_double(p.y));
-    });
-    out += "      </Points>\n";
-
-    // One vertex cell per grain, so ParaView renders the points without a filter.
-    out += "      <Verts>\n";
-    scalar_array(out, "Int64", "connectivity", n, [](std::size_t i) { return std::to_string(i); });
-    scalar_array(out, "Int64", "offsets", n, [](std::size_t i) { return std::to_string(i + 1); });
-    out += "      </Verts>\n";
+    out += "      <Points>\n" + points + "      </Points>\n";
+    out += "      <Verts>\n" + verts + "      </Verts>\n";
     out += "    </Piece>\n";
     out += "  </PolyData>\n";
+    out += "  <AppendedData encoding=\"raw\">\n   _";
+    out += arrays.appended();
+    out += "\n  </AppendedData>\n";
     out += "</VTKFile>\n";
     return out;
+}
+
+/// The particles of `table` (with their ids) that are fixed, or that move.
+struct Split {
+    ParticleTable moving, fixed;
+    std::vector<std::uint32_t> moving_ids, fixed_ids;
+};
+
+Split split_fixed(const ParticleTable& table, std::span<const std::uint32_t> ids) {
+    Split s;
+    for (std::size_t i = 0; i < table.size(); ++i) {
+        const std::uint32_t id = ids.empty() ? static_cast<std::uint32_t>(i) : ids[i];
+        (table[i].fixed ? s.fixed : s.moving).push_back(table[i]);
+        (table[i].fixed ? s.fixed_ids : s.moving_ids).push_back(id);
+    }
+    return s;
+}
+
+bool same_place(const ParticleTable& a, const ParticleTable& b) {
+    return std::equal(a.begin(), a.end(), b.begin(), b.end(),
+                      [](const ParticleRecord& p, const ParticleRecord& q) {
+                          return p.x == q.x && p.y == q.y && p.radius == q.radius;
+                      });
 }
 
 }  // namespace
@@ -261,6 +312,7 @@ VtkTrajectoryWriter::VtkTrajectoryWriter(std::filesystem::path directory, std::s
             "VtkTrajectoryWriter: basename must be a plain file name, got '" + basename_ + "'");
     fs::create_directories(directory_);
     adopt_existing_frames(keep_up_to_step);
+    adopt_static_part(keep_up_to_step != std::numeric_limits<std::int64_t>::min());
     write_collection();
 }
 
@@ -271,6 +323,36 @@ VtkTrajectoryWriter VtkTrajectoryWriter::resume(std::filesystem::path directory,
 
 std::filesystem::path VtkTrajectoryWriter::collection_path() const {
     return directory_ / (basename_ + ".pvd");
+}
+
+std::string VtkTrajectoryWriter::static_file_name(std::string_view basename) {
+    return fmt::format("{}_walls{}", basename, kFrameSuffix);
+}
+
+void VtkTrajectoryWriter::adopt_static_part(bool resuming) {
+    const fs::path file = directory_ / static_file_name(basename_);
+    remove_file(AtomicFile::temp_path_for(file));
+    if (!resuming) remove_file(file);
+    has_static_part_ = fs::exists(file);
+}
+
+void VtkTrajectoryWriter::write_static_part(const ParticleTable& fixed,
+                                            std::span<const std::uint32_t> ids) {
+    if (static_particles_) {
+        if (!same_place(fixed, *static_particles_))
+            throw std::logic_error(fmt::format(
+                "VtkTrajectoryWriter: the fixed particles changed ({} written once, {} now)",
+                static_particles_->size(), fixed.size()));
+        return;
+    }
+    // Written again by the first frame after a resume: the same walls, the same bytes.
+    const fs::path file = directory_ / static_file_name(basename_);
+    if (fixed.empty())
+        remove_file(file);
+    else
+        write_file_atomically(file, polydata_text(fixed, ids, std::nullopt));
+    has_static_part_ = !fixed.empty();
+    static_particles_ = fixed;
 }
 
 void VtkTrajectoryWriter::adopt_existing_frames(std::int64_t keep_up_to_step) {
@@ -307,9 +389,21 @@ void VtkTrajectoryWriter::write_collection() const {
     std::string text = "<?xml version=\"1.0\"?>\n";
     text += "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n";
     text += "  <Collection>\n";
-    for (const auto& frame : frames_)
-        text += fmt::format("    <DataSet timestep=\"{}\" group=\"\" part=\"0\" file=\"{}\"/>\n",
-                            format_double(frame.time_s), xml_escape(frame.file));
+    // ParaView's reader takes the data sets whose timestep matches the time shown, so the
+    // walls are listed at every time; it reads their file once and keeps it.
+    const std::string walls = xml_escape(static_file_name(basename_));
+    for (const auto& frame : frames_) {
+        const std::string time = format_double(frame.time_s);
+        text += fmt::format(
+            "    <DataSet timestep=\"{}\" group=\"\" part=\"0\" name=\"grains\" "
+            "file=\"{}\"/>\n",
+            time, xml_escape(frame.file));
+        if (has_static_part_)
+            text += fmt::format(
+                "    <DataSet timestep=\"{}\" group=\"\" part=\"1\" name=\"walls\" "
+                "file=\"{}\"/>\n",
+                time, walls);
+    }
     text += "  </Collection>\n";
     text += "</VTKFile>\n";
     write_file_atomically(collection_path(), text);
@@ -330,8 +424,11 @@ void VtkTrajectoryWriter::write_frame(std::int64_t step, double time_s,
     if (!std::isfinite(time_s))
         throw std::invalid_argument("VtkTrajectoryWriter: time is not finite");
 
+    const Split split = split_fixed(particles, ids);
+    write_static_part(split.fixed, split.fixed_ids);
     Frame frame{step, time_s, frame_file_name(basename_, step)};
-    write_file_atomically(directory_ / frame.file, frame_text(step, time_s, particles, ids));
+    write_file_atomically(directory_ / frame.file,
+                          polydata_text(split.moving, split.moving_ids, FrameStamp{step, time_s}));
     frames_.push_back(std::move(frame));
     write_collection();
 }

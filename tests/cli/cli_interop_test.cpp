@@ -1,9 +1,11 @@
-// Files that other programs read: the LAMMPS dump and final.data hold every particle
-// inside their box (LAMMPS drops atoms outside a fixed boundary), final.data is the same
-// state as final.csv, and LAMMPS itself, when installed, keeps every atom of both.
+// Files that other programs read: VTK's own reader opens the trajectory with the values
+// of the snapshot; the LAMMPS dump and final.data hold every particle inside their box
+// (LAMMPS drops atoms outside a fixed boundary), final.data is the same state as
+// final.csv, and LAMMPS itself, when installed, keeps every atom of both.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <nlohmann/json.hpp>
 #include <regex>
 
 #include "cli_test_util.hpp"
@@ -96,6 +98,85 @@ TEST_F(Interop, ARunFromFinalDataIsTheRunFromFinalCsv) {
               0);
     EXPECT_EQ(read_text(dir / "a" / "energies.csv"), read_text(dir / "b" / "energies.csv"));
     EXPECT_EQ(read_text(dir / "a" / "final.data"), read_text(dir / "b" / "final.data"));
+}
+
+/// Python run with /usr/bin/python3 (the Debian interpreter with python3-vtk9), in `cwd`.
+CliResult run_python(const std::string& code, const fs::path& cwd, const std::string& name) {
+    const fs::path script = cwd / name;
+    std::ofstream(script) << code;
+    const fs::path log = cwd / (name + ".out");
+    const std::string cmd = "cd '" + cwd.string() + "' && /usr/bin/python3 '" + script.string() +
+                            "' > '" + log.string() + "' 2>&1 < /dev/null";
+    const int raw = std::system(cmd.c_str());
+    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw), read_text(log)};
+}
+
+// VTK's own XML reader (the one ParaView uses) on the data sets the .pvd lists at its
+// last time, as ParaView's collection reader picks them.
+constexpr const char* kReadWithVtk = R"(
+import json, vtk
+import xml.etree.ElementTree as ET
+from vtk.util.numpy_support import vtk_to_numpy
+sets = list(ET.parse('trajectory/trajectory.pvd').iter('DataSet'))
+last = sets[-1].get('timestep')
+out = {'time': float(last)}
+for d in sets:
+    if d.get('timestep') != last:
+        continue
+    r = vtk.vtkXMLPolyDataReader()
+    r.SetFileName('trajectory/' + d.get('file'))
+    r.Update()
+    if r.GetErrorCode() != 0:
+        raise SystemExit('vtk could not read ' + d.get('file'))
+    m = r.GetOutput()
+    a = lambda name: vtk_to_numpy(m.GetPointData().GetArray(name))
+    points = vtk_to_numpy(m.GetPoints().GetData())
+    out[d.get('name')] = {
+        'n': m.GetNumberOfPoints(), 'verts': m.GetNumberOfVerts(),
+        'id': a('id').tolist(), 'kind': a('kind').tolist(),
+        'x': points[:, 0].tolist(), 'y': points[:, 1].tolist(), 'z': points[:, 2].tolist(),
+        'radius': a('radius').tolist(), 'vx': a('velocity')[:, 0].tolist(),
+        'vy': a('velocity')[:, 1].tolist(), 'omega': a('omega').tolist(),
+        'wz': a('angular_velocity')[:, 2].tolist(), 'angle': a('angle').tolist()}
+    t = m.GetFieldData().GetArray('TimeValue')
+    if t is not None:
+        out[d.get('name')]['TimeValue'] = t.GetValue(0)
+print(json.dumps(out))
+)";
+
+TEST_F(Interop, VtksReaderOpensTheLastFrameAndTheWalls) {
+    const CliResult r = run_python(kReadWithVtk, run_dir(), "read_vtk.py");
+    ASSERT_EQ(r.status, 0) << "VTK's reader failed (python3-vtk9, which `make` installs, is "
+                              "needed by this test):\n"
+                           << r.output;
+    const auto j = nlohmann::json::parse(r.output);
+    const ParticleTable snap = read_state_csv(run_dir() / "snapshots" / "step_0000002000.csv");
+    EXPECT_EQ(j["time"], 0.02);  // step 2000 at dt = 1e-5 s
+    std::size_t row = 0;
+    for (const char* part : {"grains", "walls"}) {
+        ASSERT_TRUE(j.contains(part)) << part;
+        const auto& p = j[part];
+        const std::size_t n = p["n"];
+        EXPECT_EQ(p["verts"], n);
+        for (std::size_t i = 0; i < n; ++i, ++row) {
+            ASSERT_LT(row, snap.size());
+            const ParticleRecord& s = snap[row];
+            ASSERT_EQ(p["id"][i], row) << part << " " << i;
+            ASSERT_EQ(p["kind"][i], s.fixed ? 1 : 0) << part << " " << i;
+            ASSERT_EQ(p["x"][i], s.x) << part << " " << i;
+            ASSERT_EQ(p["y"][i], s.y) << part << " " << i;
+            ASSERT_EQ(p["z"][i], 0.0);
+            ASSERT_EQ(p["radius"][i], s.radius) << part << " " << i;
+            ASSERT_EQ(p["vx"][i], s.vx) << part << " " << i;
+            ASSERT_EQ(p["vy"][i], s.vy) << part << " " << i;
+            ASSERT_EQ(p["omega"][i], s.omega) << part << " " << i;
+            ASSERT_EQ(p["wz"][i], s.omega) << part << " " << i;
+            ASSERT_EQ(p["angle"][i], s.angle) << part << " " << i;
+        }
+    }
+    EXPECT_EQ(row, snap.size());  // every particle, each once
+    EXPECT_EQ(j["grains"]["TimeValue"], 0.02);
+    EXPECT_EQ(j["grains"]["n"], 600);
 }
 
 /// LAMMPS' count of atoms after `commands` and `run 0` (which drops the atoms outside a
