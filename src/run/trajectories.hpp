@@ -1,5 +1,7 @@
-// Trajectory frames for ParaView (VTK XML .vtp + .pvd) and OVITO (LAMMPS dump), written
-// every output.trajectory_every steps into trajectory/ (off when 0).
+// Trajectory frames for ParaView (trajectory.pvd, binary .vtp frames, the walls once) and
+// OVITO (the LAMMPS dump trajectory.lammpstrj), written every output.trajectory_every
+// steps into trajectory/ (off when 0), in output.trajectory_format: "vtk" (the default),
+// "lammps" or "both". docs/trajectories.md.
 #pragma once
 
 #include <filesystem>

@@ -100,15 +100,30 @@ TEST_F(Interop, ARunFromFinalDataIsTheRunFromFinalCsv) {
     EXPECT_EQ(read_text(dir / "a" / "final.data"), read_text(dir / "b" / "final.data"));
 }
 
-/// Python run with /usr/bin/python3 (the Debian interpreter with python3-vtk9), in `cwd`.
-CliResult run_python(const std::string& code, const fs::path& cwd, const std::string& name) {
+/// `program script` run in `cwd`, with `text` as the script named `name`.
+CliResult run_script(const std::string& program, const std::string& text, const fs::path& cwd,
+                     const std::string& name) {
     const fs::path script = cwd / name;
-    std::ofstream(script) << code;
+    std::ofstream(script) << text;
     const fs::path log = cwd / (name + ".out");
-    const std::string cmd = "cd '" + cwd.string() + "' && /usr/bin/python3 '" + script.string() +
+    const std::string cmd = "cd '" + cwd.string() + "' && " + program + " '" + script.string() +
                             "' > '" + log.string() + "' 2>&1 < /dev/null";
     const int raw = std::system(cmd.c_str());
     return {WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw), read_text(log)};
+}
+
+/// Python run with /usr/bin/python3 (the Debian interpreter with python3-vtk9).
+CliResult run_python(const std::string& code, const fs::path& cwd, const std::string& name) {
+    return run_script("/usr/bin/python3", code, cwd, name);
+}
+
+/// A LAMMPS input run by `lmp` (which exits with an error if it loses atoms).
+CliResult run_lammps(const std::string& input, const fs::path& cwd, const std::string& name) {
+    return run_script("lmp -log none -in", input, cwd, name);
+}
+
+bool lammps_installed() {
+    return std::system("command -v lmp > /dev/null 2>&1") == 0;
 }
 
 // VTK's own XML reader (the one ParaView uses) on the data sets the .pvd lists at its
@@ -182,22 +197,17 @@ TEST_F(Interop, VtksReaderOpensTheLastFrameAndTheWalls) {
 /// LAMMPS' count of atoms after `commands` and `run 0` (which drops the atoms outside a
 /// fixed boundary), from its own output.
 long lammps_atoms_after(const std::string& commands, const fs::path& cwd) {
-    const fs::path input = cwd / "in.count";
-    std::ofstream(input) << "units si\ndimension 2\nboundary p f p\natom_style sphere\n"
-                         << commands << "thermo_modify lost warn\nrun 0\n"
-                         << "print \"ATOMS_LEFT $(atoms)\"\n";
-    const fs::path log = cwd / "lmp.out";
-    const std::string cmd =
-        "cd '" + cwd.string() + "' && lmp -in in.count -log none > '" + log.string() + "' 2>&1";
-    if (std::system(cmd.c_str()) != 0) return -1;
+    const CliResult r =
+        run_lammps("units si\ndimension 2\nboundary p f p\natom_style sphere\n" + commands +
+                       "thermo_modify lost warn\nrun 0\nprint \"ATOMS_LEFT $(atoms)\"\n",
+                   cwd, "in.count");
     std::smatch m;
-    const std::string out = read_text(log);
     static const std::regex count("ATOMS_LEFT ([0-9]+)");
-    return std::regex_search(out, m, count) ? std::stol(m[1]) : -1;
+    return r.status == 0 && std::regex_search(r.output, m, count) ? std::stol(m[1]) : -1;
 }
 
 TEST_F(Interop, LammpsKeepsEveryAtomOfTheDumpAndOfFinalData) {
-    if (std::system("command -v lmp > /dev/null 2>&1") != 0)
+    if (!lammps_installed())
         GTEST_SKIP() << "LAMMPS (lmp) is not installed; the box tests above still ran";
     const long atoms = static_cast<long>(read_state_csv(run_dir() / "final.csv").size());
     const std::string dump = (run_dir() / "trajectory" / "trajectory.lammpstrj").string();
@@ -209,6 +219,47 @@ TEST_F(Interop, LammpsKeepsEveryAtomOfTheDumpAndOfFinalData) {
     EXPECT_EQ(lammps_atoms_after("read_data " + (run_dir() / "final.data").string() + "\n",
                                  scratch_->path()),
               atoms);
+}
+
+/// The code blocks of docs/trajectories.md fenced as ```<language>.
+std::vector<std::string> doc_blocks(const std::string& language) {
+    const char* source = std::getenv("GRANPIPE_SOURCE");
+    const std::string doc = read_text(fs::path(source ? source : ".") / "docs" / "trajectories.md");
+    EXPECT_FALSE(doc.empty()) << "docs/trajectories.md not found (GRANPIPE_SOURCE)";
+    std::vector<std::string> blocks;
+    const std::string open = "```" + language + "\n";
+    for (auto at = doc.find(open); at != std::string::npos; at = doc.find(open, at)) {
+        const auto begin = at + open.size();
+        const auto end = doc.find("```", begin);
+        if (end == std::string::npos) break;
+        blocks.push_back(doc.substr(begin, end - begin));
+        at = end + 3;
+    }
+    return blocks;
+}
+
+TEST_F(Interop, TheDocumentedPythonSnippetsRunOnARunDirectory) {
+    const auto blocks = doc_blocks("python");
+    ASSERT_GE(blocks.size(), 3u) << "the VTK, the .pvd and the dump snippets";
+    for (std::size_t k = 0; k < blocks.size(); ++k) {
+        const CliResult r =
+            run_python(blocks[k], run_dir(), "doc_snippet_" + std::to_string(k) + ".py");
+        EXPECT_EQ(r.status, 0) << "snippet " << k << ":\n" << blocks[k] << "\n" << r.output;
+        EXPECT_NE(r.output.find('\n'), std::string::npos) << "snippet " << k << " printed nothing";
+    }
+}
+
+TEST_F(Interop, TheDocumentedLammpsInputsRunOnARunDirectory) {
+    if (!lammps_installed()) GTEST_SKIP() << "LAMMPS (lmp) is not installed";
+    const auto blocks = doc_blocks("lammps");
+    ASSERT_GE(blocks.size(), 2u) << "the dump and the final.data inputs";
+    const std::string atoms =
+        std::to_string(read_state_csv(run_dir() / "final.csv").size()) + " atoms in LAMMPS";
+    for (std::size_t k = 0; k < blocks.size(); ++k) {
+        const CliResult r = run_lammps(blocks[k], run_dir(), "in.doc_" + std::to_string(k));
+        EXPECT_EQ(r.status, 0) << "input " << k << ":\n" << blocks[k] << "\n" << r.output;
+        EXPECT_NE(r.output.find(atoms), std::string::npos) << "input " << k << ":\n" << r.output;
+    }
 }
 
 }  // namespace
