@@ -1,8 +1,9 @@
-// `granpipe ensemble [NAME|FILE] --seeds N --jobs J [--first-seed S] [--out DIR]` and
+// `granpipe ensemble [NAME|FILE] --seeds N --jobs J [--first-seed S | --seed S] [--out DIR]` and
 // `granpipe compare A B`: A and B are ensemble directories (with ensemble.json) or
 // scenarios, which are then run as ensembles first (run/ensemble.hpp).
 #include <fmt/format.h>
 
+#include <charconv>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -82,6 +83,7 @@ void print_ensemble(const nlohmann::json& e) {
 
 int ensemble(const EnsembleOptions& o) {
     const Config c = resolve(o.scenario, false);
+    check_ensemble_seeds(o.first_seed, o.seeds);  // before a directory is made
     const fs::path dir = create_run_directory(o.out, c.scenario.name + "-ensemble");
     const nlohmann::json e = run_ensemble(request_for(o, o.scenario, dir));
     print_ensemble(e);
@@ -122,11 +124,32 @@ int compare(const CompareOptions& o) {
     return 0;
 }
 
+/// A seed as typed: digits only, at most kLargestEnsembleSeed. Checked on the text, before
+/// CLI11 converts it, so that "-1" or 2^64 are refused as typed and not wrapped or capped.
+CLI::Validator seed_text() {
+    return CLI::Validator(
+        [](std::string& text) -> std::string {
+            std::uint64_t value = 0;
+            const char* end = text.data() + text.size();
+            const auto [stop, error] = std::from_chars(text.data(), end, value);
+            if (text.empty() || error != std::errc() || stop != end || value > kLargestEnsembleSeed)
+                return fmt::format("{}: a seed is an integer in 0 .. {}", text,
+                                   kLargestEnsembleSeed);
+            return {};
+        },
+        "SEED");
+}
+
 void add_shared(CLI::App& cmd, EnsembleOptions& o) {
     cmd.add_option("--seeds", o.seeds, "number of seeds")
         ->capture_default_str()
         ->check(CLI::Range(1, 100000));
-    cmd.add_option("--first-seed", o.first_seed, "first seed")->capture_default_str();
+    // One option, two names: an ensemble has no single seed, and `--seed S` (the name
+    // every other command uses) means the same first seed.
+    cmd.add_option("--first-seed,--seed", o.first_seed,
+                   "first seed: the runs use seeds S, S+1, ..., S+N-1 (N = --seeds)")
+        ->capture_default_str()
+        ->check(seed_text());
     cmd.add_option("--jobs,-j", o.jobs, "runs in parallel")
         ->capture_default_str()
         ->check(CLI::Range(1, 1024));
@@ -147,6 +170,9 @@ void add_ensemble_commands(CLI::App& app, Action& action) {
     auto* cmd = app.add_subcommand("ensemble",
                                    "Run independent seeds in parallel and pool their statistics");
     add_scenario_options(*cmd, opt->scenario);
+    // The scenario's --seed would set scenario.seed, which each run replaces: the name
+    // belongs to the first seed here (add_shared).
+    cmd->remove_option(cmd->get_option("--seed"));
     cmd->add_option("--out", opt->out,
                     "output directory (default: runs/<scenario>-ensemble-<UTC time>)");
     add_shared(*cmd, *opt);

@@ -195,9 +195,18 @@ json pool_analyses(const std::vector<json>& analyses, const AnalysisOptions& o) 
     return e;
 }
 
+void check_ensemble_seeds(std::uint64_t first_seed, std::size_t seeds) {
+    if (seeds < 1) throw InputError("--seeds must be at least 1");
+    if (first_seed > kLargestEnsembleSeed || seeds - 1 > kLargestEnsembleSeed - first_seed)
+        throw InputError(fmt::format(
+            "--first-seed {} with --seeds {}: every seed must lie in 0 .. {} (the last would be "
+            "{} + {})",
+            first_seed, seeds, kLargestEnsembleSeed, first_seed, seeds - 1));
+}
+
 json run_ensemble(const EnsembleRequest& rq) {
-    if (rq.seeds < 1) throw InputError("--seeds must be at least 1");
     if (rq.jobs < 1) throw InputError("--jobs must be at least 1");
+    check_ensemble_seeds(rq.first_seed, rq.seeds);
     fs::create_directories(rq.directory);
     std::vector<json> analyses(rq.seeds);
     std::vector<std::string> errors(rq.seeds);

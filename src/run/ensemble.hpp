@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -28,6 +29,13 @@ struct EnsembleRequest {
     bool figures = true;           ///< pooled figures in DIR/figures
     bool quiet = false;
 };
+
+/// The largest seed: a scenario file's scenario.seed is a signed 64-bit TOML integer.
+inline constexpr std::uint64_t kLargestEnsembleSeed = std::numeric_limits<std::int64_t>::max();
+
+/// Throws InputError unless seeds >= 1 and every seed first_seed .. first_seed + seeds - 1
+/// lies in 0 .. kLargestEnsembleSeed.
+void check_ensemble_seeds(std::uint64_t first_seed, std::size_t seeds);
 
 /// Runs, analyses and pools; writes and returns DIR/ensemble.json.
 nlohmann::json run_ensemble(const EnsembleRequest& request);
