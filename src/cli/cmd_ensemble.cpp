@@ -108,20 +108,35 @@ nlohmann::json load_or_run(const CompareOptions& o, const std::string& what, con
     return run_ensemble(request_for(o.ensemble, s, dir));
 }
 
+/// compare's status when the two sides differ significantly, as diff's when files differ.
+/// (An internal error is 1 too and says "internal error"; bad input stays 2, the
+/// environment 3: core/error.hpp.)
+constexpr int kCompareDifferent = 1;
+
+bool exists_as_ensemble(const std::string& what) {
+    return fs::is_directory(what) || fs::exists(what);
+}
+
 int compare(const CompareOptions& o) {
-    const bool run_any =
-        !(fs::is_directory(o.a) || fs::exists(o.a)) || !(fs::is_directory(o.b) || fs::exists(o.b));
+    const bool run_any = !exists_as_ensemble(o.a) || !exists_as_ensemble(o.b);
+    if (run_any) check_ensemble_seeds(o.ensemble.first_seed, o.ensemble.seeds);
     fs::path base;
-    if (run_any) base = create_run_directory(o.ensemble.out, "compare");
+    // compare.json goes where the scenarios run, or to --out; otherwise only to stdout.
+    if (run_any || !o.ensemble.out.empty()) base = create_run_directory(o.ensemble.out, "compare");
     const nlohmann::json a = load_or_run(o, o.a, base, "a");
     const nlohmann::json b = load_or_run(o, o.b, base, "b");
-    const nlohmann::json r = compare_ensembles(a, b, o.significance);
-    if (run_any) write_file_atomically(base / "compare.json", r.dump(2) + "\n");
+    nlohmann::json r = compare_ensembles(a, b, o.significance);
+    const bool different = r.value("different", false);
+    r["exit_status"] = different ? kCompareDifferent : 0;
+    if (!base.empty()) write_file_atomically(base / "compare.json", r.dump(2) + "\n");
     std::printf("%s\n", r.dump(2).c_str());
-    std::fprintf(
-        stderr, "granpipe compare: %s vs %s: %s\n", o.a.c_str(), o.b.c_str(),
-        r.value("different", false) ? "significantly different" : "no significant difference");
-    return 0;
+    const auto& config = r["differences"]["config"];
+    const std::string keys = config.is_null()
+                                 ? std::string("scenario keys not recorded on both sides")
+                                 : fmt::format("{} scenario keys differ", config.size());
+    std::fprintf(stderr, "granpipe compare: %s vs %s: %s; %s\n", o.a.c_str(), o.b.c_str(),
+                 different ? "significantly different" : "no significant difference", keys.c_str());
+    return different ? kCompareDifferent : 0;
 }
 
 /// A seed as typed: digits only, at most kLargestEnsembleSeed. Checked on the text, before
@@ -193,6 +208,11 @@ void add_ensemble_commands(CLI::App& app, Action& action) {
         ->capture_default_str()
         ->check(CLI::Range(0.0, 1.0));
     add_shared(*cmp, copt->ensemble);
+    cmp->footer(
+        "Exit status (as diff's): 0 no observable differs significantly, 1 at least one "
+        "does, 2 bad input, 3 the environment (a file that cannot be read or written). "
+        "compare.json (in --out, or where the scenarios ran; always on stdout) lists the "
+        "tests and what differs: scenario keys, seeds, versions, measured observables.");
     cmp->callback([&action, copt] { action = [copt] { return compare(*copt); }; });
 }
 

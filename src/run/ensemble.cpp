@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
@@ -16,6 +17,7 @@
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
 #include "run/analysis_figures.hpp"
+#include "run/config_record.hpp"
 #include "run/run_driver.hpp"
 #include "run/run_files.hpp"
 
@@ -246,6 +248,10 @@ json run_ensemble(const EnsembleRequest& rq) {
     }
     json e = pool_analyses(analyses, rq.pooled);
     e["directory"] = rq.directory.string();
+    e["granpipe_version"] = GRANPIPE_VERSION;
+    json config = config_record(rq.config);
+    config.erase("scenario.seed");  // replaced in each run: the seeds are in "seeds"
+    e["config"] = config;
     write_file_atomically(rq.directory / kEnsembleFile, e.dump(1) + "\n");
     if (rq.figures) pooled_figures(rq.directory, e);
     return e;
@@ -262,6 +268,50 @@ json read_ensemble(const fs::path& dir) {
         throw InputError(fmt::format("{}: not an ensemble.json", file.string()));
     return j;
 }
+
+namespace {
+
+json side_summary(const json& e) {
+    return json{{"scenario", e.value("scenario", std::string())},
+                {"n_seeds", e.value("n_seeds", 0)},
+                {"directory", e.value("directory", std::string())},
+                {"granpipe_version",
+                 e.contains("granpipe_version") ? e["granpipe_version"] : json(nullptr)}};
+}
+
+std::vector<std::uint64_t> seed_list(const json& e) {
+    std::vector<std::uint64_t> seeds;
+    if (e.contains("seeds") && e["seeds"].is_array())
+        for (const auto& s : e["seeds"])
+            if (s.is_number_unsigned()) seeds.push_back(s.get<std::uint64_t>());
+    return seeds;
+}
+
+/// What differs between the two sides: every scenario key, the seeds, the versions, and
+/// the observables that differ significantly (`measured`).
+json differences_between(const json& a, const json& b, const json& measured) {
+    json d;
+    std::vector<std::string> unrecorded;
+    if (!a.contains("config")) unrecorded.push_back("a");
+    if (!b.contains("config")) unrecorded.push_back("b");
+    if (unrecorded.empty()) {
+        d["config"] = config_differences(a["config"], b["config"]);
+    } else {
+        d["config"] = nullptr;
+        d["config_not_recorded_by"] = unrecorded;  // ensemble.json from an older granpipe
+    }
+    const auto sa = seed_list(a), sb = seed_list(b);
+    std::vector<std::uint64_t> shared;
+    for (const std::uint64_t s : sa)
+        if (std::find(sb.begin(), sb.end(), s) != sb.end()) shared.push_back(s);
+    d["seeds"] = json{{"a", sa}, {"b", sb}, {"shared", shared}, {"same", sa == sb}};
+    const json va = side_summary(a)["granpipe_version"], vb = side_summary(b)["granpipe_version"];
+    d["granpipe_version"] = json{{"a", va}, {"b", vb}, {"same", va == vb}};
+    d["measured"] = measured;
+    return d;
+}
+
+}  // namespace
 
 json compare_ensembles(const json& a, const json& b, double significance) {
     json tests = json::object();
@@ -300,10 +350,10 @@ json compare_ensembles(const json& a, const json& b, double significance) {
         if (t["different_bonferroni"].get<bool>()) differing.push_back(name);
     }
     json out;
-    out["a"] =
-        json{{"scenario", a.value("scenario", std::string())}, {"n_seeds", a.value("n_seeds", 0)}};
-    out["b"] =
-        json{{"scenario", b.value("scenario", std::string())}, {"n_seeds", b.value("n_seeds", 0)}};
+    out["granpipe_version"] = GRANPIPE_VERSION;
+    out["a"] = side_summary(a);
+    out["b"] = side_summary(b);
+    out["differences"] = differences_between(a, b, differing);
     out["tests"] = tests;
     out["n_tests"] = k;
     out["family_significance"] = significance;

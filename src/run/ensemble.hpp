@@ -1,5 +1,6 @@
 // `granpipe ensemble` and `granpipe compare`: independent seeds of one scenario, run in
-// parallel, each analysed (analysis.json), then pooled (ensemble.json): means with
+// parallel, each analysed (analysis.json), then pooled (ensemble.json, which also records
+// the scenario's every key and the granpipe version): means with
 // standard errors across seeds (independent, so SE = std/sqrt(n)), distances between
 // plugs pooled over seeds for one CSN fit, time spectra averaged over seeds. Two
 // ensembles are compared observable by observable (Welch t on per-seed values, KS on
@@ -48,7 +49,11 @@ nlohmann::json pool_analyses(const std::vector<nlohmann::json>& analyses,
 nlohmann::json read_ensemble(const std::filesystem::path& dir);
 
 /// Compares two ensemble.json documents; `significance` is the family-wise level,
-/// split over the tests made (Bonferroni).
+/// split over the tests made (Bonferroni). The result's "different" is true when an
+/// observable differs significantly ("differing"); "differences" records what differs
+/// between the two sides: "config" (every scenario key, "key" -> {"a", "b"}; null, with
+/// "config_not_recorded_by", if a side's ensemble.json has no config), "seeds",
+/// "granpipe_version" and "measured" (= "differing").
 nlohmann::json compare_ensembles(const nlohmann::json& a, const nlohmann::json& b,
                                  double significance = 0.05);
 
