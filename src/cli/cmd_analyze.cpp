@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "cli/run_directory.hpp"
 #include "core/error.hpp"
 #include "run/analysis_figures.hpp"
 #include "run/analysis_report.hpp"
@@ -83,6 +84,8 @@ void print_headline(const nlohmann::json& j) {
 
 int analyze(const AnalyzeOptions& o) {
     const std::filesystem::path dir(o.directory);
+    require_run_files(dir, "analyze",
+                      {run_files::kConfig, run_files::kEnergies, run_files::kDensity});
     const nlohmann::json j = write_run_analysis(dir, o.analysis);
     print_headline(j);
     if (!o.no_figures) {

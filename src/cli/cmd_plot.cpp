@@ -3,7 +3,9 @@
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "cli/run_directory.hpp"
 #include "run/figures.hpp"
+#include "run/run_files.hpp"
 
 namespace granpipe::cli {
 
@@ -21,6 +23,8 @@ void add_plot_command(CLI::App& app, Action& action) {
     cmd->add_flag("--movie", opt->request.movie, "also make figures/flow.mp4 from the snapshots");
     cmd->callback([&action, opt] {
         action = [opt] {
+            require_run_files(opt->dir, "plot",
+                              {run_files::kConfig, run_files::kEnergies, run_files::kDensity});
             for (const auto& f : make_figures(opt->dir, opt->request))
                 std::printf("%s\n", f.c_str());
             return 0;

@@ -50,10 +50,7 @@ int run(const RunOptions& opt) {
     if (!opt.resume.empty()) {
         request.directory = opt.resume;
         request.resume = true;
-        if (!fs::exists(request.directory / run_files::kCheckpoint)) {
-            throw InputError(fmt::format("--resume {}: no {} there (not a granpipe run directory?)",
-                                         opt.resume, run_files::kCheckpoint));
-        }
+        require_run_files(request.directory, "--resume", {run_files::kCheckpoint});
         request.total_steps = opt.scenario.steps;
     } else {
         request.config = resolve(opt.scenario, true);

@@ -257,12 +257,37 @@ json run_ensemble(const EnsembleRequest& rq) {
     return e;
 }
 
+namespace {
+
+/// Why a directory has no ensemble.json, from what it holds.
+std::string missing_ensemble_reason(const fs::path& dir) {
+    if (!fs::is_directory(dir)) return "no such file or directory";
+    std::size_t seeds = 0, analysed = 0;
+    for (const auto& entry : fs::directory_iterator(dir)) {
+        if (!entry.is_directory() || !entry.path().filename().string().starts_with("seed-"))
+            continue;
+        ++seeds;
+        if (fs::exists(entry.path() / run_files::kAnalysis)) ++analysed;
+    }
+    if (seeds > 0)
+        return fmt::format(
+            "it holds {} seed-<S>/ run directories, {} of them analysed: an ensemble writes "
+            "{} only when every seed has run, so this one was stopped before the end (run it "
+            "again)",
+            seeds, analysed, kEnsembleFile);
+    if (fs::exists(dir / run_files::kConfig))
+        return "it is a run directory, not an ensemble (granpipe ensemble makes one)";
+    return "and no seed-<S>/ run directories: not an ensemble directory";
+}
+
+}  // namespace
+
 json read_ensemble(const fs::path& dir) {
     const fs::path file = fs::is_directory(dir) ? dir / kEnsembleFile : dir;
     std::ifstream in(file);
     if (!in)
-        throw InputError(
-            fmt::format("{}: no {} (not an ensemble directory?)", dir.string(), kEnsembleFile));
+        throw InputError(fmt::format("{}: no {}; {}", dir.string(), kEnsembleFile,
+                                     missing_ensemble_reason(dir)));
     const json j = json::parse(in, nullptr, false);
     if (j.is_discarded() || !j.contains("per_seed"))
         throw InputError(fmt::format("{}: not an ensemble.json", file.string()));

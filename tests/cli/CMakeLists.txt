@@ -4,3 +4,4 @@ granpipe_test(cli_figures_test SOURCES cli_figures_test.cpp LIBS granpipe_run LA
 granpipe_test(cli_interop_test SOURCES cli_interop_test.cpp LIBS granpipe_io nlohmann_json::nlohmann_json LABELS integration)
 granpipe_test(cli_ensemble_test SOURCES cli_ensemble_test.cpp LIBS nlohmann_json::nlohmann_json LABELS integration)
 granpipe_test(cli_compare_test SOURCES cli_compare_test.cpp LIBS nlohmann_json::nlohmann_json LABELS integration)
+granpipe_test(cli_run_directory_test SOURCES cli_run_directory_test.cpp LABELS integration)
