@@ -215,10 +215,10 @@ TEST(CompareCommand, SyntheticEnsembles) {
     const json same = read_json(d / "same.json");
     EXPECT_FALSE(same["different"].get<bool>());
     EXPECT_EQ(same["n_tests"].get<int>(), 3);
-    ASSERT_EQ(
+    ASSERT_EQ(  // diff's status: 1 when the two sides differ
         granpipe(fmt::format("compare '{}' '{}'", (d / "a").string(), (d / "shifted").string()),
                  d / "diff.json"),
-        0);
+        1);
     const json diff = read_json(d / "diff.json");
     EXPECT_TRUE(diff["different"].get<bool>());
     EXPECT_TRUE(diff["tests"]["plateau_e_kin_J"]["different_bonferroni"].get<bool>());
