@@ -187,7 +187,7 @@ void add_ensemble_commands(CLI::App& app, Action& action) {
     add_scenario_options(*cmd, opt->scenario);
     // The scenario's --seed would set scenario.seed, which each run replaces: the name
     // belongs to the first seed here (add_shared).
-    cmd->remove_option(cmd->get_option("--seed"));
+    if (CLI::Option* seed = cmd->get_option_no_throw("--seed")) cmd->remove_option(seed);
     cmd->add_option("--out", opt->out,
                     "output directory (default: runs/<scenario>-ensemble-<UTC time>)");
     add_shared(*cmd, *opt);
