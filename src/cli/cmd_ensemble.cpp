@@ -1,8 +1,9 @@
-// `granpipe ensemble [NAME|FILE] --seeds N --jobs J [--first-seed S] [--out DIR]` and
+// `granpipe ensemble [NAME|FILE] --seeds N --jobs J [--first-seed S | --seed S] [--out DIR]` and
 // `granpipe compare A B`: A and B are ensemble directories (with ensemble.json) or
 // scenarios, which are then run as ensembles first (run/ensemble.hpp).
 #include <fmt/format.h>
 
+#include <charconv>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -82,6 +83,7 @@ void print_ensemble(const nlohmann::json& e) {
 
 int ensemble(const EnsembleOptions& o) {
     const Config c = resolve(o.scenario, false);
+    check_ensemble_seeds(o.first_seed, o.seeds);  // before a directory is made
     const fs::path dir = create_run_directory(o.out, c.scenario.name + "-ensemble");
     const nlohmann::json e = run_ensemble(request_for(o, o.scenario, dir));
     print_ensemble(e);
@@ -106,27 +108,63 @@ nlohmann::json load_or_run(const CompareOptions& o, const std::string& what, con
     return run_ensemble(request_for(o.ensemble, s, dir));
 }
 
+/// compare's status when the two sides differ significantly, as diff's when files differ.
+/// (An internal error is 1 too and says "internal error"; bad input stays 2, the
+/// environment 3: core/error.hpp.)
+constexpr int kCompareDifferent = 1;
+
+bool exists_as_ensemble(const std::string& what) {
+    return fs::is_directory(what) || fs::exists(what);
+}
+
 int compare(const CompareOptions& o) {
-    const bool run_any =
-        !(fs::is_directory(o.a) || fs::exists(o.a)) || !(fs::is_directory(o.b) || fs::exists(o.b));
+    const bool run_any = !exists_as_ensemble(o.a) || !exists_as_ensemble(o.b);
+    if (run_any) check_ensemble_seeds(o.ensemble.first_seed, o.ensemble.seeds);
     fs::path base;
-    if (run_any) base = create_run_directory(o.ensemble.out, "compare");
+    // compare.json goes where the scenarios run, or to --out; otherwise only to stdout.
+    if (run_any || !o.ensemble.out.empty()) base = create_run_directory(o.ensemble.out, "compare");
     const nlohmann::json a = load_or_run(o, o.a, base, "a");
     const nlohmann::json b = load_or_run(o, o.b, base, "b");
-    const nlohmann::json r = compare_ensembles(a, b, o.significance);
-    if (run_any) write_file_atomically(base / "compare.json", r.dump(2) + "\n");
+    nlohmann::json r = compare_ensembles(a, b, o.significance);
+    const bool different = r.value("different", false);
+    r["exit_status"] = different ? kCompareDifferent : 0;
+    if (!base.empty()) write_file_atomically(base / "compare.json", r.dump(2) + "\n");
     std::printf("%s\n", r.dump(2).c_str());
-    std::fprintf(
-        stderr, "granpipe compare: %s vs %s: %s\n", o.a.c_str(), o.b.c_str(),
-        r.value("different", false) ? "significantly different" : "no significant difference");
-    return 0;
+    const auto& config = r["differences"]["config"];
+    const std::string keys = config.is_null()
+                                 ? std::string("scenario keys not recorded on both sides")
+                                 : fmt::format("{} scenario keys differ", config.size());
+    std::fprintf(stderr, "granpipe compare: %s vs %s: %s; %s\n", o.a.c_str(), o.b.c_str(),
+                 different ? "significantly different" : "no significant difference", keys.c_str());
+    return different ? kCompareDifferent : 0;
+}
+
+/// A seed as typed: digits only, at most kLargestEnsembleSeed. Checked on the text, before
+/// CLI11 converts it, so that "-1" or 2^64 are refused as typed and not wrapped or capped.
+CLI::Validator seed_text() {
+    return CLI::Validator(
+        [](std::string& text) -> std::string {
+            std::uint64_t value = 0;
+            const char* end = text.data() + text.size();
+            const auto [stop, error] = std::from_chars(text.data(), end, value);
+            if (text.empty() || error != std::errc() || stop != end || value > kLargestEnsembleSeed)
+                return fmt::format("{}: a seed is an integer in 0 .. {}", text,
+                                   kLargestEnsembleSeed);
+            return {};
+        },
+        "SEED");
 }
 
 void add_shared(CLI::App& cmd, EnsembleOptions& o) {
     cmd.add_option("--seeds", o.seeds, "number of seeds")
         ->capture_default_str()
         ->check(CLI::Range(1, 100000));
-    cmd.add_option("--first-seed", o.first_seed, "first seed")->capture_default_str();
+    // One option, two names: an ensemble has no single seed, and `--seed S` (the name
+    // every other command uses) means the same first seed.
+    cmd.add_option("--first-seed,--seed", o.first_seed,
+                   "first seed: the runs use seeds S, S+1, ..., S+N-1 (N = --seeds)")
+        ->capture_default_str()
+        ->check(seed_text());
     cmd.add_option("--jobs,-j", o.jobs, "runs in parallel")
         ->capture_default_str()
         ->check(CLI::Range(1, 1024));
@@ -147,6 +185,9 @@ void add_ensemble_commands(CLI::App& app, Action& action) {
     auto* cmd = app.add_subcommand("ensemble",
                                    "Run independent seeds in parallel and pool their statistics");
     add_scenario_options(*cmd, opt->scenario);
+    // The scenario's --seed would set scenario.seed, which each run replaces: the name
+    // belongs to the first seed here (add_shared).
+    if (CLI::Option* seed = cmd->get_option_no_throw("--seed")) cmd->remove_option(seed);
     cmd->add_option("--out", opt->out,
                     "output directory (default: runs/<scenario>-ensemble-<UTC time>)");
     add_shared(*cmd, *opt);
@@ -167,6 +208,11 @@ void add_ensemble_commands(CLI::App& app, Action& action) {
         ->capture_default_str()
         ->check(CLI::Range(0.0, 1.0));
     add_shared(*cmp, copt->ensemble);
+    cmp->footer(
+        "Exit status (as diff's): 0 no observable differs significantly, 1 at least one "
+        "does, 2 bad input, 3 the environment (a file that cannot be read or written). "
+        "compare.json (in --out, or where the scenarios ran; always on stdout) lists the "
+        "tests and what differs: scenario keys, seeds, versions, measured observables.");
     cmp->callback([&action, copt] { action = [copt] { return compare(*copt); }; });
 }
 
