@@ -1,8 +1,8 @@
 // Charts of the analysis (docs/analysis.md): one generic x-y chart drawn by PLplot, with
 // linear or logarithmic axes, several series (lines, dashed lines, points, points with
-// error bars), vertical markers and a legend. The analysis figures (distances on log-log
-// axes with the fits, spectra with the fitted slope, the velocity profile, the twin
-// divergence) are all instances; the run layer fills them from analysis.json.
+// error bars), vertical markers and a legend below the plot, where it hides no data. The analysis
+// figures (distances on log-log axes with the fits, spectra with the fitted slope, the velocity
+// profile, the twin divergence) are all instances; the run layer fills them from analysis.json.
 #pragma once
 
 #include <filesystem>
@@ -32,12 +32,15 @@ struct ChartMarker {
 struct Chart {
     std::string title;
     std::string x_label, y_label;
-    bool log_x = false, log_y = false;  ///< non-positive values are left out on log axes
+    /// Non-positive values are left out on log axes; a log axis shows at least two
+    /// labelled decades. A linear axis of very small or large numbers carries its power
+    /// of ten in its label ("(10^-3 J)").
+    bool log_x = false, log_y = false;
     std::vector<ChartSeries> series;
     std::vector<ChartMarker> markers;
     std::vector<std::string> notes;  ///< lines of text in the top left corner
     double width_pt = 640.0;
-    double height_pt = 420.0;
+    double height_pt = 420.0;  ///< without the legend, which adds its rows below
     double png_pixels_per_point = 2.0;
 };
 

@@ -40,6 +40,14 @@ class PngProbe {
         return {static_cast<int>((v >> 16) & 0xff), static_cast<int>((v >> 8) & 0xff),
                 static_cast<int>(v & 0xff)};
     }
+    /// How many pixels of the rectangle [x0, x1) x [y0, y1) satisfy `pred`.
+    template <class Pred>
+    int count_where(int x0, int y0, int x1, int y1, Pred pred) const {
+        int n = 0;
+        for (int y = y0; y < y1; ++y)
+            for (int x = x0; x < x1; ++x) n += pred(at(x, y)) ? 1 : 0;
+        return n;
+    }
     /// Mean grey level over a rectangle of pixels.
     double mean_grey(int x0, int y0, int x1, int y1) const {
         double sum = 0.0;
