@@ -9,6 +9,7 @@
 #include <string>
 
 #include "render/canvas.hpp"
+#include "render/internal_decade_scale.hpp"
 #include "render/internal_plot_stream.hpp"
 
 namespace granpipe::render {
@@ -52,7 +53,7 @@ struct Curve {
 // Draws y(x) in the current window; on a log panel the non-positive samples are left
 // out and the line is broken there rather than joined across the gap.
 void draw_curve(plstream& pls, const std::vector<PLFLT>& x, const std::vector<double>& y,
-                bool log_y) {
+                bool log_y, const internal::DecadeScale& scale) {
     Curve run;
     auto flush = [&] {
         if (run.x.size() >= 2)
@@ -66,7 +67,7 @@ void draw_curve(plstream& pls, const std::vector<PLFLT>& x, const std::vector<do
             continue;
         }
         run.x.push_back(x[i]);
-        run.y.push_back(log_y ? std::log10(y[i]) : y[i]);
+        run.y.push_back(log_y ? std::log10(y[i]) : scale.apply(y[i]));
     }
     flush();
 }
@@ -76,7 +77,7 @@ struct Panel {
     CanvasBox frame;  // the axes box on the canvas
 };
 
-void draw_panel(PlotStream& ps, const EnergyHistory& h, const Panel& panel, bool with_legend) {
+void draw_panel(PlotStream& ps, const EnergyHistory& h, const Panel& panel) {
     plstream& pls = *ps;
     const double s0 = static_cast<double>(h.step.front());
     const double s1 = std::max(static_cast<double>(h.step.back()), s0 + 1.0);
@@ -96,8 +97,11 @@ void draw_panel(PlotStream& ps, const EnergyHistory& h, const Panel& panel, bool
     if (!(ymax > 0.0)) ymax = 1.0;
     if (!std::isfinite(ymin_pos)) ymin_pos = ymax * 1e-6;
 
+    // The linear axis carries its power of ten in its label: "energy (10^-3 J)".
+    const internal::DecadeScale scale =
+        panel.log_y ? internal::DecadeScale{} : internal::decade_scale_for(1.15 * ymax);
     PLFLT y0 = 0.0;
-    PLFLT y1 = 1.15 * ymax;
+    PLFLT y1 = scale.apply(1.15 * ymax);
     if (panel.log_y) {
         y0 = std::floor(std::log10(ymin_pos));
         y1 = std::ceil(std::log10(ymax) + 0.3);
@@ -125,7 +129,9 @@ void draw_panel(PlotStream& ps, const EnergyHistory& h, const Panel& panel, bool
         pls.width(1.2);
         pls.line(2, xs, ys);
         pls.lsty(1);
-        pls.ptex(xs[0] + 0.01 * (s1 - s0), y0 + 0.04 * (y1 - y0), 1.0, 0.0, 0.0, "transition");
+        // Upright, just left of the line near the axis: before the transition the energies
+        // there are still far below the free-fall curve's top.
+        pls.ptex(xs[0] - 0.025 * (s1 - s0), y0 + 0.04 * (y1 - y0), 0.0, 1.0, 0.0, "transition");
     }
     const bool have_free_fall = h.total_grain_mass_kg > 0.0;
     if (have_free_fall) {
@@ -138,49 +144,54 @@ void draw_panel(PlotStream& ps, const EnergyHistory& h, const Panel& panel, bool
         pls.col0(internal::kBlack);
         pls.lsty(2);
         pls.width(1.2);
-        draw_curve(pls, fx, fy, panel.log_y);
+        draw_curve(pls, fx, fy, panel.log_y, scale);
         pls.lsty(1);
     }
     pls.width(1.8);
     pls.col0(internal::kBlue);
-    draw_curve(pls, x, h.kinetic_J, panel.log_y);
+    draw_curve(pls, x, h.kinetic_J, panel.log_y, scale);
     if (!h.rotational_J.empty()) {
         pls.col0(internal::kRed);
-        draw_curve(pls, x, h.rotational_J, panel.log_y);
+        draw_curve(pls, x, h.rotational_J, panel.log_y, scale);
     }
     pls.width(1.0);
     pls.col0(internal::kBlack);
-    pls.lab("time step", panel.log_y ? "energy (J), log scale" : "energy (J)", "");
+    pls.lab("time step", panel.log_y ? "energy (J), log scale" : scale.label("energy (J)").c_str(),
+            "");
 
     // Secondary axis on top: physical time t = step dt.
     pls.wind(s0 * h.dt_s, s1 * h.dt_s, y0, y1);
     pls.box("cmst", 0.0, 0, "", 0.0, 0);
     pls.mtex("t", 3.0, 0.5, 0.5,
              fmt::format("t (s)    [t = step × dt, dt = {} s]", plplot_number(h.dt_s)).c_str());
+}
 
-    if (!with_legend) return;
+/// The legend, in one row below the panel just drawn (outside it, where no curve runs).
+void draw_legend(plstream& pls, const EnergyHistory& h, double below_frame_pt,
+                 double frame_height_pt) {
     std::vector<const char*> text{"E#dk#u  translational", "E#dr#u  rotational",
                                   "M (g t)#u2#d/2  free fall"};
     std::vector<PLINT> colours{internal::kBlue, internal::kRed, internal::kBlack};
     std::vector<PLINT> styles{1, 1, 2};
     std::vector<PLFLT> widths{1.8, 1.8, 1.2};
-    PLINT n = 3;
-    if (h.rotational_J.empty()) {
-        text.erase(text.begin() + 1);
-        colours.erase(colours.begin() + 1);
-        styles.erase(styles.begin() + 1);
-        widths.erase(widths.begin() + 1);
-        --n;
-    }
-    if (!have_free_fall) --n;
-    std::vector<PLINT> opts(static_cast<std::size_t>(n), PL_LEGEND_LINE);
+    auto drop = [&](std::size_t i) {
+        text.erase(text.begin() + static_cast<std::ptrdiff_t>(i));
+        colours.erase(colours.begin() + static_cast<std::ptrdiff_t>(i));
+        styles.erase(styles.begin() + static_cast<std::ptrdiff_t>(i));
+        widths.erase(widths.begin() + static_cast<std::ptrdiff_t>(i));
+    };
+    if (!(h.total_grain_mass_kg > 0.0)) drop(2);
+    if (h.rotational_J.empty()) drop(1);
+    const auto n = static_cast<PLINT>(text.size());
+    std::vector<PLINT> opts(text.size(), PL_LEGEND_LINE);
     PLFLT lw = 0.0;
     PLFLT lh = 0.0;
-    pls.legend(&lw, &lh, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
-               PL_POSITION_RIGHT | PL_POSITION_TOP | PL_POSITION_INSIDE, 0.02, 0.03, 0.08,
-               internal::kBackground, internal::kBlack, 1, 0, 0, n, opts.data(), 1.0, 0.85, 2.0,
-               0.0, colours.data(), text.data(), nullptr, nullptr, nullptr, nullptr, colours.data(),
-               styles.data(), widths.data(), nullptr, nullptr, nullptr, nullptr);
+    pls.legend(&lw, &lh, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX | PL_LEGEND_ROW_MAJOR,
+               PL_POSITION_BOTTOM | PL_POSITION_OUTSIDE | PL_POSITION_VIEWPORT, 0.0,
+               below_frame_pt / frame_height_pt, 0.045, internal::kBackground, internal::kBlack, 1,
+               1, n, n, opts.data(), 0.8, 0.75, 2.0, 0.0, colours.data(), text.data(), nullptr,
+               nullptr, nullptr, nullptr, colours.data(), styles.data(), widths.data(), nullptr,
+               nullptr, nullptr, nullptr);
 }
 
 }  // namespace
@@ -195,12 +206,13 @@ void render_energy_history(const EnergyHistory& history, const std::filesystem::
 
     const double width = options.width_pt;
     const double panel_height = 0.42 * width;
-    const double top = 30.0;            // title
+    const double top = 40.0;            // title, clear of the time axis label below it
     const double margin_top = 48.0;     // secondary axis labels
     const double margin_bottom = 44.0;  // step labels
+    const double legend = 36.0;         // one row below the last panel
     const double height =
         top + static_cast<double>(panels.size()) * (margin_top + panel_height + margin_bottom) +
-        8.0;
+        legend + 8.0;
 
     Canvas canvas(path, width, height, options.png_pixels_per_point);
     {
@@ -208,14 +220,15 @@ void render_energy_history(const EnergyHistory& history, const std::filesystem::
         ps->vpor(0.0, 1.0, 0.0, 1.0);
         ps->wind(0.0, 1.0, 0.0, 1.0);
         ps->schr(0.0, 1.0);
-        ps->mtex("t", -1.8, 0.5, 0.5, options.title.c_str());
+        ps->mtex("t", -2.0, 0.5, 0.5, options.title.c_str());
         ps->schr(0.0, 0.8);
         double y = top;
         for (std::size_t i = 0; i < panels.size(); ++i) {
             const CanvasBox frame{72.0, y + margin_top, width - 72.0 - 36.0, panel_height};
-            draw_panel(ps, history, {panels[i], frame}, i == 0);
+            draw_panel(ps, history, {panels[i], frame});
             y += margin_top + panel_height + margin_bottom;
         }
+        draw_legend(*ps, history, margin_bottom + 6.0, panel_height);
     }
     canvas.finish();
 }

@@ -1,6 +1,7 @@
-// The energy history of a run, like the paper's Fig. 5: translational kinetic
+// The energy history of a run, like the paper's Fig. 4: translational kinetic
 // energy E_k and rotational energy E_r against the time step, with the free-fall
-// curve 1/2 M (g t)^2 for reference, on a linear and on a logarithmic panel.
+// curve 1/2 M (g t)^2 for reference, on a linear and on a logarithmic panel, and the
+// legend below them, off the curves.
 #pragma once
 
 #include <cstdint>
