@@ -38,6 +38,9 @@ int main(int argc, char** argv) {
     } catch (const InputError& e) {
         std::fprintf(stderr, "granpipe: error: %s\n", e.what());
         return kExitBadInput;
+    } catch (const EnvironmentError& e) {
+        std::fprintf(stderr, "granpipe: error: %s\n", e.what());
+        return kExitEnvironment;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "granpipe: internal error: %s\n", e.what());
         return 1;

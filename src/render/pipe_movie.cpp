@@ -16,6 +16,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "core/error.hpp"
 #include "render/internal_temp_output.hpp"
 
 extern char** environ;
@@ -87,28 +88,33 @@ struct ScratchDir {
 
 }  // namespace
 
+std::filesystem::path require_ffmpeg(const std::string& program) {
+    const std::filesystem::path ffmpeg = find_program(program);
+    if (ffmpeg.empty()) {
+        throw EnvironmentError(
+            fmt::format("{} not found (apt-get install ffmpeg): it encodes the "
+                        "movie of the snapshots",
+                        program));
+    }
+    return ffmpeg;
+}
+
 void render_pipe_movie(std::span<const MovieFrame> frames, const PipeGeometry& pipe,
                        const std::filesystem::path& mp4_path, const MovieOptions& options) {
     if (frames.empty()) throw std::invalid_argument("movie: no frames");
-    const std::filesystem::path ffmpeg = find_program(options.ffmpeg_program);
-    if (ffmpeg.empty()) {
-        throw std::runtime_error(
-            fmt::format("movie {}: the ffmpeg program '{}' was not found (install ffmpeg, e.g. "
-                        "apt-get install ffmpeg)",
-                        mp4_path.string(), options.ffmpeg_program));
-    }
+    const std::filesystem::path ffmpeg = require_ffmpeg(options.ffmpeg_program);
 
     // One colour scale for the whole movie, so a colour means the same speed in every frame.
     SnapshotOptions snapshot = options.snapshot;
     if (std::isnan(snapshot.speed.min_m_s) || std::isnan(snapshot.speed.max_m_s)) {
-        ParticleTable all;
-        for (const MovieFrame& f : frames)
-            all.insert(all.end(), f.particles.begin(), f.particles.end());
-        snapshot.speed = speed_scale_of(all, snapshot.speed);
+        SpeedScale moving;
+        for (const MovieFrame& f : frames) moving = widen_speed_range(moving, f.particles);
+        snapshot.speed = speed_scale_from_range(moving, snapshot.speed);
     }
 
     ScratchDir scratch;
     for (std::size_t i = 0; i < frames.size(); ++i) {
+        snapshot.time_s = frames[i].time_s;
         render_pipe_snapshot(frames[i].particles, frames[i].step, pipe,
                              scratch.path / fmt::format("frame_{:06d}.png", i), snapshot);
     }
@@ -132,8 +138,8 @@ void render_pipe_movie(std::span<const MovieFrame> frames, const PipeGeometry& p
     args.insert(args.end(), {"-movflags", "+faststart", out.temp_path().string()});
     const int status = run(args, log);
     if (status != 0) {
-        throw std::runtime_error(fmt::format("movie {}: ffmpeg failed with status {}: {}",
-                                             mp4_path.string(), status, read_text(log)));
+        throw EnvironmentError(fmt::format("movie {}: ffmpeg failed with status {}: {}",
+                                           mp4_path.string(), status, read_text(log)));
     }
     out.commit();
 }

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <limits>
 #include <span>
 #include <string>
 
@@ -16,6 +17,7 @@ namespace granpipe::render {
 struct MovieFrame {
     ParticleTable particles;
     std::int64_t step = 0;
+    double time_s = std::numeric_limits<double>::quiet_NaN();  ///< shown in the title if given
 };
 
 struct MovieOptions {
@@ -25,10 +27,15 @@ struct MovieOptions {
     std::string ffmpeg_program = "ffmpeg";  ///< a name looked up in PATH, or a path
 };
 
+/// The ffmpeg executable `program` names (a name looked up in PATH, or a path); throws
+/// granpipe::EnvironmentError "ffmpeg not found (apt-get install ffmpeg)" without it.
+std::filesystem::path require_ffmpeg(const std::string& program = "ffmpeg");
+
 /// Encodes `frames` into `mp4_path` (written under a temporary name, then renamed).
 /// The colour scale for vx is fixed over the whole movie (from all frames unless
-/// options.snapshot.speed sets it). Throws std::runtime_error when ffmpeg is not
-/// found or fails (with its exit status), std::invalid_argument for no frames.
+/// options.snapshot.speed sets it). Throws granpipe::EnvironmentError when ffmpeg is not
+/// found (before drawing anything) or fails (with its exit status and output),
+/// std::invalid_argument for no frames.
 void render_pipe_movie(std::span<const MovieFrame> frames, const PipeGeometry& pipe,
                        const std::filesystem::path& mp4_path, const MovieOptions& options = {});
 

@@ -9,6 +9,7 @@
 
 #include "render/canvas.hpp"
 #include "render/colour_map.hpp"
+#include "render/internal_decade_scale.hpp"
 #include "render/internal_grain_painter.hpp"
 #include "render/internal_plot_stream.hpp"
 
@@ -47,12 +48,16 @@ void speed_colour_bar(PlotStream& ps, CanvasBox beside, SpeedScale speed, double
     pls.vpor(vp.xmin, vp.xmax, vp.ymin, vp.ymax);
     pls.wind(0.0, 1.0, 0.0, 1.0);
     PLINT label_opts[] = {PL_COLORBAR_LABEL_RIGHT};
-    const char* labels[] = {"v#dx#u (m/s)"};
+    // Slow runs: the power of ten goes into the label, not beside the bar.
+    const internal::DecadeScale decade =
+        internal::decade_scale_for(std::max(std::fabs(speed.min_m_s), std::fabs(speed.max_m_s)));
+    const std::string label = decade.label("v#dx#u (m/s)");
+    const char* labels[] = {label.c_str()};
     const char* axis_opts[] = {"bcvmt"};
     PLFLT ticks[] = {0.0};
     PLINT sub_ticks[] = {0};
     PLINT n_values[] = {2};
-    const PLFLT range[] = {speed.min_m_s, speed.max_m_s};
+    const PLFLT range[] = {decade.apply(speed.min_m_s), decade.apply(speed.max_m_s)};
     const PLFLT* values[] = {range};
     PLFLT w = 0.0;
     PLFLT h = 0.0;
@@ -63,17 +68,26 @@ void speed_colour_bar(PlotStream& ps, CanvasBox beside, SpeedScale speed, double
                  sub_ticks, n_values, values);
 }
 
+/// " (t = 1.25 s)", or "" when the time is not given.
+std::string time_text(double time_s) {
+    return std::isnan(time_s) ? std::string() : fmt::format(" (t = {:.4g} s)", time_s);
+}
+
 }  // namespace
 
-SpeedScale speed_scale_of(const ParticleTable& particles, SpeedScale requested) {
-    double lo = std::numeric_limits<double>::infinity();
-    double hi = -std::numeric_limits<double>::infinity();
+SpeedScale widen_speed_range(SpeedScale so_far, const ParticleTable& particles) {
     for (const ParticleRecord& p : particles) {
         if (p.fixed || !std::isfinite(p.vx)) continue;
-        lo = std::min(lo, p.vx);
-        hi = std::max(hi, p.vx);
+        if (!(p.vx >= so_far.min_m_s)) so_far.min_m_s = p.vx;  // also NaN so far
+        if (!(p.vx <= so_far.max_m_s)) so_far.max_m_s = p.vx;
     }
-    if (!std::isfinite(lo)) {
+    return so_far;
+}
+
+SpeedScale speed_scale_from_range(SpeedScale moving, SpeedScale requested) {
+    double lo = moving.min_m_s;
+    double hi = moving.max_m_s;
+    if (std::isnan(lo) || std::isnan(hi)) {
         lo = 0.0;
         hi = 1.0;
     }
@@ -85,6 +99,10 @@ SpeedScale speed_scale_of(const ParticleTable& particles, SpeedScale requested) 
         s.max_m_s += pad;
     }
     return s;
+}
+
+SpeedScale speed_scale_of(const ParticleTable& particles, SpeedScale requested) {
+    return speed_scale_from_range(widen_speed_range({}, particles), requested);
 }
 
 void render_pipe_snapshot(const ParticleTable& particles, std::int64_t step,
@@ -131,8 +149,9 @@ void render_pipe_snapshot(const ParticleTable& particles, std::int64_t step,
         pls.vpor(0.0, 1.0, 0.0, 1.0);
         pls.wind(0.0, 1.0, 0.0, 1.0);
         const std::string title = fmt::format(
-            "Pipe at step {}:  L = {:g} m, D = {:g} m, folded into {} strips of {:.3g} m (x in m)",
-            step, pipe.length_m, pipe.diameter_m, strips, strip_m);
+            "Pipe at step {}{}:  L = {:g} m, D = {:g} m, folded into {} strips of {:.3g} m (x in "
+            "m)",
+            step, time_text(options.time_s), pipe.length_m, pipe.diameter_m, strips, strip_m);
         pls.mtex("t", -1.8, 0.5, 0.5, title.c_str());
         const CanvasBox all_strips{left, header, strip_w, strips * (strip_h + gap) - gap};
         speed_colour_bar(ps, all_strips, speed, 14.0);
@@ -173,7 +192,9 @@ void render_pipe_enlargement(const ParticleTable& particles, std::int64_t step,
         pls.syax(5, 0);
         pls.box("bcnst", 0.0, 0, "bcnstv", 0.0, 0);
         pls.lab("x (m)", "y (m)", "");
-        pls.mtex("t", 1.4, 1.0, 1.0, fmt::format("Enlargement of the pipe, step {}", step).c_str());
+        pls.mtex("t", 1.4, 1.0, 1.0,
+                 fmt::format("Enlargement of the pipe, step {}{}", step, time_text(options.time_s))
+                     .c_str());
         speed_colour_bar(ps, window.box, speed, 14.0);
     }
     canvas.finish();

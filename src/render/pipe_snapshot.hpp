@@ -2,7 +2,8 @@
 // strips (it is ~130 diameters long), and an enlargement of a short section like the
 // paper's Fig. 3. Gravity points to the right (+x), y is up. Grains are discs
 // coloured by axial speed vx with a radial line at their rotation angle; wall grains
-// are grey.
+// are grey. The figures of one run share one colour scale (SpeedScale), so a colour
+// means the same speed in each.
 #pragma once
 
 #include <cstdint>
@@ -27,12 +28,14 @@ struct SpeedScale {
 struct SnapshotOptions {
     double strip_length_m = 0.0;  ///< length of pipe per strip; 0: L/6
     SpeedScale speed;
+    double time_s = std::numeric_limits<double>::quiet_NaN();  ///< shown in the title if given
     double width_pt = 900.0;
     double png_pixels_per_point = 2.0;
 };
 
 struct EnlargementOptions {
     SpeedScale speed;
+    double time_s = std::numeric_limits<double>::quiet_NaN();  ///< shown in the title if given
     double width_pt = 800.0;
     double png_pixels_per_point = 2.0;
 };
@@ -40,6 +43,14 @@ struct EnlargementOptions {
 /// The colour range a snapshot would use for these grains (moving ones only); a
 /// movie fixes it over all frames.
 SpeedScale speed_scale_of(const ParticleTable& particles, SpeedScale requested = {});
+
+/// The range of vx of the moving grains of `particles` joined to `so_far` (NaN bounds:
+/// nothing yet), to build one scale over many tables without holding them all.
+SpeedScale widen_speed_range(SpeedScale so_far, const ParticleTable& particles);
+
+/// The colour scale for moving grains spanning `moving` (NaN: none, then 0..1 m/s), the
+/// bounds of `requested` that are not NaN taking precedence; an empty range is widened.
+SpeedScale speed_scale_from_range(SpeedScale moving, SpeedScale requested = {});
 
 /// The whole pipe at `step`, folded into strips of options.strip_length_m.
 void render_pipe_snapshot(const ParticleTable& particles, std::int64_t step,

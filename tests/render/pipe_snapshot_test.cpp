@@ -106,5 +106,35 @@ TEST(PipeSnapshot, SpeedScaleComesFromMovingGrains) {
     EXPECT_DOUBLE_EQ(fixed.max_m_s, 5.0);
 }
 
+TEST(PipeSnapshot, OneSpeedRangeOverManyTables) {
+    ParticleTable a{{0, 0, 0.01, 9.0, 0, 0, 0, true}, {0, 0, 0.01, 0.0, 0, 0, 0, false}};
+    ParticleTable b{{0, 0, 0.01, 1.5, 0, 0, 0, false}, {0, 0, 0.01, -0.2, 0, 0, 0, false}};
+    SpeedScale r = widen_speed_range({}, a);
+    EXPECT_DOUBLE_EQ(r.min_m_s, 0.0);
+    EXPECT_DOUBLE_EQ(r.max_m_s, 0.0);
+    r = widen_speed_range(r, b);
+    EXPECT_DOUBLE_EQ(r.min_m_s, -0.2);
+    EXPECT_DOUBLE_EQ(r.max_m_s, 1.5);
+    // The frame at rest on the run's scale: its grains get the slow end's colour.
+    const SpeedScale s = speed_scale_from_range(r);
+    EXPECT_DOUBLE_EQ(s.min_m_s, -0.2);
+    EXPECT_DOUBLE_EQ(s.max_m_s, 1.5);
+    EXPECT_DOUBLE_EQ(speed_scale_from_range(widen_speed_range({}, a)).max_m_s, 0.05);  // padded
+}
+
+TEST(PipeSnapshot, SlowGrainsColourBarHasNoFloatingMultiplier) {
+    const auto dir = test::scratch_dir("snapshot-slow");
+    ParticleTable t;
+    for (int i = 0; i < 300; ++i)
+        t.push_back({0.01 + 0.022 * i, 0.025, 0.01, 0.001 * (i % 7) - 0.003, 0, 0, 0, false});
+    SnapshotOptions o;
+    o.png_pixels_per_point = 1.0;
+    render_pipe_snapshot(t, 0, {6.66, 0.05}, dir / "slow.png", o);
+    PngProbe png(dir / "slow.png");
+    // Above the colour bar (x 812 .. 826, from y 56), right of the centred title.
+    EXPECT_EQ(
+        png.count_where(805, 28, 895, 54, [](const test::Pixel& p) { return p.grey() < 150; }), 0);
+}
+
 }  // namespace
 }  // namespace granpipe::render
