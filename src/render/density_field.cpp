@@ -34,19 +34,22 @@ void validate(const DensityField& field) {
     }
 }
 
-DensityField to_comoving_frame(const DensityField& field) {
+DensityField to_moving_frame(const DensityField& field, std::span<const double> x_frame_m) {
     validate(field);
-    if (field.x_com_m.empty())
-        throw std::invalid_argument("co-moving frame: the field has no x_com_m");
+    if (x_frame_m.size() != field.phi.size()) {
+        throw std::invalid_argument(fmt::format("moving frame: {} positions for {} rows",
+                                                x_frame_m.size(), field.phi.size()));
+    }
     DensityField out = field;
     out.x_com_m.clear();
     const auto bins = static_cast<long long>(field.phi.front().size());
     for (std::size_t r = 0; r < field.phi.size(); ++r) {
         // Output bin j is centred at xi_j = -L/2 + (j + 1/2) w; it reads the lab bin
-        // containing x = xi_j + x_com, i.e. index j + (x_com - L/2) / w, rounded.
-        const double offset_bins =
-            (field.x_com_m[r] - 0.5 * field.pipe_length_m()) / field.bin_width_m;
-        const auto shift = static_cast<long long>(std::llround(offset_bins));
+        // containing x = xi_j + x_frame, i.e. index j + (x_frame - L/2) / w, rounded.
+        const double offset_bins = (x_frame_m[r] - 0.5 * field.pipe_length_m()) / field.bin_width_m;
+        if (!std::isfinite(offset_bins))
+            throw std::invalid_argument(fmt::format("moving frame: row {} has no position", r));
+        const auto shift = static_cast<long long>(std::llround(std::fmod(offset_bins, bins)));
         const auto& in = field.phi[r];
         auto& row = out.phi[r];
         for (long long j = 0; j < bins; ++j) {
@@ -55,6 +58,24 @@ DensityField to_comoving_frame(const DensityField& field) {
         }
     }
     return out;
+}
+
+DensityField to_comoving_frame(const DensityField& field) {
+    validate(field);
+    if (field.x_com_m.empty())
+        throw std::invalid_argument("co-moving frame: the field has no x_com_m");
+    return to_moving_frame(field, field.x_com_m);
+}
+
+std::vector<double> constant_speed_frame(const DensityField& field, double speed_m_s) {
+    validate(field);
+    if (field.time_s.empty())
+        throw std::invalid_argument("moving frame: the field has no sample times");
+    if (!std::isfinite(speed_m_s))
+        throw std::invalid_argument("moving frame: the speed must be finite");
+    std::vector<double> x;
+    for (double t : field.time_s) x.push_back(speed_m_s * t);
+    return x;
 }
 
 }  // namespace granpipe::render

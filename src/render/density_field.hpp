@@ -1,7 +1,10 @@
 // Samples of the area fraction along the periodic pipe, one row per sample in time:
-// the input of the space-time diagram (the paper's Fig. 4) and of the density profile.
-// Also the change to the frame co-moving with the centre of mass.
+// the input of the space-time diagram (the paper's Fig. 5) and of the density profile.
+// Also the change to a moving frame: with the centre of mass, or at a constant speed.
 #pragma once
+
+#include <span>
+#include <vector>
 
 #include "observe/density_series.hpp"
 
@@ -15,10 +18,18 @@ using DensityField = granpipe::DensitySeries;
 /// number, every row has the same number of bins, and L, w are positive.
 void validate(const DensityField& field);
 
-/// The field seen from the centre of mass: row r becomes phi_r(xi + x_com_r) for
-/// xi = x - x_com in [-L/2, L/2), wrapped periodically; bin 0 starts at xi = -L/2.
-/// Shifts are by whole bins (nearest), so the grey levels stay the measured ones.
-/// Requires x_com_m; the result has no x_com_m.
+/// The field seen from a moving origin at x_frame_m[r] in row r: row r becomes
+/// phi_r(xi + x_frame_r) for xi = x - x_frame in [-L/2, L/2), wrapped periodically; bin 0
+/// starts at xi = -L/2. Shifts are by whole bins (nearest), so the grey levels stay the
+/// measured ones. x_frame_m has one value per row (unwrapped or not); the result has no
+/// x_com_m.
+DensityField to_moving_frame(const DensityField& field, std::span<const double> x_frame_m);
+
+/// to_moving_frame with the centre of mass, x_frame = x_com. Requires x_com_m.
 DensityField to_comoving_frame(const DensityField& field);
+
+/// The origin of a frame moving at a constant speed, x_frame = v t, one value per row.
+/// Requires time_s.
+std::vector<double> constant_speed_frame(const DensityField& field, double speed_m_s);
 
 }  // namespace granpipe::render

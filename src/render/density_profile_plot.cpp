@@ -47,8 +47,15 @@ void render_density_profile(const DensityField& field, std::size_t row,
         pls.col0(internal::kBlack);
         pls.box("bcnst", 0.0, 0, "bcnstv", 0.0, 0);
         pls.lab("x (m)      gravity →", "area fraction #gf", "");
+        // The mean goes into the title: written beside its line it sat on the curve.
+        const std::string when =
+            row < field.time_s.size() ? fmt::format(" (t = {:.4g} s)", field.time_s[row]) : "";
+        pls.schr(0.0, 1.0);
         pls.mtex("t", 1.2, 0.5, 0.5,
-                 fmt::format("Density profile at step {}", field.step[row]).c_str());
+                 fmt::format("Density profile at step {}{}; dashed: mean #gf = {:.3f}",
+                             field.step[row], when, mean)
+                     .c_str());
+        pls.schr(0.0, 0.8);
         pls.col0(internal::kBlue);
         pls.width(1.5);
         pls.line(static_cast<PLINT>(x.size()), x.data(), y.data());
@@ -59,9 +66,6 @@ void render_density_profile(const DensityField& field, std::size_t row,
         pls.width(1.0);
         pls.line(2, mx, my);
         pls.lsty(1);
-        pls.col0(internal::kBlack);
-        pls.ptex(0.99 * x_end, mean + 0.02 * y_top, 1.0, 0.0, 1.0,
-                 fmt::format("mean {:.3f}", mean).c_str());
     }
     canvas.finish();
 }

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "render/canvas.hpp"
@@ -57,6 +58,23 @@ std::vector<double> row_edges(const std::vector<std::int64_t>& steps) {
     return edges;
 }
 
+/// The p-th percentile (0..100) of `values` (nearest rank); reorders them.
+double percentile(std::vector<double>& values, double p) {
+    const auto k =
+        static_cast<std::size_t>(std::llround(p / 100.0 * static_cast<double>(values.size() - 1)));
+    std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(k), values.end());
+    return values[k];
+}
+
+/// The colour bar's label says where its scale comes from.
+std::string grey_label(const SpaceTimeOptions& o) {
+    if (std::isnan(o.phi_white) || std::isnan(o.phi_black)) {
+        return fmt::format("area fraction #gf  (grey scale: {:g}th to {:g}th percentile)",
+                           kGreyWhitePercentile, kGreyBlackPercentile);
+    }
+    return "area fraction #gf";
+}
+
 struct FrameAxis {
     double x0_m;  ///< world x of the left edge of bin 0, m
     std::string label;
@@ -76,9 +94,10 @@ void render_diagram(const DensityField& field, const FrameAxis& axis, const std:
     grid.y_edges = row_edges(field.step);
 
     // plimagefr wants data[x][y].
+    const GreyScale grey = grey_scale_of(field, o);
     std::vector<std::vector<PLFLT>> data(bins, std::vector<PLFLT>(rows));
-    double zmin = 0.0;
-    double zmax = o.phi_max;
+    double zmin = grey.phi_white;
+    double zmax = grey.phi_black;
     for (std::size_t r = 0; r < rows; ++r) {
         for (std::size_t k = 0; k < bins; ++k) {
             const double phi = field.phi[r][k];
@@ -95,7 +114,8 @@ void render_diagram(const DensityField& field, const FrameAxis& axis, const std:
         const double dt = seconds_per_step(field);
         const bool time_axis = dt > 0.0;
         const double right = time_axis ? 150.0 : 100.0;
-        const CanvasBox frame{78.0, 40.0, o.width_pt - 78.0 - right, o.height_pt - 40.0 - 52.0};
+        const double top = o.subtitle.empty() ? 40.0 : 56.0;
+        const CanvasBox frame{78.0, top, o.width_pt - 78.0 - right, o.height_pt - top - 52.0};
         PlotStream ps(canvas, {0.0, 0.0, o.width_pt, o.height_pt}, 0.8);
         plstream& pls = *ps;
         ps.use_colour_map(density_grey_map());
@@ -106,9 +126,9 @@ void render_diagram(const DensityField& field, const FrameAxis& axis, const std:
         const double ya = grid.y_edges.front();
         const double yb = grid.y_edges.back();
         pls.wind(xa, xb, ya, yb);
-        // Everything is drawn: values outside [0, phi_max] are clamped to white/black.
+        // Everything is drawn: values beyond the grey scale are clamped to white/black.
         pls.imagefr(columns.data(), static_cast<PLINT>(bins), static_cast<PLINT>(rows), xa, xb, ya,
-                    yb, zmin, zmax, 0.0, o.phi_max, grid_transform, &grid);
+                    yb, zmin, zmax, grey.phi_white, grey.phi_black, grid_transform, &grid);
         pls.sxax(6, 0);
         pls.syax(7, 0);
         pls.col0(internal::kBlack);
@@ -116,7 +136,9 @@ void render_diagram(const DensityField& field, const FrameAxis& axis, const std:
         pls.lab(axis.label.c_str(), "", "");
         pls.mtex("l", 7.0, 0.5, 0.5, "time step");  // clear of six-digit tick labels
         pls.schr(0.0, 1.0);
-        pls.mtex("t", 1.2, 0.5, 0.5, title.c_str());
+        pls.mtex("t", o.subtitle.empty() ? 1.2 : 2.7, 0.5, 0.5, title.c_str());
+        pls.schr(0.0, 0.7);
+        if (!o.subtitle.empty()) pls.mtex("t", 1.0, 0.5, 0.5, o.subtitle.c_str());
         pls.schr(0.0, 0.8);
         if (time_axis) {
             pls.wind(xa, xb, ya * dt, yb * dt);
@@ -124,21 +146,23 @@ void render_diagram(const DensityField& field, const FrameAxis& axis, const std:
             pls.mtex("r", 4.2, 0.5, 0.5, "t (s)");
         }
 
+        // The triangles at the bar's ends stand for the values beyond the scale.
         PLINT label_opts[] = {PL_COLORBAR_LABEL_RIGHT};
-        const char* labels[] = {"area fraction #gf"};
+        const std::string bar_label = grey_label(o);
+        const char* labels[] = {bar_label.c_str()};
         const char* axis_opts[] = {"bcvtm"};
         PLFLT ticks[] = {0.0};
         PLINT sub_ticks[] = {0};
         PLINT n_values[] = {2};
-        const PLFLT range[] = {0.0, o.phi_max};
+        const PLFLT range[] = {grey.phi_white, grey.phi_black};
         const PLFLT* values[] = {range};
         PLFLT bar_w = 0.0;
         PLFLT bar_h = 0.0;
-        pls.colorbar(&bar_w, &bar_h, PL_COLORBAR_GRADIENT,
-                     PL_POSITION_RIGHT | PL_POSITION_OUTSIDE | PL_POSITION_VIEWPORT,
-                     time_axis ? 0.11 : 0.03, 0.0, 0.025, 1.0, internal::kBackground,
-                     internal::kBlack, 1, 0.0, 0.0, 0, 0.0, 1, label_opts, labels, 1, axis_opts,
-                     ticks, sub_ticks, n_values, values);
+        pls.colorbar(
+            &bar_w, &bar_h, PL_COLORBAR_GRADIENT | PL_COLORBAR_CAP_LOW | PL_COLORBAR_CAP_HIGH,
+            PL_POSITION_RIGHT | PL_POSITION_OUTSIDE | PL_POSITION_VIEWPORT, time_axis ? 0.11 : 0.03,
+            0.0, 0.025, 0.92, internal::kBackground, internal::kBlack, 1, 0.0, 1.0, 0, 0.0, 1,
+            label_opts, labels, 1, axis_opts, ticks, sub_ticks, n_values, values);
     }
     canvas.finish();
 }
@@ -151,6 +175,31 @@ std::string x_label(const SpaceTimeOptions& o, const char* quantity) {
 }
 
 }  // namespace
+
+GreyScale grey_scale_of(const DensityField& field, const SpaceTimeOptions& o) {
+    validate(field);
+    GreyScale g;
+    if (std::isnan(o.phi_white) || std::isnan(o.phi_black)) {
+        std::vector<double> cells;
+        cells.reserve(field.phi.size() * field.phi.front().size());
+        for (const auto& row : field.phi)
+            for (double phi : row)
+                if (std::isfinite(phi)) cells.push_back(phi);
+        if (cells.empty()) throw std::invalid_argument("space-time diagram: no finite values");
+        g.phi_white = percentile(cells, kGreyWhitePercentile);
+        g.phi_black = percentile(cells, kGreyBlackPercentile);
+    }
+    if (!std::isnan(o.phi_white)) g.phi_white = o.phi_white;
+    if (!std::isnan(o.phi_black)) g.phi_black = o.phi_black;
+    // A uniform field (the initial lattice) still gets a readable scale.
+    constexpr double kMinSpan = 0.01;
+    if (!(g.phi_black - g.phi_white >= kMinSpan)) {
+        const double mid = 0.5 * (g.phi_white + g.phi_black);
+        g.phi_white = mid - 0.5 * kMinSpan;
+        g.phi_black = mid + 0.5 * kMinSpan;
+    }
+    return g;
+}
 
 void render_spacetime_lab(const DensityField& field, const std::filesystem::path& path,
                           const SpaceTimeOptions& options) {
@@ -166,8 +215,20 @@ void render_spacetime_comoving(const DensityField& field, const std::filesystem:
     const std::string title =
         options.title.empty() ? "Density along the pipe, frame co-moving with the centre of mass"
                               : options.title;
+    // Shifts by whole bins keep the values, so the grey scale is the lab frame's.
     render_diagram(comoving, {-0.5 * field.pipe_length_m(), x_label(options, "(x − x#dcom#u)")},
                    title, path, options);
+}
+
+void render_spacetime_moving(const DensityField& field, double speed_m_s,
+                             const std::filesystem::path& path, const SpaceTimeOptions& options) {
+    const DensityField moving = to_moving_frame(field, constant_speed_frame(field, speed_m_s));
+    const std::string title =
+        options.title.empty()
+            ? fmt::format("Density along the pipe, frame moving at {:.3g} m/s", speed_m_s)
+            : options.title;
+    render_diagram(moving, {-0.5 * field.pipe_length_m(), x_label(options, "(x − v t)")}, title,
+                   path, options);
 }
 
 }  // namespace granpipe::render

@@ -75,7 +75,6 @@ std::vector<fs::path> make_figures(const fs::path& run_dir, const FigureRequest&
     if (d.step.size() >= 2) {
         const DensitySeries& field = d;
         render::SpaceTimeOptions so;
-        so.phi_max = 0.8;
         so.length_unit_m = c.grains.radius_m;
         render::render_spacetime_lab(field, file("spacetime_lab"), so);
         render::render_spacetime_comoving(field, file("spacetime_comoving"), so);
