@@ -3,8 +3,8 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <exception>
 #include <numbers>
+#include <stdexcept>
 
 #include "render/analysis_plots.hpp"
 #include "run/run_files.hpp"
@@ -44,49 +44,63 @@ ChartSeries model(const std::string& label, const std::vector<double>& x, Series
     return s;
 }
 
-void draw_velocity_profile(const json& v, double radius_m, const fs::path& path) {
+std::string model_name(const std::string& key) {
+    return key == "lognormal" ? "log-normal" : key;
+}
+
+}  // namespace
+
+Chart velocity_profile_chart(const json& v, const json& run) {
+    const double radius_m = run.value("grain_radius_m", 0.0);
+    const double width_m = run.value("pipe_width_m", 0.0);
+    const double free_m = run.value("free_width_m", 0.0);
+    if (!(radius_m > 0.0) || !(free_m > 0.0) || !(width_m >= free_m))
+        throw std::invalid_argument("velocity profile: analysis.json lacks the pipe's widths");
+    // The fit (analysis/velocity_profile.hpp) spans the free width [y_lo, y_hi] between the
+    // walls' inner surfaces, the tops of the wall grains: s = (y - y_mid) / (free / 2).
+    const double y_lo = 0.5 * (width_m - free_m);
+    const double y_mid = 0.5 * width_m;
     Chart c;
     c.title = "Axial velocity across the pipe (plug regime)";
-    c.x_label = "y / R (from the lower wall's inner surface)";
+    c.x_label = "distance from the lower wall's inner surface (tops of its grains) / R";
     c.y_label = "v#dx#u (m/s)";
     const auto y = numbers(v, "y_centre_m");
-    const auto m = numbers(v, "v_mean_m_s");
-    const auto e = numbers(v, "v_error_m_s");
-    if (y.empty()) return;
-    const double y0 = y.front() - 0.5 * (y.size() > 1 ? y[1] - y[0] : 0.0);
-    const double y1 = y.back() + 0.5 * (y.size() > 1 ? y[1] - y[0] : 0.0);
     std::vector<double> yr;
-    for (double q : y) yr.push_back((q - y0) / radius_m);
-    c.series.push_back(
-        {"bin means ± SE", yr, m, e, SeriesStyle::PointsWithErrors, SeriesColour::Blue});
+    for (double q : y) yr.push_back((q - y_lo) / radius_m);
+    c.series.push_back({"bin means ± SE", yr, numbers(v, "v_mean_m_s"), numbers(v, "v_error_m_s"),
+                        SeriesStyle::PointsWithErrors, SeriesColour::Blue});
     const double a = v.value("a", 0.0), b = v.value("b", 0.0), cc = v.value("c", 0.0);
-    const double yc = 0.5 * (y0 + y1), half = 0.5 * (y1 - y0);
     std::vector<double> xs, ps, ks;
     for (int i = 0; i <= 100; ++i) {
-        const double q = y0 + (y1 - y0) * i / 100.0, s = (q - yc) / half;
-        xs.push_back((q - y0) / radius_m);
+        const double s = -1.0 + 2.0 * i / 100.0;
+        xs.push_back((y_mid + 0.5 * free_m * s - y_lo) / radius_m);
         ps.push_back(a + b * s + cc * s * s);
         ks.push_back(v.value("constant_m_s", 0.0));
     }
+    c.series.push_back({"fitted parabola a + b s + c s#u2#d (s = ±1 at the inner surfaces)",
+                        xs,
+                        ps,
+                        {},
+                        SeriesStyle::Line,
+                        SeriesColour::Red});
     c.series.push_back(
-        {"parabola a + b s + c s#u2#d", xs, ps, {}, SeriesStyle::Line, SeriesColour::Red});
-    c.series.push_back(
-        {"constant (plug flow)", xs, ks, {}, SeriesStyle::Dashed, SeriesColour::Black});
+        {"fitted constant (plug flow)", xs, ks, {}, SeriesStyle::Dashed, SeriesColour::Black});
     c.notes.push_back(fmt::format("|c|/|a| = {:.3g}, flatness = {:.3g}: {}",
                                   v.value("relative_curvature", 0.0), v.value("flatness", 0.0),
                                   v.value("flat", false) ? "flat" : "not flat"));
-    render::render_chart(c, path);
+    return c;
 }
 
-void draw_spatial_spectrum(const json& s, const fs::path& path) {
+Chart spatial_spectrum_chart(const json& s) {
     Chart c;
     c.title = "Spatial power spectrum of the density (plug regime)";
-    c.x_label = "wavenumber q (1/m)";
-    c.y_label = "power (m)";
+    // wavenumber_per_m is m / L: cycles per metre, 1/lambda (not 2 pi / lambda).
+    c.x_label = "wavenumber 1/#gl (cycles per m)";
+    c.y_label = "power of #gf (m)";
     c.log_x = c.log_y = true;
     auto q = numbers(s, "wavenumber_per_m");
     auto p = numbers(s, "power");
-    if (q.size() < 2) return;
+    if (q.size() < 2) throw std::invalid_argument("spatial spectrum: fewer than 2 modes");
     q.erase(q.begin());
     p.erase(p.begin());
     c.series.push_back({"averaged periodogram", q, p, {}, SeriesStyle::Line, SeriesColour::Blue});
@@ -96,13 +110,20 @@ void draw_spatial_spectrum(const json& s, const fs::path& path) {
         "peak wavelength {:.3g} m, prominence {:.3g}, p_global {:.3g}: {}",
         s.value("peak_wavelength_m", 0.0), s.value("prominence", 0.0), s.value("p_global", 1.0),
         s.value("dominant", false) ? "dominant" : "not dominant"));
-    render::render_chart(c, path);
+    return c;
 }
 
-}  // namespace
+std::string bootstrap_p_text(const json& goodness_of_fit) {
+    const double p = goodness_of_fit.value("p_value", 0.0);
+    const int b = goodness_of_fit.value("n_bootstrap", 0);
+    // No replicate reached the observed distance: p is below the resolution 1/B.
+    if (p <= 0.0 && b > 0) return fmt::format("p < 1/B = {:.2g} (B = {})", 1.0 / b, b);
+    return fmt::format("p = {:.3g}", p);
+}
 
-void draw_distance_figure(const json& d, const std::string& title, const fs::path& path) {
-    if (!d.contains("log_histogram")) return;
+Chart distance_chart(const json& d, const std::string& title) {
+    if (!d.contains("log_histogram"))
+        throw std::invalid_argument("plug distances: no log_histogram");
     const json& h = d["log_histogram"];
     Chart c;
     c.title = title;
@@ -152,18 +173,24 @@ void draw_distance_figure(const json& d, const std::string& title, const fs::pat
                            (v * sg * std::sqrt(2 * std::numbers::pi) * surv);
                 }));
             c.markers.push_back({xmin, "x#dmin#u"});
-            c.notes.push_back(fmt::format("n = {}, tail {}; bootstrap p = {:.3g}; verdict: {}",
+            c.notes.push_back(fmt::format("n = {}, tail {}; bootstrap {}; verdict: {}",
                                           d.value("n", 0), pl.value("n_tail", 0),
-                                          f["goodness_of_fit"].value("p_value", 0.0),
+                                          bootstrap_p_text(f["goodness_of_fit"]),
                                           f.value("verdict", std::string())));
-            c.notes.push_back(fmt::format("LR vs exponential: {}, vs log-normal: {}",
-                                          f["vs_exponential"].value("favoured", std::string()),
-                                          f["vs_lognormal"].value("favoured", std::string())));
+            c.notes.push_back(
+                fmt::format("LR vs exponential: {}, vs log-normal: {}",
+                            model_name(f["vs_exponential"].value("favoured", std::string())),
+                            model_name(f["vs_lognormal"].value("favoured", std::string()))));
         }
     } else if (d.contains("fit")) {
         c.notes.push_back("no fit: " + d["fit"].value("reason", std::string()).substr(0, 80));
     }
-    render::render_chart(c, path);
+    return c;
+}
+
+void draw_distance_figure(const json& d, const std::string& title, const fs::path& path) {
+    if (!d.contains("log_histogram")) return;
+    render::render_chart(distance_chart(d, title), path);
 }
 
 void draw_time_spectrum_figure(const json& psd, const json& slope, const std::string& title,
@@ -203,8 +230,10 @@ std::vector<fs::path> make_analysis_figures(const fs::path& run_dir, const json&
         try {
             draw(p);
             if (fs::exists(p)) written.push_back(p);
-        } catch (const std::exception&) {
-            // A figure the data cannot make is skipped; analysis.json says why.
+        } catch (const std::invalid_argument&) {
+            // A figure the data cannot make is skipped; analysis.json says why. A file
+            // that cannot be written is an error of the whole set.
+        } catch (const json::exception&) {
         }
     };
     if (available(a, "distances")) {
@@ -219,12 +248,13 @@ std::vector<fs::path> make_analysis_figures(const fs::path& run_dir, const json&
         });
     }
     if (available(a, "spatial_spectrum"))
-        attempt("spatial_spectrum",
-                [&](const fs::path& p) { draw_spatial_spectrum(a["spatial_spectrum"], p); });
-    if (available(a, "velocity_profile")) {
-        const double R = a["run"].value("grain_radius_m", 0.01);
-        attempt("velocity_profile",
-                [&](const fs::path& p) { draw_velocity_profile(a["velocity_profile"], R, p); });
+        attempt("spatial_spectrum", [&](const fs::path& p) {
+            render::render_chart(spatial_spectrum_chart(a["spatial_spectrum"]), p);
+        });
+    if (available(a, "velocity_profile") && a.contains("run")) {
+        attempt("velocity_profile", [&](const fs::path& p) {
+            render::render_chart(velocity_profile_chart(a["velocity_profile"], a["run"]), p);
+        });
     }
     return written;
 }

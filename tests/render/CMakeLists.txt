@@ -6,3 +6,8 @@ foreach(concept spacetime_diagram pipe_snapshot energy_history_plot output_forma
     LIBS granpipe_render PkgConfig::CAIRO
     LABELS unit)
 endforeach()
+# The data the run layer draws the analysis figures from (analysis.json -> charts).
+granpipe_test(test_render_analysis_figures
+  SOURCES analysis_figures_test.cpp
+  LIBS granpipe_run
+  LABELS unit)

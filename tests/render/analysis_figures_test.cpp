@@ -1,0 +1,111 @@
+// The data the analysis figures are drawn from: the velocity profile's parabola is the
+// one the fit made, over the free width it was made on, against the distance from the
+// wall's inner surface; a bootstrap p of 0 reads p < 1/B; the spatial spectrum's axis is
+// in cycles per metre.
+#include "run/analysis_figures.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+
+namespace granpipe {
+namespace {
+
+using nlohmann::json;
+
+// The default run: R = 1 cm, D = 5 cm between the wall centre lines, wall grains R/3,
+// so the free width is 5 cm - 2 R/3 and the lower inner surface is at y = R/3.
+json run_section() {
+    return json{
+        {"grain_radius_m", 0.01}, {"pipe_width_m", 0.05}, {"free_width_m", 0.05 - 0.02 / 3}};
+}
+
+// 8 populated bins of the 12 across the free width (grain centres cannot reach the
+// outer two on each side), with the fit of a real run.
+json profile_section() {
+    const double lo = 0.01 / 3, bin = (0.05 - 0.02 / 3) / 12;
+    json y = json::array(), v = json::array(), e = json::array();
+    for (int b = 2; b < 10; ++b) {
+        y.push_back(lo + (b + 0.5) * bin);
+        v.push_back(1.15);
+        e.push_back(0.01);
+    }
+    return json{{"y_centre_m", y}, {"v_mean_m_s", v}, {"v_error_m_s", e},         {"a", 1.1992065},
+                {"b", -0.0005001}, {"c", -0.1742732}, {"constant_m_s", 1.1677782}};
+}
+
+// Linear interpolation of a series at x.
+double at(const render::ChartSeries& s, double x) {
+    for (std::size_t i = 1; i < s.x.size(); ++i) {
+        if (s.x[i] >= x) {
+            const double f = (x - s.x[i - 1]) / (s.x[i] - s.x[i - 1]);
+            return s.y[i - 1] + f * (s.y[i] - s.y[i - 1]);
+        }
+    }
+    return s.y.back();
+}
+
+TEST(VelocityProfileChart, DrawsTheFittedParabolaOverTheFreeWidth) {
+    const json v = profile_section();
+    const render::Chart c = velocity_profile_chart(v, run_section());
+    ASSERT_EQ(c.series.size(), 3u);
+    const render::ChartSeries& bins = c.series[0];
+    const render::ChartSeries& parabola = c.series[1];
+    // x = distance from the lower wall's inner surface (y = R/3) in units of R.
+    const double first_y = v["y_centre_m"][0].get<double>();
+    EXPECT_NEAR(bins.x.front(), (first_y - 0.01 / 3) / 0.01, 1e-9);  // 0.903, not 0.18
+    EXPECT_NEAR(parabola.x.front(), 0.0, 1e-9);
+    EXPECT_NEAR(parabola.x.back(), (0.05 - 0.02 / 3) / 0.01, 1e-9);  // 4.33 R
+    // At the first bin the curve is the fit: s = (y - D/2) / (free/2) = -0.583.
+    const double s = (first_y - 0.025) / (0.5 * (0.05 - 0.02 / 3));
+    const double fit = 1.1992065 - 0.0005001 * s - 0.1742732 * s * s;
+    EXPECT_NEAR(fit, 1.1404, 1e-3);
+    EXPECT_NEAR(at(parabola, bins.x.front()), fit, 2e-4);  // drawn as 1.066 before
+    EXPECT_NE(c.x_label.find("inner surface"), std::string::npos);
+}
+
+TEST(VelocityProfileChart, RefusesARunSectionWithoutTheWidths) {
+    EXPECT_THROW(velocity_profile_chart(profile_section(), json::object()), std::invalid_argument);
+}
+
+TEST(DistanceChart, ABootstrapPOfZeroReadsBelowOneOverB) {
+    EXPECT_EQ(bootstrap_p_text(json{{"p_value", 0.0}, {"n_bootstrap", 1000}}),
+              "p < 1/B = 0.001 (B = 1000)");
+    EXPECT_EQ(bootstrap_p_text(json{{"p_value", 0.42}, {"n_bootstrap", 1000}}), "p = 0.42");
+    json d = {{"n", 300},
+              {"log_histogram",
+               {{"centres", {0.1, 0.2}}, {"density", {1.0, 0.5}}, {"edges", {0.05, 0.15, 0.3}}}},
+              {"fit",
+               {{"available", true},
+                {"power_law", {{"xmin", 0.1}, {"alpha", 2.5}, {"n_tail", 100}, {"n_total", 300}}},
+                {"truncated_power_law", {{"alpha", 2.4}, {"xmax", 1.0}}},
+                {"exponential", {{"rate", 3.0}}},
+                {"lognormal", {{"mu", -1.0}, {"sigma", 0.5}}},
+                {"goodness_of_fit", {{"p_value", 0.0}, {"n_bootstrap", 500}}},
+                {"vs_exponential", {{"favoured", "exponential"}}},
+                {"vs_lognormal", {{"favoured", "lognormal"}}},
+                {"verdict", "rejected"}}}};
+    const render::Chart c = distance_chart(d, "t");
+    ASSERT_FALSE(c.notes.empty());
+    EXPECT_NE(c.notes[0].find("p < 1/B = 0.002 (B = 500)"), std::string::npos) << c.notes[0];
+    EXPECT_EQ(c.notes[0].find("p = 0"), std::string::npos) << c.notes[0];
+    EXPECT_NE(c.notes[1].find("vs log-normal: log-normal"), std::string::npos) << c.notes[1];
+}
+
+TEST(SpatialSpectrumChart, AxisIsInCyclesPerMetre) {
+    const json s = {{"wavenumber_per_m", {0.0, 0.15, 0.30, 0.45}},
+                    {"power", {0.0, 1e-3, 2e-3, 5e-4}},
+                    {"pipe_length_m", 6.66},
+                    {"peak_mode", 2},
+                    {"peak_wavelength_m", 3.33}};
+    const render::Chart c = spatial_spectrum_chart(s);
+    EXPECT_NE(c.x_label.find("cycles per m"), std::string::npos) << c.x_label;
+    ASSERT_EQ(c.markers.size(), 1u);
+    EXPECT_NEAR(c.markers[0].x, 1.0 / 3.33, 1e-9);  // 1 / lambda of the peak
+    EXPECT_EQ(c.series[0].x.front(), 0.15);         // the mean (mode 0) is left out
+}
+
+}  // namespace
+}  // namespace granpipe
