@@ -90,8 +90,8 @@ int analyze(const AnalyzeOptions& o) {
             o.format.empty() ? open_run(dir).config.output.figure_format : o.format;
         FigureRequest request;
         request.format = format;
+        request.analysis = &j;
         make_figures(dir, request);
-        make_analysis_figures(dir, j, format);
     }
     std::printf("granpipe: analysis in %s/%s\n", dir.c_str(), run_files::kAnalysis);
     return 0;

@@ -1,11 +1,59 @@
-// `granpipe plot DIR [--format png|svg|pdf] [--movie]`: (re)draws a run's figures.
+// `granpipe plot DIR [--format png|svg|pdf] [--movie]`: (re)draws all of a run's figures,
+// the analysis figures included: from analysis.json when it is as new as the run's data,
+// else after running the analysis (which writes analysis.json, as `granpipe analyze`).
 #include <cstdio>
+#include <fstream>
 #include <memory>
+#include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
+#include "core/error.hpp"
+#include "render/pipe_movie.hpp"
+#include "run/analysis_report.hpp"
 #include "run/figures.hpp"
+#include "run/run_data.hpp"
+#include "run/run_files.hpp"
 
 namespace granpipe::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+/// analysis.json, if it exists, parses and is not older than any of the run's tables.
+std::optional<nlohmann::json> current_analysis(const fs::path& dir) {
+    const fs::path file = dir / run_files::kAnalysis;
+    std::error_code ec;
+    const auto written = fs::last_write_time(file, ec);
+    if (ec) return std::nullopt;
+    for (const char* table :
+         {run_files::kEnergies, run_files::kDensity, run_files::kProfile, run_files::kWindows}) {
+        const auto t = fs::last_write_time(dir / table, ec);
+        if (!ec && t > written) return std::nullopt;
+    }
+    std::ifstream in(file);
+    nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+    if (j.is_discarded() || !j.is_object()) return std::nullopt;
+    return j;
+}
+
+/// The run's analysis, read or made; null when it cannot be made (the run's own
+/// figures are still drawn, and the reason is printed).
+nlohmann::json analysis_for(const fs::path& dir) {
+    if (auto j = current_analysis(dir)) return std::move(*j);
+    std::fprintf(stderr, "granpipe: %s/%s is missing or older than the run's data: analysing\n",
+                 dir.c_str(), run_files::kAnalysis);
+    try {
+        return write_run_analysis(dir);
+    } catch (const EnvironmentError&) {
+        throw;  // the figures could not be written either
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "granpipe: warning: no analysis figures: %s\n", e.what());
+        return nullptr;
+    }
+}
+
+}  // namespace
 
 void add_plot_command(CLI::App& app, Action& action) {
     struct Options {
@@ -21,8 +69,12 @@ void add_plot_command(CLI::App& app, Action& action) {
     cmd->add_flag("--movie", opt->request.movie, "also make figures/flow.mp4 from the snapshots");
     cmd->callback([&action, opt] {
         action = [opt] {
-            for (const auto& f : make_figures(opt->dir, opt->request))
-                std::printf("%s\n", f.c_str());
+            open_run(opt->dir);  // a directory that is not a run is refused before any work
+            if (opt->request.movie) render::require_ffmpeg();
+            const nlohmann::json analysis = analysis_for(opt->dir);
+            FigureRequest request = opt->request;
+            request.analysis = analysis.is_null() ? nullptr : &analysis;
+            for (const auto& f : make_figures(opt->dir, request)) std::printf("%s\n", f.c_str());
             return 0;
         };
     });

@@ -7,7 +7,6 @@
 #include <stdexcept>
 
 #include "render/analysis_plots.hpp"
-#include "run/run_files.hpp"
 
 namespace granpipe {
 
@@ -220,10 +219,8 @@ void draw_time_spectrum_figure(const json& psd, const json& slope, const std::st
     render::render_chart(c, path);
 }
 
-std::vector<fs::path> make_analysis_figures(const fs::path& run_dir, const json& a,
+std::vector<fs::path> make_analysis_figures(const fs::path& out, const json& a,
                                             const std::string& format) {
-    const fs::path out = run_dir / run_files::kFigures;
-    fs::create_directories(out);
     std::vector<fs::path> written;
     auto attempt = [&](const std::string& stem, auto&& draw) {
         const fs::path p = out / (stem + "." + format);

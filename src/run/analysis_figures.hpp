@@ -13,10 +13,10 @@
 
 namespace granpipe {
 
-/// Draws every analysis figure `analysis` has data for into run_dir/figures/; returns the
-/// files written. A figure the data cannot make is skipped; a file that cannot be written
-/// throws.
-std::vector<std::filesystem::path> make_analysis_figures(const std::filesystem::path& run_dir,
+/// Draws every analysis figure `analysis` has data for into `figures_dir` (which must
+/// exist; make_figures passes the new set's directory); returns the files written. A
+/// figure the data cannot make is skipped; a file that cannot be written throws.
+std::vector<std::filesystem::path> make_analysis_figures(const std::filesystem::path& figures_dir,
                                                          const nlohmann::json& analysis,
                                                          const std::string& format = "png");
 

@@ -26,11 +26,8 @@ void post_run(const std::filesystem::path& run_dir, bool figures, bool analysis,
     if (figures) {
         FigureRequest request;
         request.format = figure_format;
-        auto files = make_figures(run_dir, request);
-        if (!report.is_null()) {
-            const auto more = make_analysis_figures(run_dir, report, figure_format);
-            files.insert(files.end(), more.begin(), more.end());
-        }
+        request.analysis = report.is_null() ? nullptr : &report;
+        const auto files = make_figures(run_dir, request);
         if (!quiet)
             std::fprintf(stderr, "granpipe: %zu figures in %s/figures\n", files.size(),
                          run_dir.c_str());

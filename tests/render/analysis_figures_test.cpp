@@ -1,7 +1,8 @@
 // The data the analysis figures are drawn from: the velocity profile's parabola is the
 // one the fit made, over the free width it was made on, against the distance from the
 // wall's inner surface; a bootstrap p of 0 reads p < 1/B; the spatial spectrum's axis is
-// in cycles per metre.
+// in cycles per metre; the moving space-time frame follows the dense bands when the
+// analysis measured their speed.
 #include "run/analysis_figures.hpp"
 
 #include <gtest/gtest.h>
@@ -9,6 +10,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "run/figures.hpp"
 
 namespace granpipe {
 namespace {
@@ -105,6 +107,28 @@ TEST(SpatialSpectrumChart, AxisIsInCyclesPerMetre) {
     ASSERT_EQ(c.markers.size(), 1u);
     EXPECT_NEAR(c.markers[0].x, 1.0 / 3.33, 1e-9);  // 1 / lambda of the peak
     EXPECT_EQ(c.series[0].x.front(), 0.15);         // the mean (mode 0) is left out
+}
+
+TEST(MovingFrame, FollowsTheDenseBandsWhenTheAnalysisMeasuredTheirSpeed) {
+    const json a = {
+        {"plugs", {{"velocity", {{"com_m_s", 1.13}, {"pattern_m_s", {{"median", 1.74}}}}}}}};
+    const MovingFrameChoice f = moving_frame_for(&a);
+    ASSERT_TRUE(f.speed_m_s.has_value());
+    EXPECT_DOUBLE_EQ(*f.speed_m_s, 1.74);
+    EXPECT_NE(f.title.find("1.74 m/s"), std::string::npos) << f.title;
+    EXPECT_NE(f.title.find("dense bands"), std::string::npos) << f.title;
+    EXPECT_NE(f.subtitle.find("1.13 m/s"), std::string::npos) << f.subtitle;
+}
+
+TEST(MovingFrame, FallsBackToTheCentreOfMassAndSaysWhy) {
+    const MovingFrameChoice none = moving_frame_for(nullptr);
+    EXPECT_FALSE(none.speed_m_s.has_value());
+    EXPECT_NE(none.title.find("centre of mass"), std::string::npos);
+    EXPECT_NE(none.subtitle.find("no analysis.json"), std::string::npos);
+    const json unavailable = {{"plugs", {{"available", false}, {"reason", "too short"}}}};
+    const MovingFrameChoice without = moving_frame_for(&unavailable);
+    EXPECT_FALSE(without.speed_m_s.has_value());
+    EXPECT_NE(without.subtitle.find("no speed of the dense bands"), std::string::npos);
 }
 
 }  // namespace
