@@ -22,7 +22,7 @@ struct ColourMap {
 
 /// Sequential map for speeds (perceptually ordered, prints in grey as dark->light).
 ColourMap speed_colour_map();
-/// White at 0 -> black at 1: dark = dense, as in the paper's Fig. 4.
+/// White at 0 -> black at 1: dark = dense, as in the paper's Fig. 5.
 ColourMap density_grey_map();
 
 /// Relative luminance of a colour (0 black .. 1 white), to choose a line colour

@@ -1,9 +1,9 @@
 // Drawings of the grains in the pipe: the whole periodic pipe folded into stacked
-// strips (it is ~130 diameters long), and an enlargement of a short section like the
-// paper's Fig. 3. Gravity points to the right (+x), y is up. Grains are discs
-// coloured by axial speed vx with a radial line at their rotation angle; wall grains
-// are grey. The figures of one run share one colour scale (SpeedScale), so a colour
-// means the same speed in each.
+// strips (it is ~130 diameters long; the paper's Fig. 5 stacks such pictures of the pipe
+// in time), and an enlargement of a short section like the paper's Fig. 3. Gravity
+// points to the right (+x), y is up. Grains are discs coloured by axial speed vx with a
+// radial line at their rotation angle; wall grains are grey. The figures of one run
+// share one colour scale (SpeedScale), so a colour means the same speed in each.
 #pragma once
 
 #include <cstdint>
