@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -43,8 +44,11 @@ ChartSeries model(const std::string& label, const std::vector<double>& x, Series
     return s;
 }
 
-std::string model_name(const std::string& key) {
-    return key == "lognormal" ? "log-normal" : key;
+/// A key of analysis.json in words: "power_law" -> "power law", as the legend says.
+std::string readable(std::string key) {
+    if (key == "lognormal") return "log-normal";
+    std::replace(key.begin(), key.end(), '_', ' ');
+    return key;
 }
 
 }  // namespace
@@ -175,11 +179,11 @@ Chart distance_chart(const json& d, const std::string& title) {
             c.notes.push_back(fmt::format("n = {}, tail {}; bootstrap {}; verdict: {}",
                                           d.value("n", 0), pl.value("n_tail", 0),
                                           bootstrap_p_text(f["goodness_of_fit"]),
-                                          f.value("verdict", std::string())));
+                                          readable(f.value("verdict", std::string()))));
             c.notes.push_back(
                 fmt::format("LR vs exponential: {}, vs log-normal: {}",
-                            model_name(f["vs_exponential"].value("favoured", std::string())),
-                            model_name(f["vs_lognormal"].value("favoured", std::string()))));
+                            readable(f["vs_exponential"].value("favoured", std::string())),
+                            readable(f["vs_lognormal"].value("favoured", std::string()))));
         }
     } else if (d.contains("fit")) {
         c.notes.push_back("no fit: " + d["fit"].value("reason", std::string()).substr(0, 80));

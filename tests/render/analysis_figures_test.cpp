@@ -86,14 +86,16 @@ TEST(DistanceChart, ABootstrapPOfZeroReadsBelowOneOverB) {
                 {"exponential", {{"rate", 3.0}}},
                 {"lognormal", {{"mu", -1.0}, {"sigma", 0.5}}},
                 {"goodness_of_fit", {{"p_value", 0.0}, {"n_bootstrap", 500}}},
-                {"vs_exponential", {{"favoured", "exponential"}}},
+                {"vs_exponential", {{"favoured", "power_law"}}},
                 {"vs_lognormal", {{"favoured", "lognormal"}}},
                 {"verdict", "rejected"}}}};
     const render::Chart c = distance_chart(d, "t");
     ASSERT_FALSE(c.notes.empty());
     EXPECT_NE(c.notes[0].find("p < 1/B = 0.002 (B = 500)"), std::string::npos) << c.notes[0];
     EXPECT_EQ(c.notes[0].find("p = 0"), std::string::npos) << c.notes[0];
-    EXPECT_NE(c.notes[1].find("vs log-normal: log-normal"), std::string::npos) << c.notes[1];
+    EXPECT_NE(c.notes[1].find("vs exponential: power law, vs log-normal: log-normal"),
+              std::string::npos)
+        << c.notes[1];
 }
 
 TEST(SpatialSpectrumChart, AxisIsInCyclesPerMetre) {
