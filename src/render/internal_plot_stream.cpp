@@ -57,4 +57,10 @@ void PlotStream::use_colour_map(const ColourMap& map) {
     stream_->scmap1l(true, static_cast<PLINT>(n), pos.data(), r.data(), g.data(), b.data());
 }
 
+std::vector<PLFLT> colour_bar_values(double lo, double hi, int n) {
+    std::vector<PLFLT> v(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) v[static_cast<std::size_t>(i)] = lo + (hi - lo) * i / (n - 1.0);
+    return v;
+}
+
 }  // namespace granpipe::render::internal

@@ -6,6 +6,7 @@
 #include <plplot/plstream.h>
 
 #include <memory>
+#include <vector>
 
 #include "render/canvas.hpp"
 #include "render/colour_map.hpp"
@@ -58,5 +59,10 @@ class PlotStream {
     CanvasBox box_;
     std::unique_ptr<plstream> stream_;
 };
+
+/// `n` values evenly spaced from lo to hi, for a colour bar drawn as an image
+/// (PL_COLORBAR_IMAGE). PLplot's gradient bars (PL_COLORBAR_GRADIENT) leave a Cairo pattern
+/// allocated for every bar in SVG and PDF output.
+std::vector<PLFLT> colour_bar_values(double lo, double hi, int n = 256);
 
 }  // namespace granpipe::render::internal

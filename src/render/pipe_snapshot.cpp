@@ -56,12 +56,13 @@ void speed_colour_bar(PlotStream& ps, CanvasBox beside, SpeedScale speed, double
     const char* axis_opts[] = {"bcvmt"};
     PLFLT ticks[] = {0.0};
     PLINT sub_ticks[] = {0};
-    PLINT n_values[] = {2};
-    const PLFLT range[] = {decade.apply(speed.min_m_s), decade.apply(speed.max_m_s)};
-    const PLFLT* values[] = {range};
+    const std::vector<PLFLT> range =
+        internal::colour_bar_values(decade.apply(speed.min_m_s), decade.apply(speed.max_m_s));
+    PLINT n_values[] = {static_cast<PLINT>(range.size())};
+    const PLFLT* values[] = {range.data()};
     PLFLT w = 0.0;
     PLFLT h = 0.0;
-    pls.colorbar(&w, &h, PL_COLORBAR_GRADIENT,
+    pls.colorbar(&w, &h, PL_COLORBAR_IMAGE,
                  PL_POSITION_RIGHT | PL_POSITION_OUTSIDE | PL_POSITION_VIEWPORT,
                  12.0 / beside.width, 0.0, bar_width_pt / beside.width, 1.0, internal::kBackground,
                  internal::kBlack, 1, 0.0, 0.0, 0, 0.0, 1, label_opts, labels, 1, axis_opts, ticks,

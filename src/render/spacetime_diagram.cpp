@@ -153,16 +153,17 @@ void render_diagram(const DensityField& field, const FrameAxis& axis, const std:
         const char* axis_opts[] = {"bcvtm"};
         PLFLT ticks[] = {0.0};
         PLINT sub_ticks[] = {0};
-        PLINT n_values[] = {2};
-        const PLFLT range[] = {grey.phi_white, grey.phi_black};
-        const PLFLT* values[] = {range};
+        const std::vector<PLFLT> range =
+            internal::colour_bar_values(grey.phi_white, grey.phi_black);
+        PLINT n_values[] = {static_cast<PLINT>(range.size())};
+        const PLFLT* values[] = {range.data()};
         PLFLT bar_w = 0.0;
         PLFLT bar_h = 0.0;
-        pls.colorbar(
-            &bar_w, &bar_h, PL_COLORBAR_GRADIENT | PL_COLORBAR_CAP_LOW | PL_COLORBAR_CAP_HIGH,
-            PL_POSITION_RIGHT | PL_POSITION_OUTSIDE | PL_POSITION_VIEWPORT, time_axis ? 0.11 : 0.03,
-            0.0, 0.025, 0.92, internal::kBackground, internal::kBlack, 1, 0.0, 1.0, 0, 0.0, 1,
-            label_opts, labels, 1, axis_opts, ticks, sub_ticks, n_values, values);
+        pls.colorbar(&bar_w, &bar_h, PL_COLORBAR_IMAGE | PL_COLORBAR_CAP_LOW | PL_COLORBAR_CAP_HIGH,
+                     PL_POSITION_RIGHT | PL_POSITION_OUTSIDE | PL_POSITION_VIEWPORT,
+                     time_axis ? 0.11 : 0.03, 0.0, 0.025, 0.92, internal::kBackground,
+                     internal::kBlack, 1, 0.0, 1.0, 0, 0.0, 1, label_opts, labels, 1, axis_opts,
+                     ticks, sub_ticks, n_values, values);
     }
     canvas.finish();
 }
