@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <fmt/format.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -56,11 +57,29 @@ fs::path swap_into_place(const fs::path& fresh, const fs::path& current) {
     return aside;
 }
 
+/// Hidden directories of plots that were killed (their process is gone) are removed;
+/// those of a plot still running are left to it.
+void remove_abandoned(const fs::path& run_dir) {
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator(run_dir, ec)) {
+        const std::string name = entry.path().filename().string();
+        int pid = 0;
+        char kind[4] = {};
+        const std::string pattern = fmt::format(".{}-%3[a-z]-%d", run_files::kFigures);
+        if (std::sscanf(name.c_str(), pattern.c_str(), kind, &pid) != 2 || pid <= 0) continue;
+        if (::kill(pid, 0) != 0 && errno == ESRCH) {
+            std::error_code ignored;
+            fs::remove_all(entry.path(), ignored);
+        }
+    }
+}
+
 }  // namespace
 
 FigureDirectory::FigureDirectory(const fs::path& run_dir)
     : final_(run_dir / run_files::kFigures),
       staging_(run_dir / fmt::format(".{}-new-{}", run_files::kFigures, ::getpid())) {
+    remove_abandoned(run_dir);
     std::error_code ec;
     fs::remove_all(staging_, ec);  // left by a killed process of the same id
     fs::create_directory(staging_, ec);

@@ -5,7 +5,7 @@
 // figure without an analysis) does not survive as if it were current; the caller names
 // the old ones that are (run/figures.cpp). The names of the figures granpipe drew are
 // kept in figures/.granpipe-figures; any other file a user put into figures/ is carried
-// over into the new set.
+// over into the new set. Hidden directories a killed plot left are removed by the next.
 #pragma once
 
 #include <filesystem>

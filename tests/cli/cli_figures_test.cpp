@@ -148,6 +148,7 @@ TEST_F(PaperRunFigures, PlotDropsFiguresOfSnapshotsThatAreGoneAndKeepsOtherFiles
     ASSERT_TRUE(fs::exists(r / "figures" / "snapshot_0000040000.png"));
     { std::ofstream(r / "figures" / "notes.txt") << "mine\n"; }
     fs::remove(r / "snapshots" / "step_0000040000.csv");
+    fs::create_directory(r / ".figures-new-999999999");  // of a killed plot: no such process
     const CliResult res = run_cli("plot r", dir.path());
     ASSERT_EQ(res.status, 0) << res.output;
     const auto png = names_in(r / "figures", ".png");
@@ -155,7 +156,7 @@ TEST_F(PaperRunFigures, PlotDropsFiguresOfSnapshotsThatAreGoneAndKeepsOtherFiles
     EXPECT_TRUE(png.count("snapshot_0000020000.png"));
     EXPECT_TRUE(png.count("velocity_profile.png"));
     EXPECT_EQ(read_text(r / "figures" / "notes.txt"), "mine\n");  // not granpipe's: kept
-    EXPECT_EQ(hidden_dirs(r), 0);
+    EXPECT_EQ(hidden_dirs(r), 0);  // its own and the killed plot's are gone
 }
 
 TEST_F(PaperRunFigures, FailedPlotLeavesThePreviousFiguresUntouched) {
