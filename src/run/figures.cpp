@@ -183,9 +183,10 @@ MovingFrameChoice moving_frame_for(const json* analysis) {
         return f;
     }
     f.title = "Density along the pipe, frame co-moving with the centre of mass";
-    f.subtitle = analysis == nullptr
-                     ? "no analysis.json, so the speed of the dense bands is not known"
-                     : "analysis.json has no speed of the dense bands (plugs.velocity.pattern_m_s)";
+    f.subtitle =
+        analysis == nullptr
+            ? "without the analysis (analysis.json) the speed of the dense bands is unknown"
+            : "analysis.json has no speed of the dense bands (plugs.velocity.pattern_m_s)";
     return f;
 }
 

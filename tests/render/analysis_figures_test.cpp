@@ -126,7 +126,7 @@ TEST(MovingFrame, FallsBackToTheCentreOfMassAndSaysWhy) {
     const MovingFrameChoice none = moving_frame_for(nullptr);
     EXPECT_FALSE(none.speed_m_s.has_value());
     EXPECT_NE(none.title.find("centre of mass"), std::string::npos);
-    EXPECT_NE(none.subtitle.find("no analysis.json"), std::string::npos);
+    EXPECT_NE(none.subtitle.find("without the analysis"), std::string::npos);
     const json unavailable = {{"plugs", {{"available", false}, {"reason", "too short"}}}};
     const MovingFrameChoice without = moving_frame_for(&unavailable);
     EXPECT_FALSE(without.speed_m_s.has_value());
