@@ -12,6 +12,7 @@
 
 #include <algorithm>
 
+#include "core/parallel_errors.hpp"
 #include "core/parallel_range.hpp"
 #include "physics/pair_geometry.hpp"
 
@@ -276,18 +277,26 @@ void all_slabs(Particles& p, const NeighborList& neighbors, const ForceFieldPara
         finish(0);
         return;
     }
+    // Each stretch between barriers is guarded on its own, so that every thread meets
+    // every barrier whatever another one threw.
+    ParallelErrors errors;
 #pragma omp parallel
     {
         const auto threads = static_cast<std::size_t>(omp_get_num_threads());
         const auto t = static_cast<std::size_t>(omp_get_thread_num());
         const std::size_t sb = first_slab_of_share(sp, t, threads);
         const std::size_t se = first_slab_of_share(sp, t + 1, threads);
-        if (sb < se) before(sb);
+        errors.run([&] {
+            if (sb < se) before(sb);
+        });
 #pragma omp barrier
-        own_slabs(sb, se);
+        errors.run([&] { own_slabs(sb, se); });
 #pragma omp barrier
-        if (sb < se) finish(sb);
+        errors.run([&] {
+            if (sb < se) finish(sb);
+        });
     }
+    errors.rethrow_first();
 }
 
 }  // namespace

@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/parallel_errors.hpp"
+
 namespace granpipe {
 
 namespace {
@@ -53,11 +55,15 @@ double seconds_since(Clock::time_point t0) {
 double host_arithmetic_rate(int threads) {
     std::vector<double> sink(static_cast<std::size_t>(threads), 0.0);
     const auto t0 = Clock::now();
+    ParallelErrors errors;
 #pragma omp parallel num_threads(threads)
     {
         const int me = omp_get_thread_num();
-        sink[static_cast<std::size_t>(me)] = arithmetic_loop(kArithmeticIterations, 1.0 + me);
+        errors.run([&] {
+            sink[static_cast<std::size_t>(me)] = arithmetic_loop(kArithmeticIterations, 1.0 + me);
+        });
     }
+    errors.rethrow_first();
     const double seconds = seconds_since(t0);
     volatile double keep = 0.0;
     for (double s : sink) keep = keep + s;
@@ -74,17 +80,21 @@ double host_streaming_rate(const Particles& p, int threads) {
     const auto passes = static_cast<int>(std::max(1.0, kStreamBytes / pass_bytes));
     std::vector<double> sink(static_cast<std::size_t>(threads), 0.0);
     const auto t0 = Clock::now();
+    ParallelErrors errors;
 #pragma omp parallel num_threads(threads)
     {
         const auto team = static_cast<std::size_t>(omp_get_num_threads());
         const auto me = static_cast<std::size_t>(omp_get_thread_num());
-        const std::size_t b = n * me / team, e = n * (me + 1) / team;
-        double s = 0.0;
-        for (int pass = 0; pass < passes; ++pass) {
-            for (const double* a : arrays) s += stream_sum(a, b, e);
-        }
-        sink[me] = s;
+        errors.run([&] {
+            const std::size_t b = n * me / team, e = n * (me + 1) / team;
+            double s = 0.0;
+            for (int pass = 0; pass < passes; ++pass) {
+                for (const double* a : arrays) s += stream_sum(a, b, e);
+            }
+            sink[me] = s;
+        });
     }
+    errors.rethrow_first();
     const double seconds = seconds_since(t0);
     volatile double keep = 0.0;
     for (double s : sink) keep = keep + s;

@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <stdexcept>
 
+#include "core/parallel_errors.hpp"
+
 namespace granpipe {
 
 namespace {
@@ -105,14 +107,16 @@ void sweep_wavefront(std::size_t slabs, std::span<const std::size_t> share_begin
         phase(WavefrontPhase::Growing, 0, 1);
         return;
     }
+    ParallelErrors errors;  // each phase guarded on its own: every thread meets the barrier
 #pragma omp parallel
     {
         const auto team = static_cast<std::size_t>(omp_get_num_threads());
         const auto me = static_cast<std::size_t>(omp_get_thread_num());
-        phase(WavefrontPhase::Shrinking, me, team);
+        errors.run([&] { phase(WavefrontPhase::Shrinking, me, team); });
 #pragma omp barrier
-        phase(WavefrontPhase::Growing, me, team);
+        errors.run([&] { phase(WavefrontPhase::Growing, me, team); });
     }
+    errors.rethrow_first();
 }
 
 }  // namespace granpipe

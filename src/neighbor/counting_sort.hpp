@@ -16,6 +16,7 @@
 #include <span>
 #include <vector>
 
+#include "core/parallel_errors.hpp"
 #include "core/parallel_range.hpp"
 
 namespace granpipe {
@@ -85,13 +86,15 @@ class CountingSort {
     /// so a team smaller than asked still does every run.
     template <typename Body>
     void for_each_run(Body&& body) const {
+        ParallelErrors errors;
 #pragma omp parallel num_threads(static_cast <int>(runs_)) if (runs_ > 1)
         {
             const auto team = static_cast<std::size_t>(omp_get_num_threads());
             for (auto r = static_cast<std::size_t>(omp_get_thread_num()); r < runs_; r += team) {
-                body(r);
+                errors.run([&] { body(r); });
             }
         }
+        errors.rethrow_first();
     }
 
     std::size_t n_ = 0, keys_ = 0, runs_ = 1;

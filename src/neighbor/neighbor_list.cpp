@@ -6,6 +6,7 @@
 #include <cmath>
 #include <span>
 
+#include "core/parallel_errors.hpp"
 #include "core/parallel_range.hpp"
 #include "state/vector_clones.hpp"
 
@@ -324,15 +325,19 @@ void NeighborList::build_lists(const Particles& p) {
                                               grains_end / kGrainsPerChunk);
     chunks_.resize(chunks);
     chunk_begin_.resize(chunks + 1);
+    ParallelErrors errors;  // a list that cannot grow (bad_alloc) is rethrown here
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads) if (threads > 1)
     for (std::size_t k = 0; k < chunks; ++k) {
-        Chunk& c = chunks_[k];
-        c.grain.clear();
-        c.wall.clear();
-        list_range(grains_end * k / chunks, grains_end * (k + 1) / chunks, c.grain, c.wall,
-                   c.found);
-        if (k + 1 == chunks) list_range(wall_ghosts_end, n, c.grain, c.wall, c.found);
+        errors.run([&] {
+            Chunk& c = chunks_[k];
+            c.grain.clear();
+            c.wall.clear();
+            list_range(grains_end * k / chunks, grains_end * (k + 1) / chunks, c.grain, c.wall,
+                       c.found);
+            if (k + 1 == chunks) list_range(wall_ghosts_end, n, c.grain, c.wall, c.found);
+        });
     }
+    errors.rethrow_first();
     // The chunks' lists concatenated in order, in parallel (at 6e5 grains the lists are
     // about 9 MB).
     chunk_begin_[0] = {0, 0};
@@ -348,9 +353,12 @@ void NeighborList::build_lists(const Particles& p) {
     };
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads) if (threads > 1)
     for (std::size_t k = 0; k < chunks; ++k) {
-        copy_list(chunks_[k].grain, grain_pairs_, chunk_begin_[k][0]);
-        copy_list(chunks_[k].wall, wall_pairs_, chunk_begin_[k][1]);
+        errors.run([&] {
+            copy_list(chunks_[k].grain, grain_pairs_, chunk_begin_[k][0]);
+            copy_list(chunks_[k].wall, wall_pairs_, chunk_begin_[k][1]);
+        });
     }
+    errors.rethrow_first();
     build_slab_ranges(slabs_, key_start_, p.n_grains, slab_width_, grain_pairs_, wall_pairs_);
 }
 
