@@ -12,6 +12,11 @@
 
 namespace granpipe {
 
+namespace {
+/// Most periods a grain may be wrapped by at once (far below the range of the image count).
+constexpr double kMaxWrapTurns = 0x1p52;
+}  // namespace
+
 NeighborList::NeighborList(double length_m, double skin_m, double max_radius_m)
     : length_(length_m), skin_(skin_m), reach_(2.0 * max_radius_m + skin_m) {}
 
@@ -102,6 +107,9 @@ void NeighborList::wrap_grains(Particles& p) const {
         for (std::size_t i = b; i < e; ++i) {
             if (p.x[i] >= 0.0 && p.x[i] < upper) continue;
             const double turns = std::floor(p.x[i] / length_);
+            // A NaN, or a position no image count can hold, is left for the run's checks
+            // to report (converting it to an integer would be undefined).
+            if (!(std::fabs(turns) < kMaxWrapTurns)) continue;
             p.x[i] -= turns * length_;
             if (p.x[i] >= length_) p.x[i] -= length_;  // round-off at the upper edge
             p.image[i] += static_cast<std::int64_t>(turns);
@@ -129,12 +137,15 @@ void NeighborList::make_grain_ghosts(Particles& p) {
     for (std::size_t i = last_begin; i < p.n_grains; ++i)
         beyond = std::max(beyond, p.x[i] - length_);
     ghost_reach_ = reach_ + beyond;
+    // One predicate counts and fills: `!(x < reach)` is not `x >= reach` for a NaN, and a
+    // count by one with a fill by the other wrote past the ghost slots.
+    const auto has_ghost = [&](std::size_t i) { return p.x[i] < ghost_reach_; };
     std::size_t count = 0;
-    for (std::size_t i = 0; i < first_end; ++i) count += p.x[i] < ghost_reach_ ? 1 : 0;
+    for (std::size_t i = 0; i < first_end; ++i) count += has_ghost(i) ? 1 : 0;
     p.resize_ghosts(p.n_wall_ghosts, count);
     std::size_t g = p.grain_ghost_begin();
     for (std::size_t i = 0; i < first_end; ++i) {
-        if (p.x[i] >= ghost_reach_) continue;
+        if (!has_ghost(i)) continue;
         p.ghost_owner[g] = static_cast<std::uint32_t>(i);
         p.radius[g] = p.radius[i];
         p.mass[g] = p.mass[i];

@@ -2,5 +2,7 @@
 # ghosts, exceptions in parallel regions), readers refuse what they must, and the
 # bad-input corpus (bad_inputs/*.cases: one malformed input per line) exits 2 with a
 # message naming the file, line, key or flag, leaving no run directory behind.
+granpipe_test(input_grain_ghosts_test SOURCES grain_ghosts_test.cpp LIBS granpipe_engine
+              LABELS unit)
 granpipe_test(input_parallel_errors_test SOURCES parallel_errors_test.cpp LIBS granpipe_engine
               LABELS unit)
