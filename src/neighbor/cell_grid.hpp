@@ -14,8 +14,13 @@ namespace granpipe {
 
 class CellGrid {
   public:
+    /// Most cells a grid of few points may have; beyond it a grid has at most four cells
+    /// per point (memory in proportion to the points, however long the pipe).
+    static constexpr std::size_t kMinCellBudget = std::size_t{1} << 16;
+
     /// Bins points (x[k], y[k]) for k < count into cells at least min_cell wide, covering
-    /// [x_lo, x_hi) x [y_lo, y_hi). Points outside are clamped to the border cells.
+    /// [x_lo, x_hi) x [y_lo, y_hi). Points outside are clamped to the border cells. The
+    /// cells are at most max(kMinCellBudget, 4 count).
     void build(std::span<const double> x, std::span<const double> y, std::size_t count, double x_lo,
                double x_hi, double y_lo, double y_hi, double min_cell);
     /// The same for the points with index in [first.begin, first.end) or

@@ -9,8 +9,11 @@ namespace granpipe {
 std::size_t slab_count(std::size_t n_grains, double length_m, double reach_m,
                        std::size_t grains_per_slab) {
     const std::size_t by_grains = grains_per_slab == 0 ? 1 : n_grains / grains_per_slab;
-    const auto by_width = static_cast<std::size_t>(std::floor(length_m / reach_m));
-    const std::size_t s = std::min(by_grains, by_width);
+    // In floating point: a pipe of 1e25 reaches (or a NaN) must not overflow the count.
+    const double by_width = std::floor(length_m / reach_m);
+    const std::size_t s = by_width >= static_cast<double>(by_grains)
+                              ? by_grains
+                              : (by_width >= 1.0 ? static_cast<std::size_t>(by_width) : 0);
     return s < 2 ? 1 : s;
 }
 

@@ -6,3 +6,4 @@ granpipe_test(input_grain_ghosts_test SOURCES grain_ghosts_test.cpp LIBS granpip
               LABELS unit)
 granpipe_test(input_parallel_errors_test SOURCES parallel_errors_test.cpp LIBS granpipe_engine
               LABELS unit)
+granpipe_test(input_cell_budget_test SOURCES cell_budget_test.cpp LIBS granpipe_engine LABELS unit)
