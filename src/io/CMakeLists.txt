@@ -2,6 +2,7 @@
 # trajectories (VTK XML for ParaView, LAMMPS dumps for OVITO).
 add_library(granpipe_io STATIC
   atomic_file.cpp
+  column_map.cpp
   csv_state.cpp
   csv_table.cpp
   lammps_data.cpp

@@ -9,18 +9,28 @@
 #include <fstream>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
+#include "io/column_map.hpp"
 #include "io/number_text.hpp"
 
 namespace granpipe {
 namespace {
 
-enum Column { kX, kY, kRadius, kVx, kVy, kOmega, kFixed, kAngle, kDensity, kColumnCount };
-constexpr std::array<std::string_view, kColumnCount> kColumnNames{
-    "x", "y", "radius", "vx", "vy", "omega", "fixed", "angle", "density"};
+enum Column { kId, kX, kY, kRadius, kVx, kVy, kOmega, kFixed, kAngle, kDensity, kColumnCount };
+constexpr std::array<KnownColumn, kColumnCount> kColumns{{{"id", false},
+                                                          {"x", true},
+                                                          {"y", true},
+                                                          {"radius", true},
+                                                          {"vx", false},
+                                                          {"vy", false},
+                                                          {"omega", false},
+                                                          {"fixed", false},
+                                                          {"angle", false},
+                                                          {"density", false}}};
 
 std::vector<std::string_view> split_commas(std::string_view line) {
     std::vector<std::string_view> fields;
@@ -39,46 +49,31 @@ bool is_skipped(std::string_view line) {
     return line.empty() || line.front() == '#';
 }
 
-// Header: which field index holds each column (-1: absent).
-std::array<int, kColumnCount> parse_header(std::string_view line, std::string_view where) {
-    std::array<int, kColumnCount> index;
-    index.fill(-1);
-    const auto fields = split_commas(line);
-    for (std::size_t f = 0; f < fields.size(); ++f) {
-        std::optional<int> column;
-        for (int c = 0; c < kColumnCount; ++c)
-            if (kColumnNames[c] == fields[f]) column = c;
-        if (!column)
-            throw InputError(fmt::format(
-                "{}: unknown column '{}' (known: x, y, radius, vx, vy, omega, fixed, angle, "
-                "density)",
-                where, fields[f]));
-        if (index[*column] >= 0)
-            throw InputError(fmt::format("{}: column '{}' appears twice", where, fields[f]));
-        index[*column] = static_cast<int>(f);
-    }
-    for (const int required : {kX, kY, kRadius})
-        if (index[required] < 0)
-            throw InputError(fmt::format("{}: missing column '{}' (x, y and radius are required)",
-                                         where, kColumnNames[required]));
-    return index;
+/// The number in a field, finite, or an error naming the column.
+double finite_field(std::string_view text, std::string_view column, std::string_view where) {
+    if (const auto v = parse_finite_double(text)) return *v;
+    const char* what = parse_double(text) ? "not a finite number" : "not a number";
+    throw InputError(fmt::format("{}: column '{}': {}: '{}'", where, column, what, text));
 }
 
-ParticleRecord parse_row(std::string_view line, const std::array<int, kColumnCount>& index,
-                         std::size_t field_count, std::string_view where) {
+/// One row as a record; `id` gets the row's id column (if the file has one).
+ParticleRecord parse_row(std::string_view line, const ColumnMap& columns, std::string_view where,
+                         std::int64_t* id) {
     const auto fields = split_commas(line);
-    if (fields.size() != field_count)
+    if (fields.size() != columns.width())
         throw InputError(
-            fmt::format("{}: expected {} fields, found {}", where, field_count, fields.size()));
+            fmt::format("{}: expected {} fields, found {}", where, columns.width(), fields.size()));
     std::array<double, kColumnCount> value{};
-    for (int c = 0; c < kColumnCount; ++c) {
-        if (index[c] < 0) continue;
-        const std::string_view text = fields[static_cast<std::size_t>(index[c])];
-        const auto number = parse_double(text);
-        if (!number)
+    for (std::size_t c = kX; c < kColumnCount; ++c) {
+        if (const auto f = columns.field(c))
+            value[c] = finite_field(fields[*f], kColumns[c].name, where);
+    }
+    if (const auto f = columns.field(kId)) {
+        const auto v = parse_int64(fields[*f]);
+        if (!v || *v < 0)
             throw InputError(
-                fmt::format("{}: column '{}': not a number: '{}'", where, kColumnNames[c], text));
-        value[c] = *number;
+                fmt::format("{}: column 'id': not an integer >= 0: '{}'", where, fields[*f]));
+        *id = *v;
     }
     if (!(value[kRadius] > 0))
         throw InputError(
@@ -122,39 +117,62 @@ void write_state_csv(const std::filesystem::path& path, const ParticleTable& tab
     file.commit();
 }
 
-ParticleTable parse_state_csv(std::istream& in, std::string_view source_name) {
+ParticleFile parse_state_file(std::istream& in, std::string_view source_name,
+                              const RowLimit& limit) {
     std::string line;
     std::size_t line_number = 0;
-    std::optional<std::array<int, kColumnCount>> index;
-    std::size_t field_count = 0;
-    ParticleTable table;
+    std::optional<ColumnMap> columns;
+    ParticleFile file;
+    file.source = std::string(source_name);
+    std::unordered_map<std::int64_t, std::size_t> line_of_id;
     while (std::getline(in, line)) {
         ++line_number;
         if (is_skipped(line)) continue;
         const std::string where = fmt::format("{}:{}", source_name, line_number);
-        if (!index) {
-            index = parse_header(line, where);
-            field_count = split_commas(line).size();
+        if (!columns) {
+            const auto names = split_commas(line);
+            columns.emplace(names, kColumns, where);
+            if (const auto w = columns->warning(where)) file.warnings.push_back(*w);
             continue;
         }
-        table.push_back(parse_row(line, *index, field_count, where));
+        if (file.particles.size() == limit.max_rows)
+            throw InputError(
+                fmt::format("{}: more than {} particles: {}", where, limit.max_rows, limit.reason));
+        std::int64_t id = 0;
+        file.particles.push_back(parse_row(line, *columns, where, &id));
+        file.lines.push_back(line_number);
+        if (columns->field(kId)) {
+            const auto [at, fresh] = line_of_id.emplace(id, line_number);
+            if (!fresh)
+                throw InputError(fmt::format("{}: id {} appears twice (first at line {})", where,
+                                             id, at->second));
+            file.ids.push_back(id);
+        }
     }
-    if (!index)
+    if (!columns)
         throw InputError(
             fmt::format("{}: empty file, expected the header "
                         "x,y,radius,vx,vy,omega,fixed",
                         source_name));
-    if (table.empty())
+    if (file.particles.empty())
         throw InputError(fmt::format("{}: no particles (only a header)", source_name));
-    return table;
+    return file;
 }
 
-ParticleTable read_state_csv(const std::filesystem::path& path) {
+ParticleFile read_state_file(const std::filesystem::path& path, const RowLimit& limit) {
     std::ifstream in(path, std::ios::binary);
     if (!in)
         throw InputError(
             fmt::format("{}: cannot read state file ({})", path.string(), std::strerror(errno)));
-    return parse_state_csv(in, path.string());
+    return parse_state_file(in, path.string(), limit);
+}
+
+ParticleTable parse_state_csv(std::istream& in, std::string_view source_name) {
+    return parse_state_file(in, source_name).particles;
+}
+
+ParticleTable read_state_csv(const std::filesystem::path& path) {
+    return read_state_file(path).particles;
 }
 
 }  // namespace granpipe

@@ -4,7 +4,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cerrno>
+#include <cstdint>
 #include <cstring>
 #include <fstream>
 #include <map>
@@ -61,10 +63,11 @@ std::string joined(const std::vector<std::string_view>& words) {
 
 class Parser {
   public:
-    Parser(std::string_view source, const std::set<int>& wall_types)
-        : at_{std::string(source), 0}, wall_types_(wall_types) {}
+    Parser(std::string_view source, const std::set<int>& wall_types, const RowLimit& limit)
+        : at_{std::string(source), 0}, wall_types_(wall_types), limit_(limit) {}
 
-    LammpsData parse(std::istream& in);
+    /// The data; `lines` (if given) gets the line of each atom's Atoms row, by id.
+    LammpsData parse(std::istream& in, std::vector<std::size_t>* lines);
 
   private:
     [[noreturn]] void fail(const std::string& message) const { at_.fail(message); }
@@ -74,13 +77,20 @@ class Parser {
     std::int64_t integer(std::string_view word, std::string_view what) const {
         return at_.integer(word, what);
     }
+    std::int64_t integer_in(std::string_view word, std::string_view what, std::int64_t lo,
+                            std::int64_t hi) const {
+        return at_.integer_in(word, what, lo, hi);
+    }
     void header_line(const Line& line);
     void atom_line(const Line& line);
     void velocity_line(const Line& line);
     void section_line(const Line& line);
 
+    void check_limit(std::int64_t atoms) const;
+
     TextLocation at_;  // source name and current line
     const std::set<int>& wall_types_;
+    const RowLimit& limit_;
     std::string section_;  // "" while in the header
     std::optional<std::int64_t> atom_count_;
     bool have_x_ = false, have_y_ = false, have_atoms_ = false;
@@ -89,6 +99,7 @@ class Parser {
         int type = 0;
         ParticleRecord record;
         int image_x = 0, image_y = 0;
+        std::size_t line = 0;
     };
     std::map<std::int64_t, Atom> atoms_;
 };
@@ -98,19 +109,22 @@ void Parser::header_line(const Line& line) {
     const auto keyword = [&](std::size_t first) {
         return joined(std::vector<std::string_view>(w.begin() + first, w.end()));
     };
+    const auto bounds = [&](std::string_view lo, std::string_view hi, double& l, double& h) {
+        l = number(w[0], lo);
+        h = number(w[1], hi);
+        if (!(l < h)) fail(fmt::format("{} = {} must be below {} = {}", lo, l, hi, h));
+    };
     if (w.size() == 2 && w[1] == "atoms") {
-        atom_count_ = integer(w[0], "atom count");
+        atom_count_ = integer_in(w[0], "atom count", 0, INT64_MAX);
+        check_limit(*atom_count_);
     } else if (w.size() == 4 && keyword(2) == "xlo xhi") {
-        box_.xlo = number(w[0], "xlo");
-        box_.xhi = number(w[1], "xhi");
+        bounds("xlo", "xhi", box_.xlo, box_.xhi);
         have_x_ = true;
     } else if (w.size() == 4 && keyword(2) == "ylo yhi") {
-        box_.ylo = number(w[0], "ylo");
-        box_.yhi = number(w[1], "yhi");
+        bounds("ylo", "yhi", box_.ylo, box_.yhi);
         have_y_ = true;
     } else if (w.size() == 4 && keyword(2) == "zlo zhi") {
-        box_.zlo = number(w[0], "zlo");
-        box_.zhi = number(w[1], "zhi");
+        bounds("zlo", "zhi", box_.zlo, box_.zhi);
     } else if (w.size() == 6 && keyword(3) == "xy xz yz") {
         for (std::size_t i = 0; i < 3; ++i)
             if (number(w[i], "tilt factor") != 0.0)
@@ -143,9 +157,11 @@ void Parser::atom_line(const Line& line) {
             fmt::format("Atoms (sphere): expected 7 or 10 columns 'id type diameter density x "
                         "y z [ix iy iz]', found {}",
                         w.size()));
-    const std::int64_t id = integer(w[0], "atom id");
+    const std::int64_t id = integer_in(w[0], "atom id", 1, INT64_MAX);
+    check_limit(static_cast<std::int64_t>(atoms_.size()) + 1);
     Atom atom;
-    atom.type = static_cast<int>(integer(w[1], "atom type"));
+    atom.line = at_.line;
+    atom.type = static_cast<int>(integer_in(w[1], "atom type", 1, INT32_MAX));
     const double diameter = number(w[2], "diameter");
     atom.record.density = number(w[3], "density");
     if (!(diameter > 0)) fail(fmt::format("atom {}: diameter must be > 0 (got {})", id, diameter));
@@ -157,8 +173,8 @@ void Parser::atom_line(const Line& line) {
     const double z = number(w[6], "z");
     if (z != 0.0) fail(fmt::format("atom {}: z must be 0 in a 2d state (got {})", id, z));
     if (w.size() == 10) {
-        atom.image_x = static_cast<int>(integer(w[7], "image flag ix"));
-        atom.image_y = static_cast<int>(integer(w[8], "image flag iy"));
+        atom.image_x = static_cast<int>(integer_in(w[7], "image flag ix", INT32_MIN, INT32_MAX));
+        atom.image_y = static_cast<int>(integer_in(w[8], "image flag iy", INT32_MIN, INT32_MAX));
     }
     atom.record.fixed = wall_types_.contains(atom.type);
     if (!atoms_.emplace(id, atom).second) fail(fmt::format("atom id {} appears twice", id));
@@ -179,7 +195,12 @@ void Parser::velocity_line(const Line& line) {
     it->second.record.omega = number(w[6], "wz");  // rotation in the x-y plane
 }
 
-LammpsData Parser::parse(std::istream& in) {
+void Parser::check_limit(std::int64_t atoms) const {
+    if (atoms > 0 && static_cast<std::uint64_t>(atoms) > limit_.max_rows)
+        fail(fmt::format("{} atoms, more than {}: {}", atoms, limit_.max_rows, limit_.reason));
+}
+
+LammpsData Parser::parse(std::istream& in, std::vector<std::size_t>* lines) {
     std::string text;
     bool title = true;
     while (std::getline(in, text)) {
@@ -222,6 +243,7 @@ LammpsData Parser::parse(std::istream& in) {
         data.ids.push_back(id);
         data.types.push_back(atom.type);
         data.particles.push_back(atom.record);
+        if (lines) lines->push_back(atom.line);
     }
     return data;
 }
@@ -230,7 +252,27 @@ LammpsData Parser::parse(std::istream& in) {
 
 LammpsData parse_lammps_data(std::istream& in, std::string_view source_name,
                              const std::set<int>& wall_types) {
-    return Parser(source_name, wall_types).parse(in);
+    return Parser(source_name, wall_types, RowLimit{}).parse(in, nullptr);
+}
+
+ParticleFile parse_lammps_state(std::istream& in, std::string_view source_name,
+                                const RowLimit& limit, const std::set<int>& wall_types) {
+    ParticleFile file;
+    file.source = std::string(source_name);
+    LammpsData data = Parser(source_name, wall_types, limit).parse(in, &file.lines);
+    file.particles = std::move(data.particles);
+    file.ids = std::move(data.ids);
+    file.box = std::array<double, 4>{data.box.xlo, data.box.xhi, data.box.ylo, data.box.yhi};
+    return file;
+}
+
+ParticleFile read_lammps_state(const std::filesystem::path& path, const RowLimit& limit,
+                               const std::set<int>& wall_types) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in)
+        throw InputError(fmt::format("{}: cannot read LAMMPS data file ({})", path.string(),
+                                     std::strerror(errno)));
+    return parse_lammps_state(in, path.string(), limit, wall_types);
 }
 
 LammpsData read_lammps_data(const std::filesystem::path& path, const std::set<int>& wall_types) {

@@ -41,13 +41,25 @@ inline const std::set<int> kDefaultLammpsWallTypes{2};
 /// diameter density x y z [ix iy iz]`, optional `Velocities` (`id vx vy vz wx wy wz`;
 /// missing: zero). Image flags are unwrapped: x + ix (xhi - xlo), y + iy (yhi - ylo).
 /// Atoms whose type is in `wall_types` become fixed wall grains. `Masses` and other
-/// sections are skipped. Throws InputError "<file>:<line>: ...".
+/// sections are skipped. Every number must be finite; ids and types >= 1; box bounds lo
+/// < hi. Throws InputError "<file>:<line>: ...".
 LammpsData read_lammps_data(const std::filesystem::path& path,
                             const std::set<int>& wall_types = kDefaultLammpsWallTypes);
 
 /// As read_lammps_data, from a stream; `source_name` names it in messages.
 LammpsData parse_lammps_data(std::istream& in, std::string_view source_name,
                              const std::set<int>& wall_types = kDefaultLammpsWallTypes);
+
+/// An initial state from a data file: the particles, ids and lines of the atoms (by id)
+/// and the box. Reads as read_lammps_data, and refuses more than `limit.max_rows` atoms
+/// (the header's count is checked before any atom is read).
+ParticleFile read_lammps_state(const std::filesystem::path& path, const RowLimit& limit = {},
+                               const std::set<int>& wall_types = kDefaultLammpsWallTypes);
+
+/// As read_lammps_state, from a stream.
+ParticleFile parse_lammps_state(std::istream& in, std::string_view source_name,
+                                const RowLimit& limit = {},
+                                const std::set<int>& wall_types = kDefaultLammpsWallTypes);
 
 /// Writes `data` in the same format (Atoms # sphere with zero image flags, then
 /// Velocities), doubles in shortest round-trip form, atomically (AtomicFile). Every

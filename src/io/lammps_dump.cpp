@@ -4,15 +4,19 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cerrno>
+#include <cstdint>
 #include <fstream>
 #include <istream>
 #include <stdexcept>
 #include <string>
 #include <system_error>
+#include <unordered_map>
 #include <utility>
 
 #include "core/error.hpp"
+#include "io/column_map.hpp"
 #include "io/number_text.hpp"
 #include "io/text_location.hpp"
 
@@ -40,8 +44,13 @@ std::vector<std::string_view> split_words(std::string_view text) {
 /// otherwise it is an error.
 class DumpParser {
   public:
-    DumpParser(std::istream& in, std::string_view source, bool tolerate_cut_tail)
-        : in_(in), at_{std::string(source), 0}, tolerant_(tolerate_cut_tail) {}
+    DumpParser(std::istream& in, std::string_view source, bool tolerate_cut_tail,
+               const RowLimit& limit = {}, bool radius_required = false)
+        : in_(in),
+          at_{std::string(source), 0},
+          tolerant_(tolerate_cut_tail),
+          limit_(limit),
+          radius_required_(radius_required) {}
 
     /// The next frame, or nullopt at the end. With `raw`, the frame's lines are
     /// appended to it exactly as read (each with its newline).
@@ -66,6 +75,8 @@ class DumpParser {
     std::istream& in_;
     TextLocation at_;  // source name and current line
     bool tolerant_;
+    RowLimit limit_;
+    bool radius_required_;
     std::string line_;
     std::string* raw_ = nullptr;
 };
@@ -108,8 +119,9 @@ std::optional<LammpsDumpFrame> DumpParser::next(std::string* raw) {
     if (!frame_line("'ITEM: NUMBER OF ATOMS'")) return std::nullopt;
     expect_item("ITEM: NUMBER OF ATOMS");
     if (!frame_line("the number of atoms")) return std::nullopt;
-    const std::int64_t count = integer(trim_blanks(line_), "number of atoms");
-    if (count < 0) fail(fmt::format("number of atoms must be >= 0 (got {})", count));
+    const std::int64_t count = at_.integer_in(trim_blanks(line_), "number of atoms", 0, INT64_MAX);
+    if (static_cast<std::uint64_t>(count) > limit_.max_rows)
+        fail(fmt::format("{} atoms, more than {}: {}", count, limit_.max_rows, limit_.reason));
 
     if (!frame_line("'ITEM: BOX BOUNDS'")) return std::nullopt;
     if (!trim_blanks(line_).starts_with("ITEM: BOX BOUNDS"))
@@ -119,13 +131,33 @@ std::optional<LammpsDumpFrame> DumpParser::next(std::string* raw) {
         if (!frame_line("a box bounds line 'lo hi'")) return std::nullopt;
         const auto w = split_words(line_);
         if (w.size() != 2) fail(fmt::format("box bounds: expected 'lo hi', found '{}'", line_));
+        const double lo = number(w[0], "box lower bound"), hi = number(w[1], "box upper bound");
+        if (!(lo < hi)) fail(fmt::format("box bounds: lower {} must be below upper {}", lo, hi));
         if (axis < 2) {
-            frame.box[2 * axis] = number(w[0], "box lower bound");
-            frame.box[2 * axis + 1] = number(w[1], "box upper bound");
+            frame.box[2 * axis] = lo;
+            frame.box[2 * axis + 1] = hi;
         }
     }
     if (!read_atoms(frame, static_cast<std::size_t>(count))) return std::nullopt;
     return frame;
+}
+
+enum DumpColumn { kId, kType, kX, kY, kRadius, kVx, kVy, kOmega, kAngle, kZ, kVz, kDumpColumns };
+
+/// The columns of an `ITEM: ATOMS` line the reader knows (z and vz, always 0 in 2D, are
+/// known so that granpipe's own dumps warn of nothing).
+std::array<KnownColumn, kDumpColumns> dump_columns(bool radius_required) {
+    return {{{"id", true},
+             {"type", true},
+             {"x", true},
+             {"y", true},
+             {"radius", radius_required},
+             {"vx", false},
+             {"vy", false},
+             {"omegaz", false},
+             {"angle", false},
+             {"z", false},
+             {"vz", false}}};
 }
 
 bool DumpParser::read_atoms(LammpsDumpFrame& frame, std::size_t count) {
@@ -135,46 +167,46 @@ bool DumpParser::read_atoms(LammpsDumpFrame& frame, std::size_t count) {
         fail(fmt::format("expected 'ITEM: ATOMS <columns>', found '{}'", line_));
     // Column positions are resolved now: the header's words live in line_, which the
     // atom lines overwrite.
-    const std::size_t width = header.size() - 2;
-    const auto column_of = [&](std::string_view name) {
-        const auto it = std::find(header.begin() + 2, header.end(), name);
-        return it == header.end() ? std::optional<std::size_t>()
-                                  : static_cast<std::size_t>(it - header.begin() - 2);
-    };
-    const auto required_column = [&](std::string_view name) {
-        const auto c = column_of(name);
-        if (!c) fail(fmt::format("ITEM: ATOMS has no '{}' column", name));
-        return *c;
-    };
-    const std::size_t c_id = required_column("id"), c_type = required_column("type"),
-                      c_x = required_column("x"), c_y = required_column("y");
-    const auto c_radius = column_of("radius"), c_vx = column_of("vx"), c_vy = column_of("vy"),
-               c_omega = column_of("omegaz"), c_angle = column_of("angle");
+    const auto known = dump_columns(radius_required_);
+    const std::vector<std::string_view> names(header.begin() + 2, header.end());
+    const ColumnMap columns(names, known, fmt::format("{}:{}: ITEM: ATOMS", at_.source, at_.line));
+    if (const auto w = columns.warning(fmt::format("{}:{}", at_.source, at_.line)))
+        frame.warnings.push_back(*w);
 
-    frame.id.reserve(count);
-    frame.type.reserve(count);
-    frame.particles.reserve(count);
+    // Reserve no more than a modest frame: the count is the file's word until the
+    // atom lines are there.
+    const std::size_t reserve = std::min<std::size_t>(count, std::size_t{1} << 16);
+    frame.id.reserve(reserve);
+    frame.type.reserve(reserve);
+    frame.particles.reserve(reserve);
+    frame.line.reserve(reserve);
     for (std::size_t i = 0; i < count; ++i) {
         if (!frame_line(fmt::format("atom {} of {}", i + 1, count))) return false;
         const auto w = split_words(line_);
-        if (w.size() != width)
-            fail(fmt::format("atom line: expected {} columns, found {}", width, w.size()));
-        const auto value = [&](std::optional<std::size_t> c, std::string_view what) {
-            return c ? number(w[*c], what) : 0.0;
+        if (w.size() != columns.width())
+            fail(
+                fmt::format("atom line: expected {} columns, found {}", columns.width(), w.size()));
+        const auto value = [&](std::size_t c) {
+            const auto f = columns.field(c);
+            return f ? number(w[*f], known[c].name) : 0.0;
         };
-        const int type = static_cast<int>(integer(w[c_type], "atom type"));
+        const int type = static_cast<int>(
+            at_.integer_in(w[columns.required_field(kType)], "atom type", 1, INT32_MAX));
         ParticleRecord p;
-        p.x = number(w[c_x], "x");
-        p.y = number(w[c_y], "y");
-        p.radius = value(c_radius, "radius");
-        p.vx = value(c_vx, "vx");
-        p.vy = value(c_vy, "vy");
-        p.omega = value(c_omega, "omegaz");
-        p.angle = value(c_angle, "angle");
+        p.x = value(kX);
+        p.y = value(kY);
+        p.radius = value(kRadius);
+        if (radius_required_ && !(p.radius > 0))
+            fail(fmt::format("radius must be > 0 (got {})", p.radius));
+        p.vx = value(kVx);
+        p.vy = value(kVy);
+        p.omega = value(kOmega);
+        p.angle = value(kAngle);
         p.fixed = type == kDumpWallType;
-        frame.id.push_back(integer(w[c_id], "atom id"));
+        frame.id.push_back(at_.integer_in(w[columns.required_field(kId)], "atom id", 1, INT64_MAX));
         frame.type.push_back(type);
         frame.particles.push_back(p);
+        frame.line.push_back(at_.line);
     }
     return true;
 }
@@ -286,6 +318,39 @@ std::vector<LammpsDumpFrame> parse_lammps_dump(std::istream& in, std::string_vie
     std::vector<LammpsDumpFrame> frames;
     while (auto frame = parser.next(nullptr)) frames.push_back(std::move(*frame));
     return frames;
+}
+
+ParticleFile parse_lammps_dump_state(std::istream& in, std::string_view source_name,
+                                     const RowLimit& limit) {
+    DumpParser parser(in, source_name, /*tolerate_cut_tail=*/false, limit,
+                      /*radius_required=*/true);
+    std::optional<LammpsDumpFrame> last;
+    while (auto frame = parser.next(nullptr)) last = std::move(frame);
+    if (!last) throw InputError(fmt::format("{}: no frame (an empty dump)", source_name));
+    if (last->particles.empty())
+        throw InputError(
+            fmt::format("{}: the last frame (step {}) has no atoms", source_name, last->step));
+    ParticleFile file;
+    file.source = std::string(source_name);
+    file.particles = std::move(last->particles);
+    file.ids = std::move(last->id);
+    file.lines = std::move(last->line);
+    file.warnings = std::move(last->warnings);
+    file.box = std::array<double, 4>{last->box[0], last->box[1], last->box[2], last->box[3]};
+    std::unordered_map<std::int64_t, std::size_t> line_of_id;
+    for (std::size_t k = 0; k < file.ids.size(); ++k) {
+        const auto [at, fresh] = line_of_id.emplace(file.ids[k], file.lines[k]);
+        if (!fresh)
+            throw InputError(fmt::format("{}: atom id {} appears twice (first at line {})",
+                                         file.where(k), file.ids[k], at->second));
+    }
+    return file;
+}
+
+ParticleFile read_lammps_dump_state(const std::filesystem::path& path, const RowLimit& limit) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(fmt::format("{}: cannot open the dump file", path.string()));
+    return parse_lammps_dump_state(in, path.string(), limit);
 }
 
 std::vector<LammpsDumpFrame> read_lammps_dump(const std::filesystem::path& path) {

@@ -11,6 +11,7 @@
 #include <iosfwd>
 #include <optional>
 #include <span>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -31,6 +32,8 @@ struct LammpsDumpFrame {
     std::vector<std::int64_t> id;          ///< LAMMPS atom ids as in the file
     std::vector<int> type;
     ParticleTable particles;
+    std::vector<std::size_t> line;      ///< the line of each atom's row
+    std::vector<std::string> warnings;  ///< e.g. the columns the reader ignored
 };
 
 /// Streams frames to `<file>.part`, flushed after each frame, so a crash leaves every
@@ -70,13 +73,23 @@ class LammpsDumpWriter {
     bool finished_ = false;
 };
 
-/// Reads every frame of a dump. Columns are found by name in the `ITEM: ATOMS` line:
-/// id, type, x, y required; radius, vx, vy, omegaz, angle optional (0 when absent);
-/// others (z, vz, ...) ignored. Throws InputError "<file>:<line>: ..." for a missing
-/// file, a malformed or truncated frame, or a non-number.
+/// Reads every frame of a dump. Columns are found by name in the `ITEM: ATOMS` line
+/// (io/column_map.hpp): id, type, x, y required; radius, vx, vy, omegaz, angle optional
+/// (0 when absent); z and vz skipped; others ignored, named in the frame's warnings.
+/// Throws InputError "<file>:<line>: ..." for a missing file, a malformed or truncated
+/// frame, a non-number or non-finite number, ids or types below 1, box bounds lo >= hi.
 std::vector<LammpsDumpFrame> read_lammps_dump(const std::filesystem::path& path);
 
 /// As read_lammps_dump, from a stream; `source_name` names it in messages.
 std::vector<LammpsDumpFrame> parse_lammps_dump(std::istream& in, std::string_view source_name);
+
+/// The last frame of a dump as an initial state: particles, ids, lines, box, warnings.
+/// As read_lammps_dump, and: `radius` is required (> 0), ids are unique, at most
+/// `limit.max_rows` atoms.
+ParticleFile read_lammps_dump_state(const std::filesystem::path& path, const RowLimit& limit = {});
+
+/// As read_lammps_dump_state, from a stream.
+ParticleFile parse_lammps_dump_state(std::istream& in, std::string_view source_name,
+                                     const RowLimit& limit = {});
 
 }  // namespace granpipe

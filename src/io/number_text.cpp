@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <charconv>
+#include <cmath>
 
 namespace granpipe {
 
@@ -28,11 +29,27 @@ std::optional<double> parse_double(std::string_view text) {
     return value;
 }
 
+std::optional<double> parse_finite_double(std::string_view text) {
+    const auto value = parse_double(text);
+    if (!value || !std::isfinite(*value)) return {};
+    return value;
+}
+
 std::optional<std::int64_t> parse_int64(std::string_view text) {
     text = trim_blanks(text);
     if (!text.empty() && text.front() == '+') text.remove_prefix(1);
     if (text.empty()) return {};
     std::int64_t value = 0;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (ec != std::errc{} || end != text.data() + text.size()) return {};
+    return value;
+}
+
+std::optional<std::uint64_t> parse_uint64(std::string_view text) {
+    text = trim_blanks(text);
+    if (!text.empty() && text.front() == '+') text.remove_prefix(1);
+    if (text.empty() || text.front() < '0' || text.front() > '9') return {};
+    std::uint64_t value = 0;
     const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
     if (ec != std::errc{} || end != text.data() + text.size()) return {};
     return value;

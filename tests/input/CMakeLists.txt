@@ -7,3 +7,4 @@ granpipe_test(input_grain_ghosts_test SOURCES grain_ghosts_test.cpp LIBS granpip
 granpipe_test(input_parallel_errors_test SOURCES parallel_errors_test.cpp LIBS granpipe_engine
               LABELS unit)
 granpipe_test(input_cell_budget_test SOURCES cell_budget_test.cpp LIBS granpipe_engine LABELS unit)
+granpipe_test(input_state_readers_test SOURCES state_readers_test.cpp LIBS granpipe_io LABELS unit)

@@ -111,10 +111,9 @@ TEST(CsvState, AcceptsWindowsLineEnds) {
 
 TEST(CsvState, Errors) {
     EXPECT_EQ(input_error([] { parse("x,y\n1,2\n"); }),
-              "state.csv:1: missing column 'radius' (x, y and radius are required)");
-    EXPECT_EQ(input_error([] { parse("x,y,radius,omgea\n1,2,3,4\n"); }),
-              "state.csv:1: unknown column 'omgea' (known: x, y, radius, vx, vy, omega, fixed, "
-              "angle, density)");
+              "state.csv:1: missing column 'radius' (required: 'x', 'y', 'radius')");
+    EXPECT_EQ(input_error([] { parse("vx,x\n1,2\n"); }),
+              "state.csv:1: missing columns 'y', 'radius' (required: 'x', 'y', 'radius')");
     EXPECT_EQ(input_error([] { parse("x,y,radius,x\n1,2,3,4\n"); }),
               "state.csv:1: column 'x' appears twice");
     EXPECT_EQ(input_error([] { parse("# c\nx,y,radius\n1,2,3\n1,abc,3\n"); }),

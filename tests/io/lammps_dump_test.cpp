@@ -255,7 +255,7 @@ TEST(LammpsDump, ReaderErrorsNameFileAndLine) {
                       "ITEM: TIMESTEP\n1\nITEM: NUMBER OF ATOMS\n0\nITEM: BOX BOUNDS pp ff "
                       "pp\n0 1\n0 1\n0 1\nITEM: ATOMS id x y\n");
               }),
-              "in.dump:9: ITEM: ATOMS has no 'type' column");
+              "in.dump:9: ITEM: ATOMS: missing column 'type' (required: 'id', 'type', 'x', 'y')");
     EXPECT_EQ(input_error([&] { read_lammps_dump("/nonexistent/run.dump"); }),
               "/nonexistent/run.dump: cannot open the dump file");
 }
