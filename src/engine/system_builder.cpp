@@ -5,10 +5,13 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <numeric>
+#include <utility>
 
 #include "core/error.hpp"
 #include "core/random.hpp"
 #include "geometry/grain_placement.hpp"
+#include "geometry/initial_state_check.hpp"
 #include "geometry/rough_wall.hpp"
 #include "physics/grain_mass.hpp"
 #include "state/grain_order.hpp"
@@ -62,6 +65,18 @@ void set_wall(Particles& p, std::size_t k, double x, double y, double radius, do
 
 }  // namespace
 
+Channel initial_channel(const Config& c) {
+    const double wall_surface = c.pipe.wall == WallKind::Rough ? c.pipe.wall_radius_m : 0.0;
+    return {c.pipe.length_m, wall_surface, c.pipe.width_m - wall_surface};
+}
+
+std::uint64_t expected_wall_grains(const Config& c) {
+    if (c.pipe.wall != WallKind::Rough) return 0;
+    // Each row holds at most L / s_min + 1 grains.
+    const double per_row = std::floor(c.pipe.length_m / c.pipe.wall_spacing_min_m) + 1.0;
+    return per_row >= 1e18 ? std::uint64_t{1} << 62 : 2 * static_cast<std::uint64_t>(per_row);
+}
+
 SimulationParams simulation_params(const Config& c) {
     SimulationParams s;
     s.dt_s = c.integration.dt_s;
@@ -92,9 +107,7 @@ Particles generate_particles(const Config& c) {
     }
     const std::vector<double> radii = draw_radii(c.grains, rng);
 
-    const double wall_surface = c.pipe.wall == WallKind::Rough ? c.pipe.wall_radius_m : 0.0;
-    const Placement placed =
-        place_grains(radii, {c.pipe.length_m, wall_surface, c.pipe.width_m - wall_surface});
+    const Placement placed = place_grains(radii, initial_channel(c));
 
     Particles p;
     p.resize(radii.size(), lower.size() + upper.size());
@@ -136,6 +149,128 @@ Particles particles_from_table(const Config& c, const ParticleTable& table) {
     return p;
 }
 
+namespace {
+
+/// Wall grain rows as records: the scenario's rough wall around a state that has none.
+ParticleTable generated_wall(const Config& c) {
+    Random rng(c.scenario.seed);
+    const std::vector<double> lower = rough_wall_positions(
+        c.pipe.length_m, c.pipe.wall_spacing_min_m, c.pipe.wall_spacing_max_m, rng);
+    const std::vector<double> upper =
+        c.pipe.wall_rows_aligned ? lower
+                                 : rough_wall_positions(c.pipe.length_m, c.pipe.wall_spacing_min_m,
+                                                        c.pipe.wall_spacing_max_m, rng);
+    ParticleTable wall;
+    wall.reserve(lower.size() + upper.size());
+    for (const auto& [row, y] : {std::pair{&lower, 0.0}, std::pair{&upper, c.pipe.width_m}}) {
+        for (const double x : *row) {
+            ParticleRecord w;
+            w.x = x;
+            w.y = y;
+            w.radius = c.pipe.wall_radius_m;
+            w.fixed = true;
+            wall.push_back(w);
+        }
+    }
+    return wall;
+}
+
+void check_box(const Config& c, const ParticleFile& file) {
+    if (!file.box) return;
+    const double lx = (*file.box)[1] - (*file.box)[0];
+    const double L = c.pipe.length_m;
+    if (std::fabs(lx - L) > 1e-9 * L) {
+        throw InputError(
+            fmt::format("{}: the box is {} m long along x (xlo {} to xhi {}), the pipe {} m "
+                        "(pipe.length_m, from {}): a periodic box must be the pipe's period; set "
+                        "pipe.length_m = {}",
+                        file.source, lx, (*file.box)[0], (*file.box)[1], L,
+                        c.sources.origin("pipe.length_m"), lx));
+    }
+}
+
+/// Granpipe ids of the file's mobile grains: their rank among the file's ids (so that a
+/// state written with ids 0..n-1, or LAMMPS ids 1..n, keeps every grain's identity), or
+/// the row order when the file has no ids.
+std::vector<std::uint32_t> grain_ids(const ParticleFile& file) {
+    std::vector<std::size_t> rows;
+    for (std::size_t k = 0; k < file.particles.size(); ++k)
+        if (!file.particles[k].fixed) rows.push_back(k);
+    std::vector<std::uint32_t> id(rows.size());
+    std::iota(id.begin(), id.end(), 0u);
+    if (file.ids.empty()) return id;
+    std::vector<std::uint32_t> by_file_id(rows.size());
+    std::iota(by_file_id.begin(), by_file_id.end(), 0u);
+    std::sort(by_file_id.begin(), by_file_id.end(), [&](std::uint32_t a, std::uint32_t b) {
+        return file.ids[rows[a]] < file.ids[rows[b]];
+    });
+    for (std::uint32_t rank = 0; rank < by_file_id.size(); ++rank) id[by_file_id[rank]] = rank;
+    return id;
+}
+
+PipeShape pipe_shape(const Config& c) {
+    const double wall = c.pipe.wall == WallKind::Rough ? c.pipe.wall_radius_m : 0.0;
+    return {c.pipe.length_m,
+            c.pipe.width_m,
+            c.pipe.width_m - 2 * wall,
+            c.pipe.wall == WallKind::Flat,
+            c.integration.dt_s,
+            c.grains.density_kg_m3,
+            inertia_factor(c.grains.inertia)};
+}
+
+}  // namespace
+
+BuiltSystem build_system(const Config& config, const ParticleFile* file,
+                         const AvailableMemory& memory) {
+    BuiltSystem built{config, {}, {}};
+    Config& c = built.config;
+    if (file == nullptr) {
+        check_run_memory(fmt::format("grains.count = {}", c.grains.count),
+                         static_cast<std::uint64_t>(c.grains.count), expected_wall_grains(c), 0,
+                         memory);
+        built.particles = generate_particles(c);
+        return built;
+    }
+    check_box(c, *file);
+    std::size_t grains = 0;
+    for (const auto& rec : file->particles) grains += rec.fixed ? 0 : 1;
+    const std::size_t file_walls = file->particles.size() - grains;
+    if (grains == 0)
+        throw InputError(
+            fmt::format("{}: the initial state has no mobile grains (every row has "
+                        "fixed = 1)",
+                        file->source));
+    // The file's wall grains are the wall; a state without any gets the scenario's wall
+    // built around its grains (pipe.wall: rough rows, flat lines, or "none").
+    const bool build_rough = file_walls == 0 && c.pipe.wall == WallKind::Rough;
+    check_run_memory(file->source, grains, build_rough ? expected_wall_grains(c) : file_walls,
+                     file->particles.size(), memory);
+    ParticleTable table = file->particles;
+    if (build_rough) {
+        const ParticleTable wall = generated_wall(c);
+        table.insert(table.end(), wall.begin(), wall.end());
+    }
+    const std::size_t in_file = file->particles.size();
+    check_initial_state(table, pipe_shape(c), [&](std::size_t k) {
+        if (k < in_file) return file->where(k);
+        return fmt::format("the wall grain the scenario builds at x = {} m, y = {} m", table[k].x,
+                           table[k].y);
+    });
+
+    built.particles = particles_from_table(c, table);
+    const std::vector<std::uint32_t> ids = grain_ids(*file);
+    std::copy(ids.begin(), ids.end(), built.particles.id.begin());
+    for (const auto& w : file->warnings) built.warnings.push_back(w);
+    if (static_cast<std::size_t>(c.grains.count) != grains) {
+        built.warnings.push_back(fmt::format(
+            "{}: {} mobile grains; grains.count = {} ({}) is replaced by the file's count",
+            file->source, grains, c.grains.count, c.sources.origin("grains.count")));
+        c.grains.count = static_cast<int>(grains);
+    }
+    return built;
+}
+
 ParticleTable particles_to_table(const Particles& p, double length_m) {
     // Grains in identity order (the store keeps them in slab order, which changes as they
     // move), then the walls.
@@ -162,6 +297,10 @@ Simulation make_simulation(const Config& c, const ParticleTable* initial) {
     Particles p = initial ? particles_from_table(c, *initial) : generate_particles(c);
     if (p.n_grains == 0) throw InputError("the initial state has no mobile grains");
     return Simulation(std::move(p), simulation_params(c));
+}
+
+Simulation make_simulation(BuiltSystem&& built) {
+    return Simulation(std::move(built.particles), simulation_params(built.config));
 }
 
 }  // namespace granpipe

@@ -4,11 +4,24 @@
 // wall row(s), radii, then per grain v_y and omega.
 #pragma once
 
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "engine/memory_budget.hpp"
 #include "engine/simulation.hpp"
+#include "geometry/grain_placement.hpp"
 #include "io/particle_table.hpp"
 #include "scenario/config.hpp"
 
 namespace granpipe {
+
+/// The channel the generated grains are packed into (geometry/grain_placement.hpp):
+/// between the wall grains' inner surfaces (rough), or the wall lines.
+Channel initial_channel(const Config& config);
+
+/// Most wall grains the scenario's rough wall can have (both rows; 0 for other walls).
+std::uint64_t expected_wall_grains(const Config& config);
 
 /// Parameters of the run derived from the Config.
 SimulationParams simulation_params(const Config& config);
@@ -24,7 +37,28 @@ Particles particles_from_table(const Config& config, const ParticleTable& table)
 /// wrapped into [0, L).
 ParticleTable particles_to_table(const Particles& p, double length_m);
 
-/// A Simulation ready to step: generated, or from config.grains.initial_state's table.
+/// A Simulation ready to step: generated, or from a table (unchecked: tests and benches).
 Simulation make_simulation(const Config& config, const ParticleTable* initial = nullptr);
+
+/// A system ready to become a Simulation, and the Config that describes what will run.
+struct BuiltSystem {
+    Config config;  ///< as given, but grains.count = the file's mobile grains
+    Particles particles;
+    std::vector<std::string> warnings;  ///< one line each, for the user (stderr)
+};
+
+/// The system of a run, checked before anything large is allocated: its estimated memory
+/// against `memory` (engine/memory_budget.hpp), and for a state file (`file`, read by
+/// io/initial_state.hpp) the box against pipe.length_m and every particle as geometry
+/// (geometry/initial_state_check.hpp). The file's wall grains are the wall; a file
+/// without wall grains gets the scenario's wall (pipe.wall: the rough rows drawn from
+/// scenario.seed as for a generated state, the flat lines, or none). The file's ids
+/// (if any) give the grains' identities, by rank. Throws InputError naming the file
+/// and line, or the key.
+BuiltSystem build_system(const Config& config, const ParticleFile* file = nullptr,
+                         const AvailableMemory& memory = available_memory());
+
+/// The Simulation of a built system.
+Simulation make_simulation(BuiltSystem&& built);
 
 }  // namespace granpipe

@@ -5,6 +5,7 @@ add_library(granpipe_io STATIC
   column_map.cpp
   csv_state.cpp
   csv_table.cpp
+  initial_state.cpp
   lammps_data.cpp
   lammps_dump.cpp
   number_text.cpp

@@ -11,7 +11,7 @@
 #include "engine/system_builder.hpp"
 #include "io/atomic_file.hpp"
 #include "io/csv_state.hpp"
-#include "io/lammps_data.hpp"
+#include "io/initial_state.hpp"
 #include "observe/energies.hpp"
 #include "run/checkpoint.hpp"
 #include "run/post_run.hpp"
@@ -33,17 +33,14 @@ namespace fs = std::filesystem;
 /// The longest stretch of steps between two looks at progress.
 constexpr std::int64_t kMaxStretch = 256;
 
-ParticleTable load_initial_state(const std::string& path) {
-    const fs::path p(path);
-    const std::string ext = p.extension().string();
-    if (ext == ".csv") return read_state_csv(p);
-    return read_lammps_data(p).particles;  // .data, .lmp, or anything else
-}
-
-Simulation start_simulation(const Config& config) {
-    if (config.grains.initial_state.empty()) return make_simulation(config);
-    const ParticleTable table = load_initial_state(config.grains.initial_state);
-    return make_simulation(config, &table);
+/// The run's system, generated or from its state file (io/initial_state.hpp); `config`
+/// becomes what runs (a state file's grain count).
+Simulation start_simulation(Config& config) {
+    BuiltSystem built = build_run_system(config);
+    for (const std::string& w : built.warnings)
+        std::fprintf(stderr, "granpipe: warning: %s\n", w.c_str());
+    config = built.config;
+    return make_simulation(std::move(built));
 }
 
 void write_snapshot(const fs::path& dir, const Simulation& sim) {

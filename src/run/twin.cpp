@@ -15,7 +15,7 @@
 #include "engine/system_builder.hpp"
 #include "io/atomic_file.hpp"
 #include "io/csv_state.hpp"
-#include "io/lammps_data.hpp"
+#include "io/initial_state.hpp"
 #include "observe/energies.hpp"
 #include "render/analysis_plots.hpp"
 #include "run/analysis_inputs.hpp"
@@ -36,11 +36,7 @@ using nlohmann::json;
 namespace {
 
 Simulation start(const Config& c) {
-    if (c.grains.initial_state.empty()) return make_simulation(c);
-    const fs::path p(c.grains.initial_state);
-    const ParticleTable t =
-        p.extension() == ".csv" ? read_state_csv(p) : read_lammps_data(p).particles;
-    return make_simulation(c, &t);
+    return make_simulation(build_run_system(c));  // io/initial_state.hpp
 }
 
 struct Separation {

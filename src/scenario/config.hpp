@@ -12,7 +12,7 @@ namespace granpipe {
 
 enum class RadiusDistribution { Monodisperse, Gaussian };
 enum class InertiaShape { Sphere, Disc };   ///< I = 2/5 m r^2  or  1/2 m r^2
-enum class WallKind { Rough, Flat };        ///< rows of fixed spheres, or two lines
+enum class WallKind { Rough, Flat, None };  ///< rows of fixed spheres, two lines, or none
 enum class WallMass { Infinite, Density };  ///< m_eff = m_grain, or from rho
 enum class IntegratorKind { Gear, VelocityVerlet };
 

@@ -29,9 +29,10 @@ inline constexpr std::array<EnumName<InertiaShape>, 2> kInertiaNames{{
     {InertiaShape::Sphere, "sphere"},
     {InertiaShape::Disc, "disc"},
 }};
-inline constexpr std::array<EnumName<WallKind>, 2> kWallKindNames{{
+inline constexpr std::array<EnumName<WallKind>, 3> kWallKindNames{{
     {WallKind::Rough, "rough"},
     {WallKind::Flat, "flat"},
+    {WallKind::None, "none"},
 }};
 inline constexpr std::array<EnumName<WallMass>, 2> kWallMassNames{{
     {WallMass::Infinite, "infinite"},
@@ -115,7 +116,8 @@ void visit_fields(C& c, Visitor&& visit) {
     auto& p = c.pipe;
     visit(FieldInfo{"pipe", "length_m", "L, periodic length along x (m)"}, p.length_m);
     visit(FieldInfo{"pipe", "width_m", "D, between the wall centre lines (m)"}, p.width_m);
-    visit(FieldInfo{"pipe", "wall", "\"rough\" (rows of fixed grains) or \"flat\" (two lines)"},
+    visit(FieldInfo{"pipe", "wall",
+                    "\"rough\" (rows of fixed grains), \"flat\" (two lines) or \"none\""},
           EnumField{p.wall, kWallKindNames});
     visit(FieldInfo{"pipe", "wall_radius_m", "radius of the wall grains (m)"}, p.wall_radius_m);
     visit(FieldInfo{"pipe", "wall_spacing_min_m", "wall grain centre spacing, lower bound (m)"},

@@ -130,10 +130,9 @@ TEST(LammpsDataState, EveryNumberFiniteAndInRange) {
     EXPECT_EQ(
         input_error([] { data("1 1 0.02 1 1 0.025 0 9999999999 0 0\n2 1 0.02 1 1 0.025 0\n"); }),
         "state.data:10: image flag ix must be in [-2147483648, 2147483647] (got 9999999999)");
-    EXPECT_EQ(input_error([] {
-                  data("1 1 0.02 1 1 0.025 0\n", "", "6.66 0 xlo xhi\n0 0.05 ylo yhi\n");
-              }),
-              "state.data:5: xlo = 6.66 must be below xhi = 0");
+    EXPECT_EQ(
+        input_error([] { data("1 1 0.02 1 1 0.025 0\n", "", "6.66 0 xlo xhi\n0 0.05 ylo yhi\n"); }),
+        "state.data:5: xlo = 6.66 must be below xhi = 0");
 }
 
 TEST(LammpsDataState, AtomCountBeyondTheLimitIsRefusedAtTheHeader) {
@@ -167,18 +166,15 @@ TEST(LammpsDumpState, RadiusRequiredIdsUniqueNumbersFinite) {
     EXPECT_EQ(input_error([] { dump("id type x y", "1 1 0.5 0.02\n2 1 0.6 0.02\n"); }),
               "state.dump:9: ITEM: ATOMS: missing column 'radius' (required: 'id', 'type', 'x', "
               "'y', 'radius')");
-    EXPECT_EQ(input_error([] {
-                  dump("id type radius x y", "1 1 0.01 0.5 0.02\n1 1 0.01 0.6 0.02\n");
-              }),
-              "state.dump:11: atom id 1 appears twice (first at line 10)");
-    EXPECT_EQ(input_error([] {
-                  dump("id type radius x y", "1 1 0.01 inf 0.02\n2 1 0.01 0.6 0.02\n");
-              }),
-              "state.dump:10: x: not a finite number: 'inf'");
-    EXPECT_EQ(input_error([] {
-                  dump("id type radius x y", "1 1 0 0.5 0.02\n2 1 0.01 0.6 0.02\n");
-              }),
-              "state.dump:10: radius must be > 0 (got 0)");
+    EXPECT_EQ(
+        input_error([] { dump("id type radius x y", "1 1 0.01 0.5 0.02\n1 1 0.01 0.6 0.02\n"); }),
+        "state.dump:11: atom id 1 appears twice (first at line 10)");
+    EXPECT_EQ(
+        input_error([] { dump("id type radius x y", "1 1 0.01 inf 0.02\n2 1 0.01 0.6 0.02\n"); }),
+        "state.dump:10: x: not a finite number: 'inf'");
+    EXPECT_EQ(
+        input_error([] { dump("id type radius x y", "1 1 0 0.5 0.02\n2 1 0.01 0.6 0.02\n"); }),
+        "state.dump:10: radius must be > 0 (got 0)");
 }
 
 TEST(LammpsDumpState, AHugeAtomCountDoesNotReserveMemory) {
@@ -188,8 +184,9 @@ TEST(LammpsDumpState, AHugeAtomCountDoesNotReserveMemory) {
         "ITEM: TIMESTEP\n1\nITEM: NUMBER OF ATOMS\n1000000000000000000\nITEM: BOX BOUNDS pp "
         "ff pp\n0 1\n0 1\n0 1\nITEM: ATOMS id type x y\n1 1 0.5 0.5\n");
     const std::string m = input_error([&] { parse_lammps_dump(in, "big.dump"); });
-    EXPECT_EQ(m, "big.dump:11: the file ends inside a frame (expected atom 2 of "
-                 "1000000000000000000)");
+    EXPECT_EQ(m,
+              "big.dump:11: the file ends inside a frame (expected atom 2 of "
+              "1000000000000000000)");
 }
 
 }  // namespace
