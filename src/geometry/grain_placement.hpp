@@ -5,6 +5,7 @@
 // included.
 #pragma once
 
+#include <cstddef>
 #include <vector>
 
 namespace granpipe {
@@ -19,8 +20,13 @@ struct Placement {
     std::vector<double> x, y;
 };
 
-/// Places grains of the given radii. Throws InputError naming how many fit when they
-/// do not fit.
+/// Places grains of the given radii. Throws InputError naming how many fit (the most
+/// grains of these radii, in this order, the packing places) when they do not fit.
 Placement place_grains(const std::vector<double>& radii, const Channel& channel);
+
+/// The most grains of one radius the packing of place_grains fits into the channel,
+/// counting no further than `up_to` (the count is O(answer)): the rule of
+/// "grains.count fits" for equal radii, the same number place_grains reports.
+std::size_t lane_packing_capacity(double radius_m, const Channel& channel, std::size_t up_to);
 
 }  // namespace granpipe

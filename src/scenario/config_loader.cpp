@@ -85,14 +85,24 @@ void apply_override(Config& config, std::string_view assignment) {
         while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
         return s;
     };
-    if (equals == std::string_view::npos)
-        throw InputError(
-            fmt::format("{}: expected table.key=value, e.g. grains.count=300", origin));
+    const auto malformed = [&](std::string_view what) {
+        return InputError(
+            fmt::format("{}: {} (expected table.key=value, e.g. grains.count=300)", origin, what));
+    };
+    if (equals == std::string_view::npos) throw malformed("no '='");
     const std::string_view dotted = trim(assignment.substr(0, equals));
     const std::string_view value = trim(assignment.substr(equals + 1));
+    if (dotted.empty()) throw malformed("no key before '='");
+    if (value.empty()) throw malformed(fmt::format("no value after '{}='", dotted));
     const auto dot = dotted.find('.');
     const std::string_view table = dot == std::string_view::npos ? "" : dotted.substr(0, dot);
     const std::string_view key = dot == std::string_view::npos ? dotted : dotted.substr(dot + 1);
+    if (dot == std::string_view::npos && detail::is_config_table(dotted))
+        throw malformed(fmt::format("'{}' is a table, not a key", dotted));
+    if (dot != std::string_view::npos && key.empty())
+        throw malformed(fmt::format("no key after '{}.'", table));
+    if (dot != std::string_view::npos && !detail::is_config_table(table))
+        throw InputError(fmt::format("{}: {}", origin, detail::unknown_table_message(table)));
 
     // The value as TOML: exactly one key `v` must come out of "v = <value>".
     std::optional<toml::table> parsed;

@@ -4,12 +4,15 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <initializer_list>
 #include <numbers>
 #include <string_view>
 
 #include "core/error.hpp"
+#include "engine/system_builder.hpp"
+#include "geometry/grain_placement.hpp"
 #include "physics/grain_mass.hpp"
 #include "scenario/config_fields.hpp"
 
@@ -48,15 +51,6 @@ bool is_name_char(char c) {
            c == '_' || c == '.';
 }
 
-// Mean of r^2 over the distribution (m^2), for the area check; the 3-sigma truncation
-// makes the true value slightly smaller, so the check errs on the permissive side.
-double mean_square_radius(const Config& c) {
-    const double r = c.grains.radius_m;
-    if (c.grains.distribution == RadiusDistribution::Monodisperse) return r * r;
-    const double s = c.grains.radius_sigma_rel;
-    return r * r * (1.0 + s * s);
-}
-
 void check_finite(const Checker& check, const Config& c) {
     visit_fields(c, [&]<typename F>(const FieldInfo& info, F&& field) {
         if constexpr (std::is_same_v<std::remove_cvref_t<F>, double>) {
@@ -70,25 +64,55 @@ void check_finite(const Checker& check, const Config& c) {
 
 void check_scenario(const Checker& check, const Config& c) {
     const auto& name = c.scenario.name;
-    bool name_ok = !name.empty() && name != "." && name != "..";
+    bool name_ok = !name.empty() && name != "." && name != ".." && name.size() <= kMaxNameLength;
     for (const char ch : name) name_ok = name_ok && is_name_char(ch);
-    check.require(name_ok, "scenario.name", "a non-empty name of letters, digits, '-', '_', '.'",
+    check.require(name_ok, "scenario.name",
+                  fmt::format("a non-empty name of at most {} letters, digits, '-', '_', '.'",
+                              kMaxNameLength),
                   fmt::format("\"{}\"", name));
+    bool one_line = true;
+    for (const char ch : c.scenario.description)
+        one_line = one_line && static_cast<unsigned char>(ch) >= 0x20 && ch != 0x7f;
+    check.require(one_line, "scenario.description", "one line without control characters",
+                  fmt::format("{} characters", c.scenario.description.size()));
     check.require(c.scenario.steps >= 0, "scenario.steps", ">= 0", c.scenario.steps);
 }
 
-void check_grains(const Checker& check, const Config& c) {
+// A double that can be inverted and multiplied by r^2 without over- or underflow: the
+// masses and moments of inertia of grains and wall grains.
+bool is_representable(double v) {
+    return std::isnormal(v) && std::isnormal(1.0 / v);
+}
+
+void check_grains(const Checker& check, const Config& c, FileChecks files) {
     const auto& g = c.grains;
     check.require(g.count >= 1, "grains.count", ">= 1", g.count);
     check.require(g.radius_m > 0, "grains.radius_m", "> 0", g.radius_m);
     check.require(g.radius_sigma_rel >= 0 && g.radius_sigma_rel <= 0.3, "grains.radius_sigma_rel",
                   "in [0, 0.3]", g.radius_sigma_rel);
     check.require(g.density_kg_m3 > 0, "grains.density_kg_m3", "> 0", g.density_kg_m3);
-    check.require(g.transverse_speed_m_s >= 0, "grains.transverse_speed_m_s", ">= 0",
-                  g.transverse_speed_m_s);
-    check.require(g.angular_speed_rad_s >= 0, "grains.angular_speed_rad_s", ">= 0",
+    const double m = sphere_mass(smallest_grain_radius(c), g.density_kg_m3);
+    const double r_min = smallest_grain_radius(c);
+    if (!is_representable(m) || !is_representable(0.4 * m * r_min * r_min) ||
+        !std::isfinite(sphere_mass(largest_grain_radius(c), g.density_kg_m3))) {
+        check.fail({"grains.radius_m", "grains.density_kg_m3"},
+                   fmt::format("'grains.radius_m' = {} m and 'grains.density_kg_m3' = {} give "
+                               "grain masses (smallest {} kg) a double cannot hold",
+                               g.radius_m, g.density_kg_m3, m));
+    }
+    // A grain must not move by more than its radius in one step, nor turn by more than
+    // a radian: contacts would be stepped over (the same bounds as a state file's rows).
+    const double dt = c.integration.dt_s;
+    check.require(
+        g.transverse_speed_m_s >= 0 && g.transverse_speed_m_s * dt <= r_min,
+        "grains.transverse_speed_m_s",
+        fmt::format("in [0, smallest radius / integration.dt_s = {:.6g}] m/s", r_min / dt),
+        g.transverse_speed_m_s);
+    check.require(g.angular_speed_rad_s >= 0 && g.angular_speed_rad_s * dt <= 1.0,
+                  "grains.angular_speed_rad_s",
+                  fmt::format("in [0, 1 rad / integration.dt_s = {:.6g}] rad/s", 1.0 / dt),
                   g.angular_speed_rad_s);
-    if (!g.initial_state.empty()) {
+    if (!g.initial_state.empty() && files == FileChecks::Check) {
         std::error_code ec;
         if (!std::filesystem::is_regular_file(g.initial_state, ec))
             check.fail({"grains.initial_state"},
@@ -99,7 +123,22 @@ void check_grains(const Checker& check, const Config& c) {
 void check_pipe(const Checker& check, const Config& c) {
     const auto& p = c.pipe;
     const bool rough = p.wall == WallKind::Rough;
-    check.require(p.length_m > 0, "pipe.length_m", "> 0", p.length_m);
+    const double R = c.grains.radius_m;
+    // Positions along the pipe keep a precision of about 1e-7 R (doubles carry 16
+    // digits), so that overlaps of 1e-3 R are still resolved at x = L.
+    check.require(p.length_m > 0 && p.length_m <= kMaxLengthInRadii * R, "pipe.length_m",
+                  fmt::format("in (0, {:g} grains.radius_m = {:g}] m", kMaxLengthInRadii,
+                              kMaxLengthInRadii * R),
+                  p.length_m);
+    check.require(
+        p.width_m <= kMaxLengthInRadii * R, "pipe.width_m",
+        fmt::format("<= {:g} grains.radius_m = {:g} m", kMaxLengthInRadii, kMaxLengthInRadii * R),
+        p.width_m);
+    check.require(4.0 * largest_grain_radius(c) < p.length_m, "pipe.length_m",
+                  fmt::format("> 4 times the largest grain radius = {} m (a grain must not "
+                              "touch its own periodic image)",
+                              4.0 * largest_grain_radius(c)),
+                  p.length_m);
     check.require(rough ? p.wall_radius_m > 0 : p.wall_radius_m >= 0, "pipe.wall_radius_m",
                   rough ? "> 0" : ">= 0", p.wall_radius_m);
     const double wall = rough ? p.wall_radius_m : 0.0;
@@ -112,6 +151,11 @@ void check_pipe(const Checker& check, const Config& c) {
                         needed, p.width_m));
     }
     if (!rough) return;
+    if (!is_representable(sphere_mass(p.wall_radius_m, c.grains.density_kg_m3)))
+        check.fail({"pipe.wall_radius_m", "grains.density_kg_m3"},
+                   fmt::format("'pipe.wall_radius_m' = {} m gives wall grains a mass a double "
+                               "cannot hold",
+                               p.wall_radius_m));
     check.require(p.wall_spacing_min_m > 0, "pipe.wall_spacing_min_m", "> 0", p.wall_spacing_min_m);
     if (!(p.wall_spacing_min_m <= p.wall_spacing_max_m)) {
         check.fail({"pipe.wall_spacing_max_m", "pipe.wall_spacing_min_m"},
@@ -142,16 +186,27 @@ void check_pipe(const Checker& check, const Config& c) {
     }
 }
 
-void check_fill(const Checker& check, const Config& c) {
-    const double wall = c.pipe.wall == WallKind::Rough ? c.pipe.wall_radius_m : 0.0;
-    const double free_area = c.pipe.length_m * (c.pipe.width_m - 2.0 * wall);
-    const double grain_area = std::numbers::pi * mean_square_radius(c);
-    const double max_count = std::floor(kMaxAreaFraction * free_area / grain_area);
-    if (c.grains.count > max_count) {
+// The grains of a generated state must fit the memory and the initial lane packing
+// (geometry/grain_placement.hpp). A state file's count replaces grains.count: its
+// particles are checked when the system is built.
+void check_fill(const Checker& check, const Config& c, const AvailableMemory& memory) {
+    if (!c.grains.initial_state.empty()) return;
+    const auto count = static_cast<std::uint64_t>(c.grains.count);
+    try {
+        check_run_memory(fmt::format("'grains.count' = {}", count), count, expected_wall_grains(c),
+                         0, memory);
+    } catch (const InputError& e) {
+        check.fail({"grains.count", "pipe.length_m"}, e.what());
+    }
+    // Gaussian radii are known once drawn: the packing then names the count that fits.
+    if (c.grains.distribution != RadiusDistribution::Monodisperse && c.grains.radius_sigma_rel > 0)
+        return;
+    const std::size_t fit = lane_packing_capacity(c.grains.radius_m, initial_channel(c), count + 1);
+    if (count > fit) {
         check.fail({"grains.count", "pipe.length_m", "pipe.width_m", "grains.radius_m"},
-                   fmt::format("'grains.count' = {}: more grains than fit in the pipe (at most "
-                               "{:.0f} cover {}% of its free area)",
-                               c.grains.count, max_count, 100 * kMaxAreaFraction));
+                   fmt::format("'grains.count' = {}: more grains than the initial lane packing "
+                               "fits into the pipe; at most {} fit",
+                               count, fit));
     }
 }
 
@@ -165,8 +220,10 @@ void check_contact(const Checker& check, const Config& c) {
 
 void check_integration(const Checker& check, const Config& c) {
     const auto& i = c.integration;
-    check.require(i.dt_s > 0, "integration.dt_s", "> 0", i.dt_s);
-    check.require(i.skin_rel > 0, "integration.skin_rel", "> 0", i.skin_rel);
+    check.require(i.dt_s >= kMinTimeStep_s && i.dt_s <= kMaxTimeStep_s, "integration.dt_s",
+                  fmt::format("in [{:g}, {:g}] s", kMinTimeStep_s, kMaxTimeStep_s), i.dt_s);
+    check.require(i.skin_rel > 0 && i.skin_rel <= kMaxSkinRel, "integration.skin_rel",
+                  fmt::format("in (0, {:g}]", kMaxSkinRel), i.skin_rel);
 }
 
 template <std::size_t N>
@@ -182,6 +239,15 @@ void check_output(const Checker& check, const Config& c) {
     check.require(o.density_every >= 1, "output.density_every", ">= 1", o.density_every);
     check.require(o.density_bin_m > 0 && o.density_bin_m <= c.pipe.length_m, "output.density_bin_m",
                   fmt::format("in (0, pipe.length_m = {}]", c.pipe.length_m), o.density_bin_m);
+    // The bins are counted in floating point: 1.55e-9 m once overflowed an int.
+    const double bins = std::round(c.pipe.length_m / o.density_bin_m);
+    if (!(bins <= kMaxDensityBins)) {
+        check.fail({"output.density_bin_m", "pipe.length_m"},
+                   fmt::format("'output.density_bin_m' = {} m cuts the pipe into {:.4g} bins, "
+                               "more than {:g}: it must be >= pipe.length_m / {:g} = {} m",
+                               o.density_bin_m, bins, kMaxDensityBins, kMaxDensityBins,
+                               c.pipe.length_m / kMaxDensityBins));
+    }
     check.require(o.checkpoint_every >= 0, "output.checkpoint_every", ">= 0", o.checkpoint_every);
     check.require(o.snapshot_every >= 0, "output.snapshot_every", ">= 0", o.snapshot_every);
     check.require(o.trajectory_every >= 0, "output.trajectory_every", ">= 0", o.trajectory_every);
@@ -204,16 +270,16 @@ double largest_grain_radius(const Config& c) {
     return c.grains.radius_m * (1.0 + 3.0 * c.grains.radius_sigma_rel);
 }
 
-void validate(const Config& config) {
+void validate(const Config& config, FileChecks files, const AvailableMemory& memory) {
     const Checker check(config);
     check_finite(check, config);
     check_scenario(check, config);
-    check_grains(check, config);
+    check_integration(check, config);  // before the grains: their speed bounds use dt
+    check_grains(check, config, files);
     check_pipe(check, config);
-    check_fill(check, config);
     check_contact(check, config);
-    check_integration(check, config);
     check_output(check, config);
+    check_fill(check, config, memory);
 }
 
 double typical_contact_time_s(const Config& c) {

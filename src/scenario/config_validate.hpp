@@ -3,16 +3,15 @@
 // "scen.toml:3: 'integration.dt_s' must be > 0 (got -1e-05)".
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
+#include "engine/memory_budget.hpp"
 #include "scenario/config.hpp"
 
 namespace granpipe {
-
-/// Fraction of the pipe's free area (L times the width between the wall grains'
-/// inner edges) that the grains may cover at most.
-inline constexpr double kMaxAreaFraction = 0.9;
 
 /// Typical impact speed used to judge whether dt resolves a contact (m/s). The
 /// relative speed of colliding grains in the paper's run is of this order; t_c
@@ -25,9 +24,27 @@ inline constexpr double kMinStepsPerContact = 10.0;
 /// Largest gamma * dt without a warning.
 inline constexpr double kMaxGammaDt = 0.1;
 
-/// Throws InputError on the first invalid value (ranges, enums, geometry that cannot
-/// hold a grain, more grains than fit, a missing initial-state file).
-void validate(const Config& config);
+/// Most characters of scenario.name (it names the run directory).
+inline constexpr std::size_t kMaxNameLength = 100;
+/// Longest pipe (and widest), in grain radii: positions along it keep about 1e-7 R.
+inline constexpr double kMaxLengthInRadii = 1e9;
+/// Bounds of integration.dt_s (s): dt^5 stays a normal double in the Gear predictor.
+inline constexpr double kMinTimeStep_s = 1e-15;
+inline constexpr double kMaxTimeStep_s = 1.0;
+/// Largest integration.skin_rel: a larger skin lists much of the pipe as neighbours.
+inline constexpr double kMaxSkinRel = 5.0;
+/// Most density bins along the pipe (each row of density.csv holds one number per bin).
+inline constexpr double kMaxDensityBins = 1e6;
+
+/// Whether validate() checks that files named by the Config exist. A checkpoint's
+/// Config is validated without: its run no longer reads grains.initial_state.
+enum class FileChecks { Check, Skip };
+
+/// Throws InputError on the first invalid value: every key's range (docs/config.md),
+/// enums, geometry that cannot hold a grain, more grains than the initial packing fits
+/// or than the machine's memory holds (`memory`), a missing initial-state file.
+void validate(const Config& config, FileChecks files = FileChecks::Check,
+              const AvailableMemory& memory = available_memory());
 
 /// Radius of the smallest grain the distribution can produce (m): R, or R (1 - 3 sigma).
 double smallest_grain_radius(const Config& config);

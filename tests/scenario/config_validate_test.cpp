@@ -5,7 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <type_traits>
+#include <vector>
 
+#include "engine/system_builder.hpp"
+#include "scenario/config_fields.hpp"
 #include "scenario/config_loader.hpp"
 #include "support/input_error_util.hpp"
 
@@ -29,63 +33,97 @@ TEST_P(RangeCheck, NamesFileLineKeyAndValue) {
     EXPECT_EQ(validation_error(GetParam().toml), GetParam().expected);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    EveryKey, RangeCheck,
-    ::testing::Values(
-        RangeCase{"[scenario]\nname = \"a b\"\n",
-                  "scen.toml:2: 'scenario.name' must be a non-empty name of letters, digits, "
-                  "'-', '_', '.' (got \"a b\")"},
-        RangeCase{"[scenario]\nname = \"\"\n",
-                  "scen.toml:2: 'scenario.name' must be a non-empty name of letters, digits, "
-                  "'-', '_', '.' (got \"\")"},
-        RangeCase{"[scenario]\nsteps = -1\n",
-                  "scen.toml:2: 'scenario.steps' must be >= 0 (got -1)"},
-        RangeCase{"[grains]\ncount = 0\n", "scen.toml:2: 'grains.count' must be >= 1 (got 0)"},
-        RangeCase{"[grains]\nradius_m = 0\n", "scen.toml:2: 'grains.radius_m' must be > 0 (got 0)"},
-        RangeCase{"[grains]\nradius_sigma_rel = 0.31\n",
-                  "scen.toml:2: 'grains.radius_sigma_rel' must be in [0, 0.3] (got 0.31)"},
-        RangeCase{"[grains]\nradius_sigma_rel = -0.01\n",
-                  "scen.toml:2: 'grains.radius_sigma_rel' must be in [0, 0.3] (got -0.01)"},
-        RangeCase{"[grains]\ndensity_kg_m3 = -1\n",
-                  "scen.toml:2: 'grains.density_kg_m3' must be > 0 (got -1)"},
-        RangeCase{"[grains]\ntransverse_speed_m_s = -1\n",
-                  "scen.toml:2: 'grains.transverse_speed_m_s' must be >= 0 (got -1)"},
-        RangeCase{"[grains]\nangular_speed_rad_s = -1\n",
-                  "scen.toml:2: 'grains.angular_speed_rad_s' must be >= 0 (got -1)"},
-        RangeCase{"[grains]\nradius_m = inf\n",
-                  "scen.toml:2: 'grains.radius_m' must be a finite number (got inf)"},
-        RangeCase{"[contact]\nmu = nan\n",
-                  "scen.toml:2: 'contact.mu' must be a finite number (got nan)"},
-        RangeCase{"[pipe]\nlength_m = -6.66\n",
-                  "scen.toml:2: 'pipe.length_m' must be > 0 (got -6.66)"},
-        RangeCase{"[pipe]\nwall_radius_m = 0\n",
-                  "scen.toml:2: 'pipe.wall_radius_m' must be > 0 (got 0)"},
-        RangeCase{"[pipe]\nwall_spacing_min_m = 0\n",
-                  "scen.toml:2: 'pipe.wall_spacing_min_m' must be > 0 (got 0)"},
-        RangeCase{"[contact]\nk_n = 0\n", "scen.toml:2: 'contact.k_n' must be > 0 (got 0)"},
-        RangeCase{"[contact]\ngamma_n_per_s = -1\n",
-                  "scen.toml:2: 'contact.gamma_n_per_s' must be >= 0 (got -1)"},
-        RangeCase{"[contact]\ngamma_s_per_s = -1\n",
-                  "scen.toml:2: 'contact.gamma_s_per_s' must be >= 0 (got -1)"},
-        RangeCase{"[contact]\nmu = -0.5\n", "scen.toml:2: 'contact.mu' must be >= 0 (got -0.5)"},
-        RangeCase{"[integration]\ndt_s = -1e-5\n",
-                  "scen.toml:2: 'integration.dt_s' must be > 0 (got -1e-05)"},
-        RangeCase{"[integration]\nskin_rel = 0\n",
-                  "scen.toml:2: 'integration.skin_rel' must be > 0 (got 0)"},
-        RangeCase{"[output]\nenergies_every = 0\n",
-                  "scen.toml:2: 'output.energies_every' must be >= 1 (got 0)"},
-        RangeCase{"[output]\ndensity_every = 0\n",
-                  "scen.toml:2: 'output.density_every' must be >= 1 (got 0)"},
-        RangeCase{
-            "[output]\ndensity_bin_m = 0\n",
-            "scen.toml:2: 'output.density_bin_m' must be in (0, pipe.length_m = 6.66] (got 0)"},
-        RangeCase{
-            "[output]\ndensity_bin_m = 7\n",
-            "scen.toml:2: 'output.density_bin_m' must be in (0, pipe.length_m = 6.66] (got 7)"},
-        RangeCase{"[output]\ncheckpoint_every = -1\n",
-                  "scen.toml:2: 'output.checkpoint_every' must be >= 0 (got -1)"},
-        RangeCase{"[output]\ntrajectory_every = -1\n",
-                  "scen.toml:2: 'output.trajectory_every' must be >= 0 (got -1)"}));
+// One refused value (at least) of every numeric key, and the other rules.
+const std::vector<RangeCase> kRangeCases{
+    RangeCase{"[scenario]\nname = \"a b\"\n",
+              "scen.toml:2: 'scenario.name' must be a non-empty name of at most 100 letters, "
+              "digits, '-', '_', '.' (got \"a b\")"},
+    RangeCase{"[scenario]\nname = \"\"\n",
+              "scen.toml:2: 'scenario.name' must be a non-empty name of at most 100 letters, "
+              "digits, '-', '_', '.' (got \"\")"},
+    RangeCase{"[scenario]\ndescription = \"two\\nlines\"\n",
+              "scen.toml:2: 'scenario.description' must be one line without control "
+              "characters (got 9 characters)"},
+    RangeCase{"[scenario]\nsteps = -1\n", "scen.toml:2: 'scenario.steps' must be >= 0 (got -1)"},
+    RangeCase{"[grains]\ncount = 0\n", "scen.toml:2: 'grains.count' must be >= 1 (got 0)"},
+    RangeCase{"[grains]\nradius_m = 0\n", "scen.toml:2: 'grains.radius_m' must be > 0 (got 0)"},
+    RangeCase{"[grains]\nradius_sigma_rel = 0.31\n",
+              "scen.toml:2: 'grains.radius_sigma_rel' must be in [0, 0.3] (got 0.31)"},
+    RangeCase{"[grains]\nradius_sigma_rel = -0.01\n",
+              "scen.toml:2: 'grains.radius_sigma_rel' must be in [0, 0.3] (got -0.01)"},
+    RangeCase{"[grains]\ndensity_kg_m3 = -1\n",
+              "scen.toml:2: 'grains.density_kg_m3' must be > 0 (got -1)"},
+    RangeCase{"[grains]\ndensity_kg_m3 = 1e-300\n",
+              "scen.toml:2: 'grains.radius_m' = 0.01 m and 'grains.density_kg_m3' = 1e-300 "
+              "give grain masses (smallest 4.188790204786391e-306 kg) a double cannot hold"},
+    RangeCase{"[grains]\ntransverse_speed_m_s = -1\n",
+              "scen.toml:2: 'grains.transverse_speed_m_s' must be in [0, smallest radius / "
+              "integration.dt_s = 1000] m/s (got -1)"},
+    RangeCase{"[grains]\ntransverse_speed_m_s = 1e6\n",
+              "scen.toml:2: 'grains.transverse_speed_m_s' must be in [0, smallest radius / "
+              "integration.dt_s = 1000] m/s (got 1000000)"},
+    RangeCase{"[grains]\nangular_speed_rad_s = -1\n",
+              "scen.toml:2: 'grains.angular_speed_rad_s' must be in [0, 1 rad / "
+              "integration.dt_s = 100000] rad/s (got -1)"},
+    RangeCase{"[grains]\nradius_m = inf\n",
+              "scen.toml:2: 'grains.radius_m' must be a finite number (got inf)"},
+    RangeCase{"[contact]\nmu = nan\n",
+              "scen.toml:2: 'contact.mu' must be a finite number (got nan)"},
+    RangeCase{"[pipe]\nlength_m = -6.66\n",
+              "scen.toml:2: 'pipe.length_m' must be in (0, 1e+09 grains.radius_m = 1e+07] m "
+              "(got -6.66)"},
+    RangeCase{"[pipe]\nlength_m = 2e7\n",
+              "scen.toml:2: 'pipe.length_m' must be in (0, 1e+09 grains.radius_m = 1e+07] m "
+              "(got 20000000)"},
+    RangeCase{"[pipe]\nlength_m = 0.03\n",
+              "scen.toml:2: 'pipe.length_m' must be > 4 times the largest grain radius = "
+              "0.04 m (a grain must not touch its own periodic image) (got 0.03)"},
+    RangeCase{"[pipe]\nwidth_m = 1e8\n",
+              "scen.toml:2: 'pipe.width_m' must be <= 1e+09 grains.radius_m = 1e+07 m (got "
+              "100000000)"},
+    RangeCase{"[pipe]\nwall_radius_m = 0\n",
+              "scen.toml:2: 'pipe.wall_radius_m' must be > 0 (got 0)"},
+    RangeCase{"[pipe]\nwall_spacing_min_m = 0\n",
+              "scen.toml:2: 'pipe.wall_spacing_min_m' must be > 0 (got 0)"},
+    RangeCase{"[pipe]\nwall_spacing_max_m = 0.007\n",
+              "scen.toml:2: 'pipe.wall_spacing_max_m' must be >= 'pipe.wall_spacing_min_m' = "
+              "0.0075 (got 0.007)"},
+    RangeCase{"[contact]\nk_n = 0\n", "scen.toml:2: 'contact.k_n' must be > 0 (got 0)"},
+    RangeCase{"[contact]\ngamma_n_per_s = -1\n",
+              "scen.toml:2: 'contact.gamma_n_per_s' must be >= 0 (got -1)"},
+    RangeCase{"[contact]\ngamma_s_per_s = -1\n",
+              "scen.toml:2: 'contact.gamma_s_per_s' must be >= 0 (got -1)"},
+    RangeCase{"[contact]\nmu = -0.5\n", "scen.toml:2: 'contact.mu' must be >= 0 (got -0.5)"},
+    RangeCase{"[integration]\ndt_s = -1e-5\n",
+              "scen.toml:2: 'integration.dt_s' must be in [1e-15, 1] s (got -1e-05)"},
+    RangeCase{"[integration]\ndt_s = 1e-300\n",
+              "scen.toml:2: 'integration.dt_s' must be in [1e-15, 1] s (got 1e-300)"},
+    RangeCase{"[integration]\ngravity_m_s2 = inf\n",
+              "scen.toml:2: 'integration.gravity_m_s2' must be a finite number (got inf)"},
+    RangeCase{"[integration]\nskin_rel = 0\n",
+              "scen.toml:2: 'integration.skin_rel' must be in (0, 5] (got 0)"},
+    RangeCase{"[integration]\nskin_rel = 1e6\n",
+              "scen.toml:2: 'integration.skin_rel' must be in (0, 5] (got 1000000)"},
+    RangeCase{"[output]\nenergies_every = 0\n",
+              "scen.toml:2: 'output.energies_every' must be >= 1 (got 0)"},
+    RangeCase{"[output]\ndensity_every = 0\n",
+              "scen.toml:2: 'output.density_every' must be >= 1 (got 0)"},
+    RangeCase{"[output]\ndensity_bin_m = 0\n",
+              "scen.toml:2: 'output.density_bin_m' must be in (0, pipe.length_m = 6.66] (got 0)"},
+    RangeCase{"[output]\ndensity_bin_m = 7\n",
+              "scen.toml:2: 'output.density_bin_m' must be in (0, pipe.length_m = 6.66] (got 7)"},
+    RangeCase{"[output]\ndensity_bin_m = 1.55e-9\n",
+              "scen.toml:2: 'output.density_bin_m' = 1.55e-09 m cuts the pipe into "
+              "4.297e+09 bins, more than 1e+06: it must be >= pipe.length_m / 1e+06 = "
+              "6.66e-06 m"},
+    RangeCase{"[output]\ncheckpoint_every = -1\n",
+              "scen.toml:2: 'output.checkpoint_every' must be >= 0 (got -1)"},
+    RangeCase{"[output]\nsnapshot_every = -1\n",
+              "scen.toml:2: 'output.snapshot_every' must be >= 0 (got -1)"},
+    RangeCase{"[output]\ntrajectory_every = -1\n",
+              "scen.toml:2: 'output.trajectory_every' must be >= 0 (got -1)"}};
+
+INSTANTIATE_TEST_SUITE_P(EveryKey, RangeCheck, ::testing::ValuesIn(kRangeCases));
 
 TEST(Validate, DefaultsAreValid) {
     EXPECT_NO_THROW(validate(Config{}));
@@ -144,19 +182,75 @@ TEST(Validate, WallSpacings) {
                       0),
               0u)
         << m;
-    EXPECT_EQ(validation_error("[pipe]\nlength_m = 0.012\nwall_spacing_min_m = 0.007\n"
+    // 5 spacings reach 0.0395 m at most, 6 need 0.042 m at least.
+    EXPECT_EQ(validation_error("[pipe]\nlength_m = 0.041\nwall_spacing_min_m = 0.007\n"
                                "wall_spacing_max_m = 0.0079\n[output]\ndensity_bin_m = 0.01\n"
                                "[grains]\ncount = 1\n"),
-              "scen.toml:2: 'pipe.length_m' = 0.012 m cannot be divided into wall grain "
+              "scen.toml:2: 'pipe.length_m' = 0.041 m cannot be divided into wall grain "
               "spacings in [0.007, 0.0079] m");
 }
 
 TEST(Validate, MoreGrainsThanFit) {
-    // Free area 6.66 * (0.05 - 0.02/3) = 0.28860 m^2; 0.9 of it over pi R^2 = 826.8.
-    EXPECT_NO_THROW(validate(load_config_string("[grains]\ncount = 826\n", "scen.toml")));
-    EXPECT_EQ(validation_error("[grains]\ncount = 827\n"),
-              "scen.toml:2: 'grains.count' = 827: more grains than fit in the pipe (at most 826 "
-              "cover 90% of its free area)");
+    // The one rule is the initial lane packing's (geometry/grain_placement.hpp): with the
+    // defaults two lanes of 331 and 330 grains; the same number the packing reports.
+    EXPECT_NO_THROW(validate(load_config_string("[grains]\ncount = 661\n", "scen.toml")));
+    EXPECT_EQ(validation_error("[grains]\ncount = 662\n"),
+              "scen.toml:2: 'grains.count' = 662: more grains than the initial lane packing fits "
+              "into the pipe; at most 661 fit");
+    EXPECT_EQ(validation_error("[grains]\ncount = 826\n"),
+              "scen.toml:2: 'grains.count' = 826: more grains than the initial lane packing fits "
+              "into the pipe; at most 661 fit");
+    Config c;
+    c.grains.count = 661;
+    EXPECT_NO_THROW(generate_particles(c));
+    c.grains.count = 662;
+    const std::string placed = input_error([&] { generate_particles(c); });
+    EXPECT_NE(placed.find("at most 661 fit"), std::string::npos) << placed;
+}
+
+TEST(Validate, TheCountOfAStateFileIsNotTheScenariosToCheck) {
+    // grains.count is replaced by the file's (checked as geometry when the run is built).
+    test::ScratchDir dir;
+    const auto state = dir.write("s.csv", "x,y,radius\n1,0.02,0.01\n");
+    EXPECT_NO_THROW(validate(load_config_string(
+        "[grains]\ncount = 100000\ninitial_state = \"" + state.string() + "\"\n", "scen.toml")));
+}
+
+TEST(Validate, TooManyGrainsForTheMachine) {
+    Config c;
+    c.grains.count = 2000;
+    c.pipe.length_m = 6.66 * 4;
+    EXPECT_EQ(input_error([&] {
+                  validate(c, FileChecks::Check, AvailableMemory{1 << 20, "test"});
+              }),
+              "built-in defaults: 'grains.count' = 2000 needs about 20909016 bytes (20.9 MB: "
+              "2000 grains, 7106 wall grains), more than the 1048576 bytes (1.05 MB) this "
+              "machine has available (test)");
+}
+
+TEST(Validate, ACheckpointsConfigSkipsTheFileCheck) {
+    Config c;
+    c.grains.initial_state = "/no/such/state.csv";
+    EXPECT_NO_THROW(validate(c, FileChecks::Skip));
+    EXPECT_THROW(validate(c), InputError);
+}
+
+TEST(Validate, EveryNumericKeyHasARangeCase) {
+    // Each numeric key of config_fields.hpp appears in a refused case above (the
+    // range checks are complete: a key added without one fails here).
+    std::string cases;
+    for (const RangeCase& r : kRangeCases) cases += r.expected;
+    std::vector<std::string> missing;
+    const Config defaults;
+    visit_fields(defaults, [&]<typename F>(const FieldInfo& info, F&&) {
+        if constexpr (std::is_arithmetic_v<std::remove_cvref_t<F>> &&
+                      !std::is_same_v<std::remove_cvref_t<F>, bool>) {
+            const std::string key = dotted_key(info);
+            if (key != "scenario.seed" && cases.find("'" + key + "'") == std::string::npos)
+                missing.push_back(key);
+        }
+    });
+    EXPECT_TRUE(missing.empty()) << ::testing::PrintToString(missing);
 }
 
 TEST(Validate, MissingInitialStateFile) {
