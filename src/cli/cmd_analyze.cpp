@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "cli/number_flags.hpp"
 #include "core/error.hpp"
 #include "run/analysis_figures.hpp"
 #include "run/analysis_report.hpp"
@@ -107,13 +108,14 @@ void add_analyze_command(CLI::App& app, Action& action) {
     cmd->add_option("--bootstrap", opt->analysis.n_bootstrap,
                     "bootstrap replicates of the power-law test")
         ->capture_default_str()
-        ->check(CLI::Range(1, 1000000));
+        ->check(integer_in(1, 1000000));
     cmd->add_option("--threshold", opt->analysis.plug_threshold,
                     "plug criterion: dense if phi >= this")
         ->capture_default_str()
-        ->check(CLI::Range(0.0, 1.0));
+        ->check(real_in(0.0, 1.0));
     cmd->add_option("--min-tail", opt->analysis.min_tail, "smallest power-law tail")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(integer_in(2, 100000000));
     cmd->add_flag("--no-figures", opt->no_figures, "do not draw figures");
     cmd->add_option("--format", opt->format, "figure format (default: the run's)")
         ->check(CLI::IsMember({"png", "svg", "pdf"}));

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "cli/number_flags.hpp"
 #include "engine/bench_suite.hpp"
 
 namespace granpipe::cli {
@@ -16,19 +17,20 @@ void add_bench_command(CLI::App& app, Action& action) {
     cmd->add_flag("--quick", opt->quick, "sizes up to 6e4 grains, fewer steps (seconds)");
     cmd->add_option("--sizes", opt->sizes, "grain counts of the longer pipes (multiples of 600)")
         ->delimiter(',')
-        ->check(CLI::PositiveNumber);
-    cmd->add_option("--steps", opt->steps, "timed steps per window (0: automatic)");
+        ->check(integer_in(600, 600000000));
+    cmd->add_option("--steps", opt->steps, "timed steps per window (0: automatic)")
+        ->check(integer_in(0, 1000000000));
     cmd->add_option("--threads", opt->threads, "OpenMP thread counts, one row each")
         ->delimiter(',')
-        ->check(CLI::Range(1, 256));
+        ->check(integer_in(1, 256));
     cmd->add_option("--rounds", opt->rounds,
                     "interleaved rounds per system (one window per thread count each); "
                     "medians and ranges over the rounds")
-        ->check(CLI::Range(1, 1000));
+        ->check(integer_in(1, 1000));
     cmd->add_option("--block-steps", opt->block_steps,
                     "most steps of a wavefront block (1: none; 0: the default, "
                     "engine/simulation.hpp); never changes the results")
-        ->check(CLI::Range(0, 64));
+        ->check(integer_in(0, 64));
     cmd->add_flag("!--no-paper", opt->paper_row, "skip the paper's 600-grain system");
     cmd->callback([&action, opt] {
         action = [opt] {

@@ -3,11 +3,14 @@
 // scenarios, which are then run as ensembles first (run/ensemble.hpp).
 #include <fmt/format.h>
 
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "cli/number_flags.hpp"
 #include "cli/run_directory.hpp"
 #include "cli/scenario_options.hpp"
 #include "core/error.hpp"
@@ -34,6 +37,11 @@ struct EnsembleOptions {
 
 EnsembleRequest request_for(const EnsembleOptions& o, const ScenarioOptions& s,
                             const fs::path& dir) {
+    if (o.seeds - 1 > std::numeric_limits<std::uint64_t>::max() - o.first_seed)
+        throw InputError(
+            fmt::format("--first-seed {} with --seeds {}: the last seed would pass "
+                        "2^64 - 1",
+                        o.first_seed, o.seeds));
     EnsembleRequest rq;
     rq.config = resolve(s, !o.quiet);
     rq.directory = dir;
@@ -125,17 +133,19 @@ int compare(const CompareOptions& o) {
 void add_shared(CLI::App& cmd, EnsembleOptions& o) {
     cmd.add_option("--seeds", o.seeds, "number of seeds")
         ->capture_default_str()
-        ->check(CLI::Range(1, 100000));
-    cmd.add_option("--first-seed", o.first_seed, "first seed")->capture_default_str();
+        ->check(integer_in(1, 100000));
+    cmd.add_option("--first-seed", o.first_seed, "first seed")
+        ->capture_default_str()
+        ->check(seed_number());
     cmd.add_option("--jobs,-j", o.jobs, "runs in parallel")
         ->capture_default_str()
-        ->check(CLI::Range(1, 1024));
+        ->check(integer_in(1, 1024));
     cmd.add_option("--seed-bootstrap", o.seed_bootstrap, "bootstrap replicates per seed")
         ->capture_default_str()
-        ->check(CLI::Range(1, 1000000));
+        ->check(integer_in(1, 1000000));
     cmd.add_option("--bootstrap", o.bootstrap, "bootstrap replicates of the pooled fit")
         ->capture_default_str()
-        ->check(CLI::Range(1, 1000000));
+        ->check(integer_in(1, 1000000));
     cmd.add_flag("--quiet,-q", o.quiet, "no progress output");
     cmd.add_flag("--no-figures", o.no_figures, "no pooled figures");
 }
@@ -160,12 +170,13 @@ void add_ensemble_commands(CLI::App& app, Action& action) {
     cmp->add_option("--set", copt->ensemble.scenario.overrides,
                     "override for scenarios that are run")
         ->type_name("KEY=VALUE");
-    cmp->add_option("--steps", copt->ensemble.scenario.steps, "steps for scenarios that are run");
+    cmp->add_option("--steps", copt->ensemble.scenario.steps, "steps for scenarios that are run")
+        ->check(step_count());
     cmp->add_option("--out", copt->ensemble.out,
                     "where scenarios are run (default: runs/compare-<UTC time>)");
     cmp->add_option("--significance", copt->significance, "family-wise significance (Bonferroni)")
         ->capture_default_str()
-        ->check(CLI::Range(0.0, 1.0));
+        ->check(real_in(0.0, 1.0, Ends::Open));
     add_shared(*cmp, copt->ensemble);
     cmp->callback([&action, copt] { action = [copt] { return compare(*copt); }; });
 }

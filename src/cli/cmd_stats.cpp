@@ -13,6 +13,7 @@
 #include "analysis/log_histogram.hpp"
 #include "analysis/power_law_analysis.hpp"
 #include "cli/commands.hpp"
+#include "cli/number_flags.hpp"
 #include "core/error.hpp"
 
 namespace granpipe::cli {
@@ -88,15 +89,19 @@ void add_stats_command(CLI::App& app, Action& action) {
                                       "tests, truncated power law) as JSON");
     cmd->add_option("file", opt->file, "one number per line ('-': stdin)")->required();
     cmd->add_option("--xmax", opt->xmax,
-                    "upper bound of the truncated power law (default: largest value)");
-    cmd->add_option("--xmin", opt->xmin, "fix x_min instead of the KS scan");
+                    "upper bound of the truncated power law (default: largest value)")
+        ->check(non_negative_real());
+    cmd->add_option("--xmin", opt->xmin, "fix x_min instead of the KS scan")
+        ->check(non_negative_real());
     cmd->add_option("--bootstrap", opt->bootstrap, "bootstrap replicates")
         ->capture_default_str()
-        ->check(CLI::Range(1, 1000000));
+        ->check(integer_in(1, 1000000));
     cmd->add_option("--min-tail", opt->min_tail, "smallest tail size")
         ->capture_default_str()
-        ->check(CLI::Range(2, 100000000));
-    cmd->add_option("--seed", opt->seed, "bootstrap seed")->capture_default_str();
+        ->check(integer_in(2, 100000000));
+    cmd->add_option("--seed", opt->seed, "bootstrap seed")
+        ->capture_default_str()
+        ->check(seed_number());
     cmd->callback([&action, opt] { action = [opt] { return powerlaw(*opt); }; });
 }
 

@@ -2,10 +2,12 @@
 // [--fit-from T --fit-to T] [scenario options]`: the sensitivity test (run/twin.hpp).
 #include <fmt/format.h>
 
+#include <cstdint>
 #include <cstdio>
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "cli/number_flags.hpp"
 #include "cli/run_directory.hpp"
 #include "cli/scenario_options.hpp"
 #include "core/error.hpp"
@@ -69,15 +71,18 @@ void add_twin_command(CLI::App& app, Action& action) {
     add_scenario_options(*cmd, opt->scenario);
     cmd->add_option("--epsilon", opt->request.epsilon, "displacement of the grain, in units of R")
         ->capture_default_str()
-        ->check(CLI::PositiveNumber);
+        ->check(real_in(0.0, 1.0, Ends::OpenLow));
     cmd->add_option("--grain", opt->request.grain, "id of the displaced grain")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(integer_in(0, INT32_MAX));
     cmd->add_option("--sample-every", opt->request.sample_every, "steps between separation samples")
         ->capture_default_str()
-        ->check(CLI::Range(1, 1000000000));
+        ->check(integer_in(1, 1000000000));
     cmd->add_option("--fit-from", opt->request.fit_t_lo_s,
-                    "start of the growth-rate fit (s; default: automatic)");
-    cmd->add_option("--fit-to", opt->request.fit_t_hi_s, "end of the growth-rate fit (s)");
+                    "start of the growth-rate fit (s; default: automatic)")
+        ->check(non_negative_real());
+    cmd->add_option("--fit-to", opt->request.fit_t_hi_s, "end of the growth-rate fit (s)")
+        ->check(non_negative_real());
     cmd->add_option("--out", opt->out,
                     "output directory (default: runs/<scenario>-twin-<UTC time>)");
     cmd->add_flag("--quiet,-q", opt->request.quiet, "no progress output");

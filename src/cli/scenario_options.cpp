@@ -1,7 +1,10 @@
 #include "cli/scenario_options.hpp"
 
+#include <fmt/format.h>
+
 #include <cstdio>
 
+#include "cli/number_flags.hpp"
 #include "scenario/builtin_scenarios.hpp"
 #include "scenario/config_loader.hpp"
 #include "scenario/config_validate.hpp"
@@ -15,15 +18,23 @@ void add_scenario_options(CLI::App& command, ScenarioOptions& o) {
         ->capture_default_str();
     command.add_option("--set", o.overrides, "override one key, e.g. --set grains.count=300")
         ->type_name("KEY=VALUE");
-    command.add_option("--seed", o.seed, "random seed (scenario.seed)");
-    command.add_option("--steps", o.steps, "total number of time steps (scenario.steps)");
+    command.add_option("--seed", o.seed, "random seed (scenario.seed)")->check(seed_number());
+    command.add_option("--steps", o.steps, "total number of time steps (scenario.steps)")
+        ->check(step_count());
 }
 
 Config resolve(const ScenarioOptions& o, bool print_warnings) {
     Config c = resolve_scenario(o.scenario);
     for (const std::string& assignment : o.overrides) apply_override(c, assignment);
-    if (o.seed) apply_override(c, "scenario.seed=" + std::to_string(*o.seed));
-    if (o.steps) apply_override(c, "scenario.steps=" + std::to_string(*o.steps));
+    // Already read in full and range-checked by their validators (cli/number_flags.hpp).
+    if (o.seed) {
+        c.scenario.seed = *o.seed;
+        c.sources.keys["scenario.seed"] = fmt::format("--seed {}", *o.seed);
+    }
+    if (o.steps) {
+        c.scenario.steps = *o.steps;
+        c.sources.keys["scenario.steps"] = fmt::format("--steps {}", *o.steps);
+    }
     validate(c);
     if (print_warnings) {
         for (const std::string& w : collect_warnings(c)) {

@@ -28,7 +28,7 @@ TEST(CliErrors, OutOfRangeOverrideNamesKeyAndRange) {
     const CliResult r = run_cli("run --set integration.dt_s=-1e-5 --steps 10", dir.path());
     EXPECT_EQ(r.status, 2);
     EXPECT_NE(r.output.find("integration.dt_s"), std::string::npos) << r.output;
-    EXPECT_NE(r.output.find("> 0"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("in [1e-15, 1] s"), std::string::npos) << r.output;
     EXPECT_FALSE(has_run_dirs(dir.path()));
 }
 
@@ -98,6 +98,47 @@ TEST(CliErrors, CorruptOrForeignCheckpointIsExitTwo) {
     r = run_cli("run --resume r --steps 400 -q", dir.path());
     EXPECT_EQ(r.status, 2);
     EXPECT_NE(r.output.find("not a granpipe checkpoint"), std::string::npos) << r.output;
+}
+
+TEST(CliErrors, NumericFlagsAreReadWholeAndInRange) {
+    // --seed -1 and 2^64 once became 18446744073709551615, --steps 1e20 INT64_MAX.
+    ScratchDir dir;
+    const struct {
+        const char* args;
+        const char* expected;
+    } cases[] = {
+        {"run --seed -1 --steps 5 --out r",
+         "--seed: must be an integer in [0, 18446744073709551615] (got '-1')"},
+        {"run --seed 18446744073709551616 --steps 5 --out r",
+         "--seed: must be an integer in [0, 18446744073709551615] (got '18446744073709551616')"},
+        {"run --steps 1e20 --out r", "--steps: must be an integer >= 0 (got '1e20')"},
+        {"run --steps -5 --out r", "--steps: must be an integer >= 0 (got '-5')"},
+        {"ensemble --first-seed -1 --seeds 1 --steps 5 --out r",
+         "--first-seed: must be an integer in [0, 18446744073709551615] (got '-1')"},
+        {"twin --epsilon nan --steps 5 --out r",
+         "--epsilon: must be a finite number in (0, 1] (got 'nan')"},
+    };
+    for (const auto& c : cases) {
+        const CliResult r = run_cli(c.args, dir.path());
+        EXPECT_EQ(r.status, 2) << c.args << "\n" << r.output;
+        EXPECT_NE(r.output.find(c.expected), std::string::npos) << c.args << "\n" << r.output;
+        EXPECT_FALSE(fs::exists(dir / "r")) << c.args;
+        EXPECT_FALSE(has_run_dirs(dir.path())) << c.args;
+    }
+}
+
+TEST(CliErrors, ResumeWithNegativeStepsChangesNothing) {
+    ScratchDir dir;
+    ASSERT_EQ(run_cli("run --steps 50 --out r -q --no-figures --no-analysis", dir.path()).status,
+              0);
+    const std::string config = read_text(dir / "r" / "config.toml");
+    const std::string summary = read_text(dir / "r" / "summary.json");
+    const CliResult r = run_cli("run --resume r --steps -5 -q", dir.path());
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.output.find("--steps: must be an integer >= 0 (got '-5')"), std::string::npos)
+        << r.output;
+    EXPECT_EQ(read_text(dir / "r" / "config.toml"), config);
+    EXPECT_EQ(read_text(dir / "r" / "summary.json"), summary);
 }
 
 }  // namespace
