@@ -2,12 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 
 namespace granpipe {
 
 DensityBins make_density_bins(double length_m, double bin_m, double free_width_m) {
-    const int bins = std::max(1, static_cast<int>(std::lround(length_m / bin_m)));
+    // Counted in floating point (1.55e-9 m bins once overflowed the int); validate()
+    // keeps the count at most 1e6 (scenario/config_validate.hpp, kMaxDensityBins).
+    const double count = std::round(length_m / bin_m);
+    const int bins = count >= 1.0 ? static_cast<int>(std::min(count, double{INT32_MAX})) : 1;
     return {length_m, bins, free_width_m};
 }
 
