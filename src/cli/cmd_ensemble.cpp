@@ -35,13 +35,18 @@ struct EnsembleOptions {
     bool no_figures = false;
 };
 
-EnsembleRequest request_for(const EnsembleOptions& o, const ScenarioOptions& s,
-                            const fs::path& dir) {
+/// The seeds first_seed ... first_seed + seeds - 1 must all be seeds (checked before any
+/// directory is made).
+void check_seed_range(const EnsembleOptions& o) {
     if (o.seeds - 1 > std::numeric_limits<std::uint64_t>::max() - o.first_seed)
         throw InputError(
             fmt::format("--first-seed {} with --seeds {}: the last seed would pass "
                         "2^64 - 1",
                         o.first_seed, o.seeds));
+}
+
+EnsembleRequest request_for(const EnsembleOptions& o, const ScenarioOptions& s,
+                            const fs::path& dir) {
     EnsembleRequest rq;
     rq.config = resolve(s, !o.quiet);
     rq.directory = dir;
@@ -89,6 +94,7 @@ void print_ensemble(const nlohmann::json& e) {
 }
 
 int ensemble(const EnsembleOptions& o) {
+    check_seed_range(o);
     const Config c = resolve(o.scenario, false);
     const fs::path dir = create_run_directory(o.out, c.scenario.name + "-ensemble");
     const nlohmann::json e = run_ensemble(request_for(o, o.scenario, dir));
@@ -115,6 +121,7 @@ nlohmann::json load_or_run(const CompareOptions& o, const std::string& what, con
 }
 
 int compare(const CompareOptions& o) {
+    check_seed_range(o.ensemble);
     const bool run_any =
         !(fs::is_directory(o.a) || fs::exists(o.a)) || !(fs::is_directory(o.b) || fs::exists(o.b));
     fs::path base;

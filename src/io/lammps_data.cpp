@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <cstring>
 #include <fstream>
+#include <initializer_list>
 #include <map>
 #include <numeric>
 #include <optional>
@@ -50,6 +51,22 @@ bool starts_with_letter(const Line& line) {
     if (line.words.empty()) return false;
     const char c = line.words.front().front();
     return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z');
+}
+
+/// A header line by its keywords ("... xlo xhi", "... atoms"), whatever its numbers look
+/// like: "nan 0.05 ylo yhi" starts with a letter but is no section.
+bool is_header_keyword_line(const Line& line) {
+    const auto& w = line.words;
+    const auto ends_with = [&](std::initializer_list<std::string_view> tail) {
+        if (w.size() <= tail.size()) return false;
+        std::size_t k = w.size() - tail.size();
+        for (const std::string_view t : tail)
+            if (w[k++] != t) return false;
+        return true;
+    };
+    return ends_with({"atoms"}) || ends_with({"xlo", "xhi"}) || ends_with({"ylo", "yhi"}) ||
+           ends_with({"zlo", "zhi"}) || ends_with({"xy", "xz", "yz"}) ||
+           ends_with({"atom", "types"});
 }
 
 std::string joined(const std::vector<std::string_view>& words) {
@@ -211,7 +228,9 @@ LammpsData Parser::parse(std::istream& in, std::vector<std::size_t>* lines) {
         }
         const Line line = split_line(text);
         if (line.words.empty()) continue;
-        if (starts_with_letter(line)) {
+        if (section_.empty() && is_header_keyword_line(line)) {
+            header_line(line);
+        } else if (starts_with_letter(line)) {
             section_line(line);
         } else if (section_.empty()) {
             header_line(line);

@@ -193,8 +193,9 @@ void check_fill(const Checker& check, const Config& c, const AvailableMemory& me
     if (!c.grains.initial_state.empty()) return;
     const auto count = static_cast<std::uint64_t>(c.grains.count);
     try {
-        check_run_memory(fmt::format("'grains.count' = {}", count), count, expected_wall_grains(c),
-                         0, memory);
+        check_run_memory(
+            fmt::format("'grains.count' = {} in 'pipe.length_m' = {} m", count, c.pipe.length_m),
+            count, expected_wall_grains(c), 0, memory);
     } catch (const InputError& e) {
         check.fail({"grains.count", "pipe.length_m"}, e.what());
     }
@@ -278,8 +279,8 @@ void validate(const Config& config, FileChecks files, const AvailableMemory& mem
     check_grains(check, config, files);
     check_pipe(check, config);
     check_contact(check, config);
+    check_fill(check, config, memory);  // before the output: a long pipe is first too long
     check_output(check, config);
-    check_fill(check, config, memory);
 }
 
 double typical_contact_time_s(const Config& c) {

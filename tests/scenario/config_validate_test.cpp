@@ -223,7 +223,8 @@ TEST(Validate, TooManyGrainsForTheMachine) {
     EXPECT_EQ(input_error([&] {
                   validate(c, FileChecks::Check, AvailableMemory{1 << 20, "test"});
               }),
-              "built-in defaults: 'grains.count' = 2000 needs about 20909016 bytes (20.9 MB: "
+              "built-in defaults: 'grains.count' = 2000 in 'pipe.length_m' = 26.64 m needs about "
+              "20909016 bytes (20.9 MB: "
               "2000 grains, 7106 wall grains), more than the 1048576 bytes (1.05 MB) this "
               "machine has available (test)");
 }
