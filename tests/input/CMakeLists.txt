@@ -12,3 +12,14 @@ granpipe_test(input_initial_state_test SOURCES initial_state_test.cpp LIBS granp
               LABELS unit)
 granpipe_test(input_initial_state_run_test SOURCES initial_state_run_test.cpp
               LIBS granpipe_io nlohmann_json::nlohmann_json LABELS integration)
+# The corpus runs one granpipe process per case (about 0.1 s each, most of it loading the
+# libraries), in two shards that ctest -j2 runs side by side.
+granpipe_test(input_bad_input_corpus_test SOURCES bad_input_corpus_test.cpp LABELS integration)
+target_compile_definitions(input_bad_input_corpus_test PRIVATE
+                           GRANPIPE_CORPUS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs")
+set_tests_properties(input_bad_input_corpus_test PROPERTIES DISABLED TRUE)
+foreach(shard 0 1)
+  add_test(NAME input_bad_input_corpus_${shard} COMMAND input_bad_input_corpus_test)
+  set_tests_properties(input_bad_input_corpus_${shard} PROPERTIES LABELS integration
+    ENVIRONMENT "GRANPIPE_BIN=${PROJECT_BINARY_DIR}/granpipe;GTEST_TOTAL_SHARDS=2;GTEST_SHARD_INDEX=${shard}")
+endforeach()
