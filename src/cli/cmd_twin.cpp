@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 
 #include "cli/commands.hpp"
@@ -14,6 +15,8 @@
 #include "run/twin.hpp"
 
 namespace granpipe::cli {
+
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -31,7 +34,13 @@ int twin(TwinOptions& o) {
     rq.directory = create_run_directory(o.out, rq.config.scenario.name + "-twin");
     rq.figures = !o.no_figures;
     rq.analysis = !o.no_analysis;
-    const nlohmann::json j = run_twin(rq);
+    nlohmann::json j;
+    try {
+        j = run_twin(rq);
+    } catch (const InputError&) {
+        fs::remove_all(rq.directory);  // bad input found while building: leave nothing
+        throw;
+    }
     std::printf("granpipe twin: separation %.3g -> %.3g (max %.3g)\n",
                 j.value("initial_separation", 0.0), j.value("final_separation", 0.0),
                 j.value("max_separation", 0.0));

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "io/number_text.hpp"
+#include "scenario/config_validate.hpp"
 
 namespace granpipe::cli {
 
@@ -67,7 +68,7 @@ CLI::Validator seed_number() {
 }
 
 CLI::Validator step_count() {
-    return integer_in(0);
+    return integer_in(0, kMaxSteps);
 }
 
 }  // namespace granpipe::cli

@@ -32,7 +32,7 @@ CLI::Validator non_negative_real();
 /// A seed: any unsigned 64-bit integer, as scenario.seed.
 CLI::Validator seed_number();
 
-/// A number of steps: an integer >= 0, as scenario.steps.
+/// A number of steps: an integer in [0, 1e15], as scenario.steps.
 CLI::Validator step_count();
 
 }  // namespace granpipe::cli

@@ -35,10 +35,6 @@ using nlohmann::json;
 
 namespace {
 
-Simulation start(const Config& c) {
-    return make_simulation(build_run_system(c));  // io/initial_state.hpp
-}
-
 struct Separation {
     double phase = 0.0;     ///< dimensionless phase-space distance
     double position = 0.0;  ///< sqrt(sum |dr|^2) / R
@@ -156,7 +152,9 @@ void twin_figures(const fs::path& dir, const json& tj, const std::vector<double>
 }  // namespace
 
 json run_twin(const TwinRequest& rq) {
-    const Config& c = rq.config;
+    // What runs: a state file's grain count replaces grains.count (io/initial_state.hpp).
+    BuiltSystem built = build_run_system(rq.config);
+    const Config c = built.config;
     if (!(rq.epsilon > 0.0)) throw InputError("--epsilon must be positive");
     if (rq.sample_every < 1) throw InputError("--sample-every must be at least 1");
     if (rq.grain >= static_cast<std::size_t>(c.grains.count)) {
@@ -166,7 +164,7 @@ json run_twin(const TwinRequest& rq) {
     const fs::path da = rq.directory / "a", db = rq.directory / "b";
     fs::create_directories(da);
     fs::create_directories(db);
-    Simulation a = start(c), b = start(c);
+    Simulation a = make_simulation(std::move(built)), b = make_simulation(build_run_system(c));
     const double R = c.grains.radius_m, L = c.pipe.length_m, g = c.integration.gravity_m_s2;
     {
         Particles& p = b.mutable_particles();

@@ -75,7 +75,8 @@ void check_scenario(const Checker& check, const Config& c) {
         one_line = one_line && static_cast<unsigned char>(ch) >= 0x20 && ch != 0x7f;
     check.require(one_line, "scenario.description", "one line without control characters",
                   fmt::format("{} characters", c.scenario.description.size()));
-    check.require(c.scenario.steps >= 0, "scenario.steps", ">= 0", c.scenario.steps);
+    check.require(c.scenario.steps >= 0 && c.scenario.steps <= kMaxSteps, "scenario.steps",
+                  fmt::format("in [0, {}]", kMaxSteps), c.scenario.steps);
 }
 
 // A double that can be inverted and multiplied by r^2 without over- or underflow: the

@@ -24,6 +24,9 @@ inline constexpr double kMinStepsPerContact = 10.0;
 /// Largest gamma * dt without a warning.
 inline constexpr double kMaxGammaDt = 0.1;
 
+/// Most steps of a run (scenario.steps, --steps): 30 years at a million steps per second,
+/// far enough from 2^63 that no step arithmetic overflows.
+inline constexpr std::int64_t kMaxSteps = 1'000'000'000'000'000;
 /// Most characters of scenario.name (it names the run directory).
 inline constexpr std::size_t kMaxNameLength = 100;
 /// Longest pipe (and widest), in grain radii: positions along it keep about 1e-7 R.

@@ -111,8 +111,10 @@ TEST(CliErrors, NumericFlagsAreReadWholeAndInRange) {
          "--seed: must be an integer in [0, 18446744073709551615] (got '-1')"},
         {"run --seed 18446744073709551616 --steps 5 --out r",
          "--seed: must be an integer in [0, 18446744073709551615] (got '18446744073709551616')"},
-        {"run --steps 1e20 --out r", "--steps: must be an integer >= 0 (got '1e20')"},
-        {"run --steps -5 --out r", "--steps: must be an integer >= 0 (got '-5')"},
+        {"run --steps 1e20 --out r",
+         "--steps: must be an integer in [0, 1000000000000000] (got '1e20')"},
+        {"run --steps -5 --out r",
+         "--steps: must be an integer in [0, 1000000000000000] (got '-5')"},
         {"ensemble --first-seed -1 --seeds 1 --steps 5 --out r",
          "--first-seed: must be an integer in [0, 18446744073709551615] (got '-1')"},
         {"twin --epsilon nan --steps 5 --out r",
@@ -135,7 +137,8 @@ TEST(CliErrors, ResumeWithNegativeStepsChangesNothing) {
     const std::string summary = read_text(dir / "r" / "summary.json");
     const CliResult r = run_cli("run --resume r --steps -5 -q", dir.path());
     EXPECT_EQ(r.status, 2);
-    EXPECT_NE(r.output.find("--steps: must be an integer >= 0 (got '-5')"), std::string::npos)
+    EXPECT_NE(r.output.find("--steps: must be an integer in [0, 1000000000000000] (got '-5')"),
+              std::string::npos)
         << r.output;
     EXPECT_EQ(read_text(dir / "r" / "config.toml"), config);
     EXPECT_EQ(read_text(dir / "r" / "summary.json"), summary);

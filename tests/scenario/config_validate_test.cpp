@@ -44,7 +44,8 @@ const std::vector<RangeCase> kRangeCases{
     RangeCase{"[scenario]\ndescription = \"two\\nlines\"\n",
               "scen.toml:2: 'scenario.description' must be one line without control "
               "characters (got 9 characters)"},
-    RangeCase{"[scenario]\nsteps = -1\n", "scen.toml:2: 'scenario.steps' must be >= 0 (got -1)"},
+    RangeCase{"[scenario]\nsteps = -1\n",
+              "scen.toml:2: 'scenario.steps' must be in [0, 1000000000000000] (got -1)"},
     RangeCase{"[grains]\ncount = 0\n", "scen.toml:2: 'grains.count' must be >= 1 (got 0)"},
     RangeCase{"[grains]\nradius_m = 0\n", "scen.toml:2: 'grains.radius_m' must be > 0 (got 0)"},
     RangeCase{"[grains]\nradius_sigma_rel = 0.31\n",
