@@ -2,16 +2,21 @@
 // [--fit-from T --fit-to T] [scenario options]`: the sensitivity test (run/twin.hpp).
 #include <fmt/format.h>
 
+#include <cstdint>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "cli/number_flags.hpp"
 #include "cli/run_directory.hpp"
 #include "cli/scenario_options.hpp"
 #include "core/error.hpp"
 #include "run/twin.hpp"
 
 namespace granpipe::cli {
+
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -29,7 +34,13 @@ int twin(TwinOptions& o) {
     rq.directory = create_run_directory(o.out, rq.config.scenario.name + "-twin");
     rq.figures = !o.no_figures;
     rq.analysis = !o.no_analysis;
-    const nlohmann::json j = run_twin(rq);
+    nlohmann::json j;
+    try {
+        j = run_twin(rq);
+    } catch (const InputError&) {
+        fs::remove_all(rq.directory);  // bad input found while building: leave nothing
+        throw;
+    }
     std::printf("granpipe twin: separation %.3g -> %.3g (max %.3g)\n",
                 j.value("initial_separation", 0.0), j.value("final_separation", 0.0),
                 j.value("max_separation", 0.0));
@@ -69,15 +80,18 @@ void add_twin_command(CLI::App& app, Action& action) {
     add_scenario_options(*cmd, opt->scenario);
     cmd->add_option("--epsilon", opt->request.epsilon, "displacement of the grain, in units of R")
         ->capture_default_str()
-        ->check(CLI::PositiveNumber);
+        ->check(real_in(0.0, 1.0, Ends::OpenLow));
     cmd->add_option("--grain", opt->request.grain, "id of the displaced grain")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(integer_in(0, INT32_MAX));
     cmd->add_option("--sample-every", opt->request.sample_every, "steps between separation samples")
         ->capture_default_str()
-        ->check(CLI::Range(1, 1000000000));
+        ->check(integer_in(1, 1000000000));
     cmd->add_option("--fit-from", opt->request.fit_t_lo_s,
-                    "start of the growth-rate fit (s; default: automatic)");
-    cmd->add_option("--fit-to", opt->request.fit_t_hi_s, "end of the growth-rate fit (s)");
+                    "start of the growth-rate fit (s; default: automatic)")
+        ->check(non_negative_real());
+    cmd->add_option("--fit-to", opt->request.fit_t_hi_s, "end of the growth-rate fit (s)")
+        ->check(non_negative_real());
     cmd->add_option("--out", opt->out,
                     "output directory (default: runs/<scenario>-twin-<UTC time>)");
     cmd->add_flag("--quiet,-q", opt->request.quiet, "no progress output");

@@ -6,10 +6,16 @@
 #include <cmath>
 #include <span>
 
+#include "core/parallel_errors.hpp"
 #include "core/parallel_range.hpp"
 #include "state/vector_clones.hpp"
 
 namespace granpipe {
+
+namespace {
+/// Most periods a grain may be wrapped by at once (far below the range of the image count).
+constexpr double kMaxWrapTurns = 0x1p52;
+}  // namespace
 
 NeighborList::NeighborList(double length_m, double skin_m, double max_radius_m)
     : length_(length_m), skin_(skin_m), reach_(2.0 * max_radius_m + skin_m) {}
@@ -101,6 +107,9 @@ void NeighborList::wrap_grains(Particles& p) const {
         for (std::size_t i = b; i < e; ++i) {
             if (p.x[i] >= 0.0 && p.x[i] < upper) continue;
             const double turns = std::floor(p.x[i] / length_);
+            // A NaN, or a position no image count can hold, is left for the run's checks
+            // to report (converting it to an integer would be undefined).
+            if (!(std::fabs(turns) < kMaxWrapTurns)) continue;
             p.x[i] -= turns * length_;
             if (p.x[i] >= length_) p.x[i] -= length_;  // round-off at the upper edge
             p.image[i] += static_cast<std::int64_t>(turns);
@@ -128,12 +137,15 @@ void NeighborList::make_grain_ghosts(Particles& p) {
     for (std::size_t i = last_begin; i < p.n_grains; ++i)
         beyond = std::max(beyond, p.x[i] - length_);
     ghost_reach_ = reach_ + beyond;
+    // One predicate counts and fills: `!(x < reach)` is not `x >= reach` for a NaN, and a
+    // count by one with a fill by the other wrote past the ghost slots.
+    const auto has_ghost = [&](std::size_t i) { return p.x[i] < ghost_reach_; };
     std::size_t count = 0;
-    for (std::size_t i = 0; i < first_end; ++i) count += p.x[i] < ghost_reach_ ? 1 : 0;
+    for (std::size_t i = 0; i < first_end; ++i) count += has_ghost(i) ? 1 : 0;
     p.resize_ghosts(p.n_wall_ghosts, count);
     std::size_t g = p.grain_ghost_begin();
     for (std::size_t i = 0; i < first_end; ++i) {
-        if (p.x[i] >= ghost_reach_) continue;
+        if (!has_ghost(i)) continue;
         p.ghost_owner[g] = static_cast<std::uint32_t>(i);
         p.radius[g] = p.radius[i];
         p.mass[g] = p.mass[i];
@@ -324,15 +336,19 @@ void NeighborList::build_lists(const Particles& p) {
                                               grains_end / kGrainsPerChunk);
     chunks_.resize(chunks);
     chunk_begin_.resize(chunks + 1);
+    ParallelErrors errors;  // a list that cannot grow (bad_alloc) is rethrown here
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads) if (threads > 1)
     for (std::size_t k = 0; k < chunks; ++k) {
-        Chunk& c = chunks_[k];
-        c.grain.clear();
-        c.wall.clear();
-        list_range(grains_end * k / chunks, grains_end * (k + 1) / chunks, c.grain, c.wall,
-                   c.found);
-        if (k + 1 == chunks) list_range(wall_ghosts_end, n, c.grain, c.wall, c.found);
+        errors.run([&] {
+            Chunk& c = chunks_[k];
+            c.grain.clear();
+            c.wall.clear();
+            list_range(grains_end * k / chunks, grains_end * (k + 1) / chunks, c.grain, c.wall,
+                       c.found);
+            if (k + 1 == chunks) list_range(wall_ghosts_end, n, c.grain, c.wall, c.found);
+        });
     }
+    errors.rethrow_first();
     // The chunks' lists concatenated in order, in parallel (at 6e5 grains the lists are
     // about 9 MB).
     chunk_begin_[0] = {0, 0};
@@ -348,9 +364,12 @@ void NeighborList::build_lists(const Particles& p) {
     };
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads) if (threads > 1)
     for (std::size_t k = 0; k < chunks; ++k) {
-        copy_list(chunks_[k].grain, grain_pairs_, chunk_begin_[k][0]);
-        copy_list(chunks_[k].wall, wall_pairs_, chunk_begin_[k][1]);
+        errors.run([&] {
+            copy_list(chunks_[k].grain, grain_pairs_, chunk_begin_[k][0]);
+            copy_list(chunks_[k].wall, wall_pairs_, chunk_begin_[k][1]);
+        });
     }
+    errors.rethrow_first();
     build_slab_ranges(slabs_, key_start_, p.n_grains, slab_width_, grain_pairs_, wall_pairs_);
 }
 

@@ -31,8 +31,9 @@ struct EnsembleRequest {
     bool quiet = false;
 };
 
-/// The largest seed: a scenario file's scenario.seed is a signed 64-bit TOML integer.
-inline constexpr std::uint64_t kLargestEnsembleSeed = std::numeric_limits<std::int64_t>::max();
+/// The largest seed, as scenario.seed's (docs/config.md: above 2^63 - 1 a scenario file
+/// holds it as a string of digits).
+inline constexpr std::uint64_t kLargestEnsembleSeed = std::numeric_limits<std::uint64_t>::max();
 
 /// Throws InputError unless seeds >= 1 and every seed first_seed .. first_seed + seeds - 1
 /// lies in 0 .. kLargestEnsembleSeed.
