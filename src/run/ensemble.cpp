@@ -199,11 +199,11 @@ json pool_analyses(const std::vector<json>& analyses, const AnalysisOptions& o) 
 
 void check_ensemble_seeds(std::uint64_t first_seed, std::size_t seeds) {
     if (seeds < 1) throw InputError("--seeds must be at least 1");
-    if (first_seed > kLargestEnsembleSeed || seeds - 1 > kLargestEnsembleSeed - first_seed)
+    if (seeds - 1 > kLargestEnsembleSeed - first_seed)
         throw InputError(fmt::format(
-            "--first-seed {} with --seeds {}: every seed must lie in 0 .. {} (the last would be "
-            "{} + {})",
-            first_seed, seeds, kLargestEnsembleSeed, first_seed, seeds - 1));
+            "--first-seed {} with --seeds {}: every seed must lie in 0 .. 2^64 - 1 (the last "
+            "would be {} + {})",
+            first_seed, seeds, first_seed, seeds - 1));
 }
 
 json run_ensemble(const EnsembleRequest& rq) {
