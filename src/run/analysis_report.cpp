@@ -9,6 +9,7 @@
 
 #include "analysis/autocorrelation.hpp"
 #include "analysis/log_histogram.hpp"
+#include "analysis/pattern_velocity.hpp"
 #include "analysis/plug_tracking.hpp"
 #include "analysis/plugs.hpp"
 #include "analysis/power_law_analysis.hpp"
@@ -114,36 +115,6 @@ Decorrelation density_decorrelation(const ga::DensityField& f, double level) {
     return d;
 }
 
-/// Velocity of the density pattern: for each pair of successive profiles, the shift (in
-/// bins, within +-nb/4) that maximises their periodic cross-correlation (means removed),
-/// divided by the time between them. Independent of the plug criterion and the tracking.
-json pattern_velocity(const ga::DensityField& f) {
-    const std::size_t n = f.n_samples(), nb = f.n_bins();
-    std::vector<double> v;
-    const long max_shift = static_cast<long>(nb / 4);
-    for (std::size_t s = 0; s + 1 < n; ++s) {
-        const double ma = ga::mean(f.phi[s]), mb = ga::mean(f.phi[s + 1]);
-        double best = -std::numeric_limits<double>::infinity();
-        long best_shift = 0;
-        for (long k = -max_shift; k <= max_shift; ++k) {
-            double c = 0.0;
-            for (std::size_t b = 0; b < nb; ++b) {
-                const std::size_t bb = static_cast<std::size_t>(
-                    (static_cast<long>(b) + k + static_cast<long>(nb)) % static_cast<long>(nb));
-                c += (f.phi[s][b] - ma) * (f.phi[s + 1][bb] - mb);
-            }
-            if (c > best) best = c, best_shift = k;
-        }
-        const double dt = f.time_s[s + 1] - f.time_s[s];
-        if (dt > 0) v.push_back(static_cast<double>(best_shift) * f.bin_width_m / dt);
-    }
-    json j = summary_of(v);
-    if (v.size() >= 2)
-        j["standard_error"] = ga::stddev(v) / std::sqrt(static_cast<double>(v.size()));
-    j["method"] = "shift maximising the cross-correlation of successive density profiles";
-    return j;
-}
-
 // ---- 2. plugs ---------------------------------------------------------------------
 
 ga::PlugParams plug_params(const RunData& run, const AnalysisOptions& o) {
@@ -219,7 +190,7 @@ json plugs_section(const RunData& run, const ga::DensityField& f, const Analysis
                          {"com_m_s", tr.com_velocity_m_s},
                          {"relative_m_s", tr.relative_velocity_m_s},
                          {"plug_over_com", tr.plug_velocity_m_s / tr.com_velocity_m_s},
-                         {"pattern_m_s", pattern_velocity(f)}};
+                         {"pattern_m_s", ga::pattern_velocity(f)}};
     j["events"] = json{{"merges", tr.n_merges},
                        {"splits", tr.n_splits},
                        {"nucleations", tr.n_nucleations},
