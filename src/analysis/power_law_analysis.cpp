@@ -24,20 +24,25 @@ PowerLawAnalysis analyze_power_law(std::span<const double> data,
     const double xmax = params.xmax > 0.0 ? std::max(params.xmax, tail.back()) : tail.back();
     a.truncated = fit_truncated_power_law(tail, xmin, xmax * (1.0 + 1e-12));
 
-    std::vector<double> l_pl(tail.size()), l_exp(tail.size()), l_ln(tail.size()), l_tr(tail.size());
+    std::vector<double> l_pl(tail.size()), l_exp(tail.size()), l_ln(tail.size());
     for (std::size_t i = 0; i < tail.size(); ++i) {
         l_pl[i] = power_law_log_pdf(tail[i], a.power_law.alpha, xmin);
         l_exp[i] = exponential_tail_log_pdf(tail[i], a.exponential, xmin);
         l_ln[i] = lognormal_tail_log_pdf(tail[i], a.lognormal, xmin);
-        l_tr[i] = truncated_power_law_log_pdf(tail[i], a.truncated.alpha, xmin, a.truncated.xmax);
     }
     const double sig = params.vuong_significance;
     a.vs_exponential = vuong_test(l_pl, l_exp, "power_law", "exponential", sig);
     a.vs_lognormal = vuong_test(l_pl, l_ln, "power_law", "lognormal", sig);
-    a.truncated_vs_plain = vuong_test(l_tr, l_pl, "truncated_power_law", "power_law", sig);
+    a.truncated_vs_plain = truncation_test(tail, xmin, sig);
+    a.tail_decades = std::log10(tail.back() / xmin);
+    a.min_decades = params.min_decades;
 
+    // A rejection holds on any range (the bootstrap knows the tail's size); anything else
+    // needs a tail long enough to tell a power law from a bend.
     if (a.goodness_of_fit.rejected) {
         a.verdict = "rejected";
+    } else if (a.tail_decades < params.min_decades) {
+        a.verdict = "insufficient_range";
     } else if (a.vs_exponential.favoured == "exponential" ||
                a.vs_lognormal.favoured == "lognormal") {
         a.verdict = "alternative_favoured";
@@ -58,6 +63,8 @@ void to_json(nlohmann::json& j, const PowerLawAnalysis& a) {
                        {"vs_exponential", a.vs_exponential},
                        {"vs_lognormal", a.vs_lognormal},
                        {"truncated_vs_plain", a.truncated_vs_plain},
+                       {"tail_decades", a.tail_decades},
+                       {"min_decades", a.min_decades},
                        {"verdict", a.verdict}};
 }
 

@@ -1,7 +1,9 @@
 // The complete Clauset-Shalizi-Newman (SIAM Rev. 51, 661 (2009)) assessment of a claimed
 // power-law distribution (e.g. distances between plugs): fit, bootstrap goodness of fit,
-// Vuong tests against the exponential and the log-normal, and the truncated power law on
-// [x_min, x_max] (distances in a periodic pipe are bounded by its length L).
+// Vuong tests against the exponential and the log-normal (non-nested), the truncated power
+// law on [x_min, x_max] (distances in a periodic pipe are bounded by its length L), the
+// likelihood-ratio test of a truncation (nested), and the range the tail spans: a power
+// law over less than a decade is no evidence of one.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -11,6 +13,7 @@
 #include "analysis/power_law.hpp"
 #include "analysis/power_law_gof.hpp"
 #include "analysis/tail_models.hpp"
+#include "analysis/truncation_test.hpp"
 #include "analysis/vuong.hpp"
 
 namespace granpipe::analysis {
@@ -21,8 +24,11 @@ struct PowerLawAnalysisParams {
     /// Upper bound of the support for the truncated power law, e.g. the pipe length L in m.
     /// If <= 0, the largest observation is used.
     double xmax = 0.0;
-    /// Significance for the Vuong tests' verdicts (CSN use 0.1).
+    /// Significance for the Vuong tests' verdicts (CSN use 0.1), and for the truncation test.
     double vuong_significance = 0.1;
+    /// A tail spanning fewer decades than this (log10 of its largest value over x_min)
+    /// cannot show a power law: the verdict is "insufficient_range".
+    double min_decades = 1.0;
 };
 
 struct PowerLawAnalysis {
@@ -31,12 +37,16 @@ struct PowerLawAnalysis {
     ExponentialTailFit exponential;
     LogNormalTailFit lognormal;
     TruncatedPowerLawFit truncated;
-    VuongTest vs_exponential;      ///< model_a = power_law; R > 0 favours the power law
-    VuongTest vs_lognormal;        ///< model_a = power_law
-    VuongTest truncated_vs_plain;  ///< model_a = truncated_power_law, model_b = power_law
-    /// CSN-style verdict: "rejected" (bootstrap p <= 0.1), "power_law_favoured",
-    /// "alternative_favoured" (an alternative wins a significant Vuong test), or
-    /// "plausible_but_not_unique" (not rejected, no significant LR verdict).
+    VuongTest vs_exponential;           ///< model_a = power_law; R > 0 favours the power law
+    VuongTest vs_lognormal;             ///< model_a = power_law
+    TruncationTest truncated_vs_plain;  ///< nested: truncated at a free cut-off vs plain
+    /// log10(largest tail value / x_min): how many decades the fitted tail spans.
+    double tail_decades = 0.0;
+    double min_decades = 1.0;  ///< the range the verdict asked for
+    /// "rejected" (bootstrap p <= 0.1, on any range); else "insufficient_range" (the tail
+    /// spans fewer than min_decades decades, whatever the other tests say); else CSN-style:
+    /// "alternative_favoured" (an alternative wins a significant Vuong test),
+    /// "power_law_favoured" (the power law wins both) or "plausible_but_not_unique".
     std::string verdict;
 };
 

@@ -2,6 +2,7 @@
 // power-law samples.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -9,6 +10,7 @@
 #include "analysis/log_histogram.hpp"
 #include "analysis/power_law.hpp"
 #include "analysis/power_law_analysis.hpp"
+#include "analysis/truncation_test.hpp"
 #include "core/error.hpp"
 #include "core/random.hpp"
 
@@ -158,6 +160,99 @@ TEST(PowerLaw, TruncatedPowerLawRecoversExponentAndBeatsPlainOne) {
     const auto r = ga::analyze_power_law(x, p);
     EXPECT_GT(r.truncated.log_likelihood, r.power_law.log_likelihood);
     EXPECT_EQ(r.truncated_vs_plain.favoured, "truncated_power_law");
+}
+
+/// Power law alpha on [lo, hi] by inverse CDF.
+std::vector<double> truncated_pareto(std::size_t n, double alpha, double lo, double hi,
+                                     granpipe::Random& rng) {
+    const double s = 1.0 - alpha;
+    std::vector<double> x(n);
+    for (double& v : x)
+        v = std::pow(std::pow(lo, s) + rng.uniform() * (std::pow(hi, s) - std::pow(lo, s)),
+                     1.0 / s);
+    return x;
+}
+
+TEST(TruncationTest, FalseAlarmRateOnParetoSamplesIsNominal) {
+    // 1,000 pure Pareto samples of 300 values: under the plain power law, p < 0.05 should
+    // come out for 5 % of them (binomial sd 0.7 %), p < 0.1 for 10 %.
+    int below_5 = 0, below_10 = 0;
+    constexpr int kSamples = 1000;
+    for (int k = 0; k < kSamples; ++k) {
+        const auto x = pareto(300, k % 2 ? 2.5 : 1.7, 1.0, 1000 + k);
+        const ga::TruncationTest t = ga::truncation_test(x, 1.0);
+        EXPECT_GE(t.log_likelihood_ratio, 0.0);
+        below_5 += t.p_value < 0.05;
+        below_10 += t.p_value < 0.1;
+    }
+    std::printf("Pareto samples with p < 0.05: %d of %d; p < 0.1: %d\n", below_5, kSamples,
+                below_10);
+    EXPECT_GE(below_5, 30);  // 3.0 % to 7.5 %: about 3 standard deviations around 5 %
+    EXPECT_LE(below_5, 75);
+    EXPECT_GE(below_10, 70);
+    EXPECT_LE(below_10, 135);
+}
+
+TEST(TruncationTest, NestedLikelihoodRatioInTheFullAssessment) {
+    // Through analyze_power_law, with x_min scanned by KS as in a run's analysis. Vuong's
+    // test on these nested models favoured the truncated law for every sample (p ~ 1e-6).
+    int below_5 = 0;
+    ga::PowerLawAnalysisParams p;
+    p.gof.n_bootstrap = 1;
+    for (int k = 0; k < 40; ++k) {
+        const nlohmann::json j = ga::analyze_power_law(pareto(1000, 2.5, 1.0, 500 + k), p);
+        below_5 += j["truncated_vs_plain"]["p_value"].get<double>() < 0.05;
+    }
+    std::printf("Pareto samples (x_min scanned) with truncation p < 0.05: %d of 40\n", below_5);
+    EXPECT_LE(below_5, 6);  // 5 % of 40 is 2; 6 has a chance below 1 % under the nominal rate
+}
+
+TEST(TruncationTest, DetectsTruncation) {
+    granpipe::Random rng(21);
+    // Strong: alpha 1.5 on [1, 100], 4,000 values (F(100) = 0.9 for the plain law).
+    const ga::TruncationTest strong =
+        ga::truncation_test(truncated_pareto(4000, 1.5, 1, 100, rng), 1);
+    EXPECT_LT(strong.p_value, 1e-50);
+    EXPECT_EQ(strong.favoured, "truncated_power_law");
+    EXPECT_NEAR(strong.alpha_truncated, 1.5, 0.05);
+    // Mild: alpha 2.5 on [1, 10], 300 values: the plain law puts 3 % of its mass above 10,
+    // so about 10 values are missing. Detected in most samples at p < 0.05.
+    int detected = 0;
+    for (int k = 0; k < 50; ++k)
+        detected += ga::truncation_test(truncated_pareto(300, 2.5, 1, 10, rng), 1).p_value < 0.05;
+    std::printf("mild truncation detected in %d of 50 samples\n", detected);
+    EXPECT_GE(detected, 40);
+}
+
+TEST(PowerLaw, TailOverLessThanADecadeIsInsufficientRange) {
+    // 1 + Exp(1): the KS scan finds a "tail" from about 3 to about 10, half a decade, over
+    // which a bend cannot be told from a power law: never "plausible"; "rejected" only if
+    // the bootstrap rejects.
+    int insufficient = 0;
+    for (std::uint64_t seed : {31u, 32u, 33u}) {
+        const auto x = exponential(1000, 1.0, seed);
+        ga::PowerLawAnalysisParams p;
+        p.gof.n_bootstrap = 50;
+        const nlohmann::json j = ga::analyze_power_law(x, p);
+        const double xmin = j["power_law"]["xmin"].get<double>();
+        const double top = *std::max_element(x.begin(), x.end());
+        std::printf("1 + Exp(1), seed %llu: tail %.3g to %.3g, bootstrap p %.3g: %s\n",
+                    static_cast<unsigned long long>(seed), xmin, top,
+                    j["goodness_of_fit"]["p_value"].get<double>(),
+                    j["verdict"].get<std::string>().c_str());
+        EXPECT_NEAR(j["tail_decades"].get<double>(), std::log10(top / xmin), 1e-12);
+        EXPECT_LT(j["tail_decades"].get<double>(), 1.0);
+        const bool rejected = j["goodness_of_fit"]["rejected"].get<bool>();
+        EXPECT_EQ(j["verdict"].get<std::string>(), rejected ? "rejected" : "insufficient_range");
+        insufficient += j["verdict"].get<std::string>() == "insufficient_range";
+    }
+    EXPECT_GE(insufficient, 2);  // seeds 31 and 33 are not rejected
+    // Pareto data over several decades keep the ordinary verdicts.
+    ga::PowerLawAnalysisParams p;
+    p.gof.n_bootstrap = 50;
+    const nlohmann::json j = ga::analyze_power_law(pareto(3000, 2.5, 1.0, 34), p);
+    EXPECT_GT(j["tail_decades"].get<double>(), 1.0);
+    EXPECT_NE(j["verdict"].get<std::string>(), "insufficient_range");
 }
 
 TEST(PowerLaw, TooFewPointsThrows) {
