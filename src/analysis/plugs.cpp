@@ -45,6 +45,30 @@ Plug make_plug(std::span<const double> phi, double w, std::size_t begin, std::si
 
 }  // namespace
 
+double dense_packing_fraction(double free_width_m, double mean_radius_m,
+                              double mean_square_radius_m2) {
+    if (!(mean_radius_m > 0.0) || !(free_width_m >= 2.0 * mean_radius_m) ||
+        !(mean_square_radius_m2 > 0.0))
+        throw InputError("dense_packing_fraction: need a free width of at least one diameter");
+    const double lanes = std::floor(free_width_m / (2.0 * mean_radius_m));
+    return lanes * std::numbers::pi * mean_square_radius_m2 / (2.0 * mean_radius_m * free_width_m);
+}
+
+PlugParams dense_plug_params(double free_width_m, double mean_radius_m,
+                             double mean_square_radius_m2, double bin_width_m,
+                             double dense_fraction, double min_diameters) {
+    if (!(bin_width_m > 0.0)) throw InputError("dense_plug_params: bin width must be > 0");
+    PlugParams p;
+    p.threshold =
+        dense_fraction * dense_packing_fraction(free_width_m, mean_radius_m, mean_square_radius_m2);
+    // A plug of exactly min_diameters diameters must not fall one bin short by round-off.
+    const double bins = min_diameters * 2.0 * mean_radius_m / bin_width_m;
+    p.min_bins = static_cast<std::size_t>(std::max(1.0, std::ceil(bins - 1e-9)));
+    p.pipe_width_m = free_width_m;
+    p.grain_radius_m = mean_radius_m;
+    return p;
+}
+
 std::vector<Plug> find_plugs(std::span<const double> phi, double bin_width_m,
                              const PlugParams& params) {
     const std::size_t nb = phi.size();

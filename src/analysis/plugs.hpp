@@ -9,8 +9,9 @@
 namespace granpipe::analysis {
 
 struct PlugParams {
-    /// A bin is dense if phi >= threshold. Default 0.65: the dilute-to-dense transition of
-    /// a 2D channel flow (Hou et al., PRL 91, 204301 (2003): 0.65 +- 0.03).
+    /// A bin is dense if phi >= threshold. Runs derive it from the channel's dense packing
+    /// (dense_packing_fraction times a fraction near 1, docs/analysis.md); a fixed value
+    /// near the mean area fraction would make an above-average region a "plug".
     double threshold = 0.65;
     /// If > 0, overrides `threshold` with relative_threshold * (mean phi of the profile).
     double relative_threshold = 0.0;
@@ -33,6 +34,22 @@ struct Plug {
     double grains = 0.0;          ///< area / (pi R^2) (0 if D or R unset)
     double mean_phi = 0.0;
 };
+
+/// The densest area fraction a channel of free width W allows grains of mean radius <r>
+/// and mean square radius <r^2> in straight lanes touching along the axis: with
+/// n = floor(W / 2<r>) lanes, phi_max = n pi <r^2> / (2 <r> W). In the default pipe
+/// (W = 5R - 2R/3, two lanes) phi_max = 3 pi / 13 = 0.725, while its mean area fraction is
+/// 0.653 = 0.9 phi_max. Throws granpipe::InputError unless W >= 2<r> > 0.
+double dense_packing_fraction(double free_width_m, double mean_radius_m,
+                              double mean_square_radius_m2);
+
+/// The plug criterion from the physics of the channel: a bin is dense if its area fraction
+/// is at least dense_fraction times dense_packing_fraction(...) (default 0.95: within 5 %
+/// of two touching lanes), and a plug is at least min_diameters grain diameters long
+/// (default 3), in bins of width bin_width_m. Sets pipe_width_m and grain_radius_m too.
+PlugParams dense_plug_params(double free_width_m, double mean_radius_m,
+                             double mean_square_radius_m2, double bin_width_m,
+                             double dense_fraction = 0.95, double min_diameters = 3.0);
 
 /// Finds the plugs of one periodic profile (bin width w in m). A run of dense bins that
 /// wraps around the seam (bin nb-1 -> bin 0) is one plug. If every bin is dense the whole

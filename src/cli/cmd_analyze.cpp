@@ -109,9 +109,13 @@ void add_analyze_command(CLI::App& app, Action& action) {
         ->capture_default_str()
         ->check(CLI::Range(1, 1000000));
     cmd->add_option("--threshold", opt->analysis.plug_threshold,
-                    "plug criterion: dense if phi >= this")
-        ->capture_default_str()
+                    "plug criterion: dense if phi >= this (default: --dense-fraction times the "
+                    "channel's dense packing)")
         ->check(CLI::Range(0.0, 1.0));
+    cmd->add_option("--dense-fraction", opt->analysis.dense_fraction,
+                    "plug criterion: dense if phi >= this fraction of the dense packing")
+        ->capture_default_str()
+        ->check(CLI::Range(0.5, 1.0));
     cmd->add_option("--min-tail", opt->analysis.min_tail, "smallest power-law tail")
         ->capture_default_str();
     cmd->add_flag("--no-figures", opt->no_figures, "do not draw figures");

@@ -117,17 +117,31 @@ Decorrelation density_decorrelation(const ga::DensityField& f, double level) {
 
 // ---- 2. plugs ---------------------------------------------------------------------
 
-ga::PlugParams plug_params(const RunData& run, const AnalysisOptions& o) {
-    ga::PlugParams p;
-    p.threshold = o.plug_threshold;
-    p.pipe_width_m = free_width_m(run.config);
-    p.grain_radius_m = run.config.grains.radius_m;
+/// The densest area fraction the run's channel allows (two touching lanes by default).
+double dense_packing_phi(const RunData& run) {
+    const RadiusMoments r = grain_radius_moments(run);
+    return ga::dense_packing_fraction(free_width_m(run.config), r.mean_m, r.mean_square_m2);
+}
+
+/// The plug criterion: ga::dense_plug_params of the run's channel with `dense_fraction`,
+/// unless a threshold was given.
+ga::PlugParams plug_params(const RunData& run, double bin_width_m, const AnalysisOptions& o,
+                           double dense_fraction) {
+    const RadiusMoments r = grain_radius_moments(run);
+    ga::PlugParams p = ga::dense_plug_params(free_width_m(run.config), r.mean_m, r.mean_square_m2,
+                                             bin_width_m, dense_fraction, o.min_plug_diameters);
+    if (o.plug_threshold > 0.0) p.threshold = o.plug_threshold;
     return p;
 }
 
-json plugs_section(const RunData& run, const ga::DensityField& f, const AnalysisOptions& o) {
+ga::PlugParams plug_params(const RunData& run, double bin_width_m, const AnalysisOptions& o) {
+    return plug_params(run, bin_width_m, o, o.dense_fraction);
+}
+
+json plugs_section(const RunData& run, const DensitySeries& all, const ga::DensityField& f,
+                   const AnalysisOptions& o) {
     if (f.n_samples() < 2) throw InputError("fewer than 2 density samples in the plug regime");
-    const ga::PlugParams pp = plug_params(run, o);
+    const ga::PlugParams pp = plug_params(run, f.bin_width_m, o);
     std::vector<double> counts, lengths, grains, phis;
     for (const auto& phi : f.phi) {
         const auto plugs = ga::find_plugs(phi, f.bin_width_m, pp);
@@ -141,11 +155,21 @@ json plugs_section(const RunData& run, const ga::DensityField& f, const Analysis
     const ga::PlugTracking tr = ga::track_plugs(f, pp);
     json j;
     j["criterion"] = pp;
+    const double phi_max = dense_packing_phi(run);
+    j["criterion"]["dense_packing_phi"] = phi_max;
     j["criterion"]["text"] = fmt::format(
-        "a bin of width {:.4g} m is dense if phi >= {}; runs of dense bins with gaps of at most {} "
-        "bin "
-        "merged; plugs shorter than {} bins dropped",
-        f.bin_width_m, pp.threshold, pp.merge_gap_bins, pp.min_bins);
+        "a bin of width {:.4g} m is dense if phi >= {:.4g} ({}); runs of dense bins with gaps of "
+        "at most {} bin merged; plugs shorter than {} bins ({} grain diameters) dropped",
+        f.bin_width_m, pp.threshold,
+        o.plug_threshold > 0.0 ? std::string("given")
+                               : fmt::format("{} x the dense packing {:.4g} of touching lanes",
+                                             o.dense_fraction, phi_max),
+        pp.merge_gap_bins, pp.min_bins, o.min_plug_diameters);
+    // The first sample (the homogeneous initial state of a fresh run) is no plug regime:
+    // the criterion must find nothing there.
+    j["first_sample"] = json{{"step", all.step.front()},
+                             {"plugs", ga::find_plugs(all.phi.front(), all.bin_width_m, pp).size()},
+                             {"mean_phi", ga::mean(all.phi.front())}};
     j["samples"] = f.n_samples();
     j["count_per_sample"] = summary_of(counts);
     j["length_m"] = summary_of(lengths);
@@ -200,19 +224,86 @@ json plugs_section(const RunData& run, const ga::DensityField& f, const Analysis
 
 // ---- 3. distances -----------------------------------------------------------------
 
+/// Neighbour distances of the plugs of every `stride`-th density sample.
+struct Distances {
+    std::vector<double> values_m;
+    std::size_t samples_used = 0;
+    double plugs_per_sample = 0.0;  ///< over the samples used
+};
+
+Distances decorrelated_distances(const ga::DensityField& f, std::size_t stride,
+                                 const ga::PlugParams& pp) {
+    Distances d;
+    std::size_t plugs = 0;
+    for (std::size_t s = 0; s < f.n_samples(); s += stride) {
+        const auto found = ga::find_plugs(f.phi[s], f.bin_width_m, pp);
+        const auto ds = ga::plug_distances(found, f.pipe_length_m());
+        d.values_m.insert(d.values_m.end(), ds.begin(), ds.end());
+        plugs += found.size();
+        ++d.samples_used;
+    }
+    d.plugs_per_sample = static_cast<double>(plugs) / static_cast<double>(d.samples_used);
+    return d;
+}
+
+/// The CSN assessment of the distances (claim 6), or why it cannot be made.
+json distance_fit(const std::vector<double>& d, double pipe_length_m, const AnalysisOptions& o,
+                  std::size_t n_bootstrap) {
+    return section([&] {
+        ga::PowerLawAnalysisParams p;
+        p.fit.min_tail = o.min_tail;
+        p.gof.n_bootstrap = n_bootstrap;
+        p.gof.seed = o.bootstrap_seed;
+        p.xmax = pipe_length_m;
+        if (d.size() < o.min_tail) {
+            throw InputError(
+                fmt::format("{} decorrelated distances, fewer than the {} a power-law fit needs "
+                            "(pool seeds: granpipe ensemble)",
+                            d.size(), o.min_tail));
+        }
+        return json(ga::analyze_power_law(d, p));
+    });
+}
+
+/// Claim 6 under other plug criteria: does the verdict depend on the threshold?
+json threshold_scan(const RunData& run, const ga::DensityField& f, std::size_t stride,
+                    const AnalysisOptions& o) {
+    json scan = json::array();
+    for (double fraction : o.scan_dense_fractions) {
+        AnalysisOptions derived = o;
+        derived.plug_threshold = 0.0;
+        const ga::PlugParams pp = plug_params(run, f.bin_width_m, derived, fraction);
+        const Distances d = decorrelated_distances(f, stride, pp);
+        json row{{"dense_fraction", fraction},
+                 {"threshold", pp.threshold},
+                 {"plugs_per_sample", d.plugs_per_sample},
+                 {"n", d.values_m.size()}};
+        const json fit = distance_fit(d.values_m, f.pipe_length_m(), o, o.scan_bootstrap);
+        row["available"] = fit.value("available", false);
+        if (row["available"].get<bool>()) {
+            row["verdict"] = fit["verdict"];
+            row["alpha"] = fit["power_law"]["alpha"];
+            row["xmin_m"] = fit["power_law"]["xmin"];
+            row["n_tail"] = fit["power_law"]["n_tail"];
+            row["tail_decades"] = fit["tail_decades"];
+            row["bootstrap_p"] = fit["goodness_of_fit"]["p_value"];
+            row["vs_exponential"] = fit["vs_exponential"]["favoured"];
+            row["vs_lognormal"] = fit["vs_lognormal"]["favoured"];
+        } else {
+            row["reason"] = fit["reason"];
+        }
+        scan.push_back(row);
+    }
+    return json{{"bootstrap", o.scan_bootstrap}, {"rows", scan}};
+}
+
 json distances_section(const RunData& run, const ga::DensityField& f, const Decorrelation& dec,
                        const AnalysisOptions& o) {
     if (f.n_samples() < 2) throw InputError("fewer than 2 density samples in the plug regime");
-    const ga::PlugParams pp = plug_params(run, o);
+    const ga::PlugParams pp = plug_params(run, f.bin_width_m, o);
     const std::size_t stride = std::max<std::size_t>(1, dec.lag_samples);
-    std::vector<double> d;
-    std::size_t used = 0;
-    for (std::size_t s = 0; s < f.n_samples(); s += stride) {
-        const auto plugs = ga::find_plugs(f.phi[s], f.bin_width_m, pp);
-        const auto ds = ga::plug_distances(plugs, f.pipe_length_m());
-        d.insert(d.end(), ds.begin(), ds.end());
-        ++used;
-    }
+    const Distances dist = decorrelated_distances(f, stride, pp);
+    const std::vector<double>& d = dist.values_m;
     const std::int64_t dstep = f.n_samples() >= 2 ? f.step[1] - f.step[0] : 0;
     json j;
     j["decorrelation"] = json{
@@ -222,26 +313,15 @@ json distances_section(const RunData& run, const ga::DensityField& f, const Deco
         {"lag_samples", stride},
         {"lag_steps", static_cast<std::int64_t>(stride) * dstep},
         {"reached", dec.reached}};
-    j["samples_used"] = used;
+    j["samples_used"] = dist.samples_used;
+    j["threshold"] = pp.threshold;
     j["n"] = d.size();
     j["pipe_length_m"] = f.pipe_length_m();
     j["summary_m"] = summary_of(d);
     if (o.keep_distance_values) j["values_m"] = d;
     if (d.size() >= 2) j["log_histogram"] = ga::log_histogram(d);
-    j["fit"] = section([&] {
-        ga::PowerLawAnalysisParams p;
-        p.fit.min_tail = o.min_tail;
-        p.gof.n_bootstrap = o.n_bootstrap;
-        p.gof.seed = o.bootstrap_seed;
-        p.xmax = f.pipe_length_m();
-        if (d.size() < o.min_tail) {
-            throw InputError(
-                fmt::format("{} decorrelated distances, fewer than the {} a power-law fit needs "
-                            "(pool seeds: granpipe ensemble)",
-                            d.size(), o.min_tail));
-        }
-        return json(ga::analyze_power_law(d, p));
-    });
+    j["fit"] = distance_fit(d, f.pipe_length_m(), o, o.n_bootstrap);
+    j["threshold_scan"] = threshold_scan(run, f, stride, o);
     return j;
 }
 
@@ -362,11 +442,19 @@ json analyze_run_directory(const fs::path& dir, const AnalysisOptions& o) {
              {"pipe_width_m", c.pipe.width_m},
              {"free_width_m", free_width_m(c)},
              {"total_grain_mass_kg", run.total_grain_mass_kg}};
-    out["options"] = json{{"plug_threshold", o.plug_threshold},
-                          {"n_bootstrap", o.n_bootstrap},
-                          {"bootstrap_seed", o.bootstrap_seed},
-                          {"min_tail", o.min_tail},
-                          {"decorrelation_level", o.decorrelation_level}};
+    out["options"] =
+        json{{"plug_threshold", o.plug_threshold > 0.0 ? o.plug_threshold
+                                                       : o.dense_fraction * dense_packing_phi(run)},
+             {"dense_packing_phi", dense_packing_phi(run)},
+             {"plug_threshold_given", o.plug_threshold > 0.0},
+             {"dense_fraction", o.dense_fraction},
+             {"min_plug_diameters", o.min_plug_diameters},
+             {"scan_dense_fractions", o.scan_dense_fractions},
+             {"scan_bootstrap", o.scan_bootstrap},
+             {"n_bootstrap", o.n_bootstrap},
+             {"bootstrap_seed", o.bootstrap_seed},
+             {"min_tail", o.min_tail},
+             {"decorrelation_level", o.decorrelation_level}};
 
     Regime regime;
     regime.start_step = e.step.empty() ? 0 : e.step.back() / 2;
@@ -391,7 +479,7 @@ json analyze_run_directory(const fs::path& dir, const AnalysisOptions& o) {
         density_problem = ex.what();
     }
     if (have_density) {
-        out["plugs"] = section([&] { return plugs_section(run, f, o); });
+        out["plugs"] = section([&] { return plugs_section(run, d, f, o); });
         out["distances"] = section([&] { return distances_section(run, f, dec, o); });
         out["spatial_spectrum"] = section([&] { return spatial_section(f, dec); });
     } else {

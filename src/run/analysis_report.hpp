@@ -8,12 +8,22 @@
 #include <cstdint>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <vector>
 
 namespace granpipe {
 
 struct AnalysisOptions {
-    /// Plug criterion: a density bin is dense if phi >= plug_threshold (Hou et al. 2003).
-    double plug_threshold = 0.65;
+    /// Plug criterion: a density bin is dense if phi >= plug_threshold; 0 (default):
+    /// dense_fraction times the densest packing the channel allows
+    /// (analysis::dense_packing_fraction; 0.725 in the default pipe).
+    double plug_threshold = 0.0;
+    double dense_fraction = 0.95;
+    /// Plugs shorter than this many grain diameters are not plugs.
+    double min_plug_diameters = 3.0;
+    /// Claim 6 (plug distances) is also assessed with these dense fractions, each with
+    /// scan_bootstrap bootstrap replicates.
+    std::vector<double> scan_dense_fractions{0.9, 0.925, 0.95, 0.975};
+    std::size_t scan_bootstrap = 200;
     /// Bootstrap replicates of the power-law goodness of fit (CSN 4.1).
     std::size_t n_bootstrap = 1000;
     std::uint64_t bootstrap_seed = 20090661;

@@ -102,6 +102,31 @@ DensitySeries read_density(const RunData& run) {
     return d;
 }
 
+RadiusMoments grain_radius_moments(const RunData& run) {
+    RadiusMoments m;
+    const fs::path final_csv = run.directory / run_files::kFinal;
+    std::size_t n = 0;
+    if (fs::exists(final_csv)) {
+        for (const auto& rec : read_state_csv(final_csv)) {
+            if (rec.fixed) continue;
+            m.mean_m += rec.radius;
+            m.mean_square_m2 += rec.radius * rec.radius;
+            ++n;
+        }
+    }
+    if (n > 0) {
+        m.mean_m /= static_cast<double>(n);
+        m.mean_square_m2 /= static_cast<double>(n);
+        return m;
+    }
+    const double r = run.config.grains.radius_m;
+    const double sigma = run.config.grains.distribution == RadiusDistribution::Gaussian
+                             ? run.config.grains.radius_sigma_rel * r
+                             : 0.0;
+    constexpr double kTruncatedVariance = 0.9733;  // of a normal truncated at +-3 sigma
+    return {r, r * r + kTruncatedVariance * sigma * sigma};
+}
+
 std::vector<SnapshotFile> list_snapshots(const RunData& run) {
     std::vector<SnapshotFile> out;
     const fs::path dir = run.directory / run_files::kSnapshots;

@@ -28,10 +28,19 @@ struct RunData {
     double total_grain_mass_kg = 0.0;  ///< from summary.json, else from final.csv
 };
 
+/// Mean and mean square radius of the mobile grains (m, m^2).
+struct RadiusMoments {
+    double mean_m = 0.0;
+    double mean_square_m2 = 0.0;
+};
+
 /// Throws InputError naming the file when the directory is not a run directory.
 RunData open_run(const std::filesystem::path& dir);
 EnergySeries read_energies(const RunData& run);
 DensitySeries read_density(const RunData& run);
+/// The grains' radius moments from final.csv if it exists, else from the configured
+/// distribution (a Gaussian truncated at 3 sigma has variance 0.9733 sigma^2).
+RadiusMoments grain_radius_moments(const RunData& run);
 /// Snapshot files in step order (may be empty).
 std::vector<SnapshotFile> list_snapshots(const RunData& run);
 

@@ -8,6 +8,10 @@
 #include "analysis/plug_tracking.hpp"
 #include "analysis/plugs.hpp"
 #include "analysis/stats.hpp"
+#include "core/error.hpp"
+#include "engine/system_builder.hpp"
+#include "observe/density_field.hpp"
+#include "scenario/config.hpp"
 
 namespace ga = granpipe::analysis;
 
@@ -66,6 +70,49 @@ TEST(Plugs, ShortGapsMergedShortRunsDropped) {
     EXPECT_EQ(seam[0].n_bins, 6u);
     EXPECT_TRUE(ga::find_plugs(std::vector<double>(kNb, 0.1), kW).empty());
     EXPECT_EQ(ga::find_plugs(std::vector<double>(kNb, 0.9), kW).size(), 1u);
+}
+
+TEST(Plugs, DensePackingOfTheDefaultChannelIsTwoTouchingLanes) {
+    // Free width 5R - 2R/3 = 13R/3 holds two lanes; two grains per 2R of pipe:
+    // phi_max = 2 pi R^2 / (2R 13R/3) = 3 pi / 13.
+    const double R = 0.01;
+    EXPECT_NEAR(ga::dense_packing_fraction(13.0 * R / 3.0, R, R * R), 3.0 * std::numbers::pi / 13.0,
+                1e-12);
+    EXPECT_NEAR(3.0 * std::numbers::pi / 13.0, 0.725, 5e-4);
+    // One lane below 4R, three from 6R.
+    EXPECT_NEAR(ga::dense_packing_fraction(3.9 * R, R, R * R), std::numbers::pi / 7.8, 1e-12);
+    EXPECT_NEAR(ga::dense_packing_fraction(6.0 * R, R, R * R), 3.0 * std::numbers::pi / 12.0,
+                1e-12);
+    EXPECT_THROW(ga::dense_packing_fraction(1.5 * R, R, R * R), granpipe::InputError);
+    const ga::PlugParams p = ga::dense_plug_params(13.0 * R / 3.0, R, R * R, 2.0 * R);
+    EXPECT_NEAR(p.threshold, 0.95 * 3.0 * std::numbers::pi / 13.0, 1e-12);
+    EXPECT_EQ(p.min_bins, 3u);  // three diameters in bins of one diameter
+}
+
+TEST(Plugs, HomogeneousInitialLatticeHasNoPlugs) {
+    // The default scenario's initial state: 600 grains spread evenly in two lanes, mean
+    // area fraction 0.653 = 0.9 phi_max. A threshold of 0.65 makes every bin above that
+    // mean a "plug" (64 of them); the dense-packing criterion finds none.
+    const granpipe::Config c;
+    const granpipe::Particles particles = granpipe::generate_particles(c);
+    const double free_width = c.pipe.width_m - 2.0 * c.pipe.wall_radius_m;
+    const auto bins =
+        granpipe::make_density_bins(c.pipe.length_m, c.output.density_bin_m, free_width);
+    std::vector<double> phi;
+    granpipe::area_fraction(particles, bins, phi);
+    EXPECT_NEAR(ga::mean(phi), 0.653, 1e-3);
+    const double R = c.grains.radius_m;
+    const ga::PlugParams dense = ga::dense_plug_params(free_width, R, R * R, bins.bin_width());
+    EXPECT_TRUE(ga::find_plugs(phi, bins.bin_width(), dense).empty());
+    ga::PlugParams above_average;
+    above_average.threshold = 0.65;
+    above_average.min_bins = 2;
+    EXPECT_EQ(ga::find_plugs(phi, bins.bin_width(), above_average).size(), 64u);
+    // A real plug, 30 bins at two touching lanes, is found.
+    for (std::size_t b = 100; b < 130; ++b) phi[b] = 0.72;
+    const auto found = ga::find_plugs(phi, bins.bin_width(), dense);
+    ASSERT_EQ(found.size(), 1u);
+    EXPECT_EQ(found[0].n_bins, 30u);
 }
 
 TEST(PlugTracking, AdvectedPlugsAcrossSeamAndMerge) {
