@@ -1,6 +1,8 @@
 // Welch periodogram and spectral-slope fits; see spectrum.hpp.
 #include "analysis/spectrum.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -60,9 +62,9 @@ Psd welch_psd(std::span<const double> x, double dt_s, const WelchParams& params)
 namespace {
 
 /// Mean power in logarithmically spaced frequency bins over [f_lo, f_hi]: x = mean log10 f,
-/// y = log10 (mean P), top = highest frequency in the bin.
+/// y = log10 (mean P), bottom and top = lowest and highest frequency in the bin.
 struct LogBinned {
-    std::vector<double> x, y, top;
+    std::vector<double> x, y, bottom, top;
     std::size_t n_raw = 0;  ///< raw periodogram ordinates used
 };
 
@@ -71,7 +73,8 @@ LogBinned log_bin(const Psd& psd, double f_lo, double f_hi, double bins_per_deca
     if (!(f_hi > f_lo) || !(f_lo > 0.0)) return r;
     const double decades = std::log10(f_hi / f_lo);
     const auto nbin = static_cast<std::size_t>(std::max(1.0, std::ceil(decades * bins_per_decade)));
-    std::vector<double> sp(nbin, 0.0), sf(nbin, 0.0), top(nbin, 0.0);
+    std::vector<double> sp(nbin, 0.0), sf(nbin, 0.0), top(nbin, 0.0),
+        bottom(nbin, std::numeric_limits<double>::infinity());
     std::vector<int> c(nbin, 0);
     for (std::size_t k = 1; k < psd.frequency_hz.size(); ++k) {
         const double f = psd.frequency_hz[k];
@@ -82,6 +85,7 @@ LogBinned log_bin(const Psd& psd, double f_lo, double f_hi, double bins_per_deca
         sp[b] += psd.power[k];
         sf[b] += std::log10(f);
         top[b] = std::max(top[b], f);
+        bottom[b] = std::min(bottom[b], f);
         ++c[b];
         ++r.n_raw;
     }
@@ -90,6 +94,7 @@ LogBinned log_bin(const Psd& psd, double f_lo, double f_hi, double bins_per_deca
             r.x.push_back(sf[b] / c[b]);
             r.y.push_back(std::log10(sp[b] / c[b]));
             r.top.push_back(top[b]);
+            r.bottom.push_back(bottom[b]);
         }
     return r;
 }
@@ -153,6 +158,65 @@ SpectralSlope fit_spectral_slope_auto(const Psd& psd, const SlopeRangeParams& pa
     SpectralSlope s = fit_spectral_slope(psd, f_lo, f_hi, params.bins_per_decade);
     s.range_method = "automatic";
     return s;
+}
+
+LocalSlopes local_slopes(const Psd& psd, double f_lo_hz, double f_hi_hz, double bins_per_decade,
+                         std::size_t window_bins) {
+    const LogBinned b = log_bin(psd, f_lo_hz, f_hi_hz, bins_per_decade);
+    const std::size_t w = std::max<std::size_t>(window_bins, 3);
+    LocalSlopes out;
+    for (std::size_t i = 0; i + w <= b.x.size(); ++i) {
+        const LinearFit lf = fit_line(std::span(b.x).subspan(i, w), std::span(b.y).subspan(i, w));
+        out.frequency_hz.push_back(std::pow(10.0, 0.5 * (b.x[i] + b.x[i + w - 1])));
+        out.alpha.push_back(-lf.slope);
+        out.f_lo_hz.push_back(std::pow(10.0, b.x[i]));
+        out.f_hi_hz.push_back(std::pow(10.0, b.x[i + w - 1]));
+    }
+    return out;
+}
+
+SpectralSlope fit_spectral_slope_straight(const Psd& psd, const StraightRangeParams& params) {
+    const std::size_t nk = psd.frequency_hz.size();
+    if (nk < params.skip_low_bins + 4)
+        throw InputError("fit_spectral_slope_straight: spectrum too short");
+    if (!(params.f_top_hz > 0.0))
+        throw InputError("fit_spectral_slope_straight: the top of the range must be > 0 Hz");
+    const double f_lo = psd.frequency_hz[1 + params.skip_low_bins];
+    const double f_top = std::min(params.f_top_hz, psd.frequency_hz[nk - 1]);
+    if (!(f_lo < f_top))
+        throw InputError(
+            fmt::format("the lowest usable frequency {:.3g} Hz lies above the top "
+                        "of the fit range {:.3g} Hz: run longer",
+                        f_lo, f_top));
+    const LogBinned b = log_bin(psd, f_lo, f_top, params.bins_per_decade);
+    const std::size_t w = std::max<std::size_t>(params.window_bins, 3);
+    if (b.x.size() < w)
+        throw InputError(
+            fmt::format("only {} log-bins from {:.3g} to {:.3g} Hz (a window needs "
+                        "{}): run longer",
+                        b.x.size(), f_lo, f_top, w));
+    std::size_t first = b.x.size() - w;  // the range is log-bins [first, end)
+    while (first > 0) {
+        const std::size_t n = b.x.size() - first;
+        const double alpha =
+            -fit_line(std::span(b.x).subspan(first, n), std::span(b.y).subspan(first, n)).slope;
+        const double local =
+            -fit_line(std::span(b.x).subspan(first - 1, w), std::span(b.y).subspan(first - 1, w))
+                 .slope;
+        if (std::fabs(local - alpha) > params.tolerance) break;
+        --first;
+    }
+    SpectralSlope s =
+        fit_spectral_slope(psd, b.bottom[first], b.top.back(), params.bins_per_decade);
+    s.range_method = "straight";
+    return s;
+}
+
+void to_json(nlohmann::json& j, const LocalSlopes& s) {
+    j = nlohmann::json{{"frequency_hz", s.frequency_hz},
+                       {"alpha", s.alpha},
+                       {"f_lo_hz", s.f_lo_hz},
+                       {"f_hi_hz", s.f_hi_hz}};
 }
 
 void to_json(nlohmann::json& j, const Psd& p) {

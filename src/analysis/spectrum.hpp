@@ -70,6 +70,35 @@ SpectralSlope fit_spectral_slope(const Psd& psd, double f_lo_hz, double f_hi_hz,
 /// not excluded automatically: pass an explicit range if the spectrum has one.
 SpectralSlope fit_spectral_slope_auto(const Psd& psd, const SlopeRangeParams& params = {});
 
+/// Local slope of the log-binned spectrum (bins_per_decade per decade over [f_lo, f_hi]):
+/// the OLS slope over each run of window_bins consecutive log-bins, sliding by one bin.
+struct LocalSlopes {
+    std::vector<double> frequency_hz;      ///< geometric centre of each window
+    std::vector<double> alpha;             ///< -slope of log10 P against log10 f in the window
+    std::vector<double> f_lo_hz, f_hi_hz;  ///< the window's first and last bin (mean f)
+};
+
+LocalSlopes local_slopes(const Psd& psd, double f_lo_hz, double f_hi_hz,
+                         double bins_per_decade = 10.0, std::size_t window_bins = 5);
+
+struct StraightRangeParams {
+    double f_top_hz = 0.0;          ///< upper end of the fit (required, > 0)
+    std::size_t skip_low_bins = 3;  ///< nonzero-frequency bins never used at the low end
+    double bins_per_decade = 10.0;
+    std::size_t window_bins = 5;  ///< log-bins per local-slope window (half a decade)
+    /// The range grows down while the next window's local alpha is within this of the
+    /// alpha fitted over the range so far.
+    double tolerance = 0.15;
+};
+
+/// A fit only where the spectrum is straight: starting from the top window_bins log-bins
+/// below f_top, the range grows one log-bin at a time towards low frequencies while the
+/// local slope of the window that the new bin opens stays within `tolerance` of the fit
+/// over the range so far, and stops at the first bend (or at the lowest usable bin).
+/// range_method = "straight"; range_ok as for fit_spectral_slope (>= 1 decade).
+SpectralSlope fit_spectral_slope_straight(const Psd& psd, const StraightRangeParams& params);
+
+void to_json(nlohmann::json& j, const LocalSlopes& s);
 void to_json(nlohmann::json& j, const Psd& p);
 void to_json(nlohmann::json& j, const SpectralSlope& s);
 

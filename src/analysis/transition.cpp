@@ -49,6 +49,7 @@ Transition detect_transition(std::span<const std::int64_t> step, std::span<const
     if (n - first >= 8) {
         tr.has_plateau = true;
         tr.plateau_start_step = step[first];
+        tr.plateau_end_step = step[n - 1];
         tr.plateau_e_kin = series_statistics(e_kin.subspan(first));
         if (!e_rot.empty()) {
             tr.plateau_e_rot = series_statistics(e_rot.subspan(first));
@@ -71,6 +72,7 @@ void to_json(nlohmann::json& j, const Transition& t) {
                        {"peak_ratio_to_free_fall", t.peak_ratio_to_free_fall},
                        {"has_plateau", t.has_plateau},
                        {"plateau_start_step", t.plateau_start_step},
+                       {"plateau_end_step", t.plateau_end_step},
                        {"plateau_e_kin", t.plateau_e_kin},
                        {"plateau_e_rot", t.plateau_e_rot},
                        {"plateau_rot_over_kin", t.plateau_rot_over_kin}};

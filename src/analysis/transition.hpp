@@ -34,6 +34,7 @@ struct Transition {
     double peak_ratio_to_free_fall = 0.0;  ///< e_kin / E_ff at the peak
     bool has_plateau = false;
     std::int64_t plateau_start_step = 0;
+    std::int64_t plateau_end_step = 0;  ///< last sample of the plateau (the record's end)
     SeriesStatistics plateau_e_kin;
     SeriesStatistics plateau_e_rot;         ///< empty (n = 0) if e_rot not given
     SeriesStatistics plateau_rot_over_kin;  ///< e_rot / e_kin on the plateau

@@ -27,6 +27,8 @@ struct AnalyzeOptions {
 
 void print_headline(const nlohmann::json& j) {
     auto avail = [&](const char* k) { return j.contains(k) && j[k].value("available", false); };
+    if (avail("flow") && j["flow"].value("jammed", false))
+        std::printf("flow: %s\n", j["flow"].value("criterion", std::string()).c_str());
     if (avail("transition")) {
         const auto& t = j["transition"];
         std::printf(
@@ -40,11 +42,11 @@ void print_headline(const nlohmann::json& j) {
     if (avail("plugs")) {
         const auto& p = j["plugs"];
         std::printf(
-            "plugs: %.2f per sample; velocity %.4g m/s vs centre of mass %.4g m/s; %d merges, %d "
-            "splits\n",
+            "plugs: %.2f per sample; tracked velocity %.4g m/s, pattern %.4g m/s, centre of mass "
+            "%.4g m/s; %d merges, %d splits\n",
             p["count_per_sample"].value("mean", 0.0), p["velocity"].value("plug_m_s", 0.0),
-            p["velocity"].value("com_m_s", 0.0), p["events"].value("merges", 0),
-            p["events"].value("splits", 0));
+            p["velocity"]["pattern_m_s"].value("median", 0.0), p["velocity"].value("com_m_s", 0.0),
+            p["events"].value("merges", 0), p["events"].value("splits", 0));
     }
     if (avail("distances")) {
         const auto& f = j["distances"]["fit"];
@@ -69,9 +71,16 @@ void print_headline(const nlohmann::json& j) {
     }
     if (avail("time_spectrum")) {
         const auto& s = j["time_spectrum"]["slope"];
-        std::printf("time spectrum: alpha %.3g +- %.2g over %.3g-%.3g Hz (%.2g decades)\n",
-                    s.value("alpha", 0.0), s.value("alpha_error", 0.0), s.value("f_lo_hz", 0.0),
-                    s.value("f_hi_hz", 0.0), s.value("decades", 0.0));
+        if (s.value("available", false)) {
+            std::printf(
+                "time spectrum: alpha %.3g +- %.2g over %.3g-%.3g Hz (%.2g decades, straight, "
+                "below the grain passage %.3g Hz)\n",
+                s.value("alpha", 0.0), s.value("alpha_error", 0.0), s.value("f_lo_hz", 0.0),
+                s.value("f_hi_hz", 0.0), s.value("decades", 0.0),
+                j["time_spectrum"].value("grain_passage_hz", 0.0));
+        } else {
+            std::printf("time spectrum: no slope: %s\n", s.value("reason", std::string()).c_str());
+        }
     }
     if (avail("velocity_profile")) {
         const auto& v = j["velocity_profile"];

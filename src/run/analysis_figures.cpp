@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "render/analysis_plots.hpp"
+#include "render/spectrum_slope_plot.hpp"
 #include "run/run_files.hpp"
 
 namespace granpipe {
@@ -216,6 +217,26 @@ std::vector<fs::path> make_analysis_figures(const fs::path& run_dir, const json&
         attempt("time_spectrum", [&](const fs::path& p) {
             draw_time_spectrum_figure(a["time_spectrum"]["psd"], a["time_spectrum"]["slope"],
                                       "Grains in a fixed window: spectrum in time", p);
+        });
+    }
+    if (available(a, "time_spectrum") && a["time_spectrum"].contains("local_slope")) {
+        attempt("time_spectrum_slope", [&](const fs::path& p) {
+            const json& t = a["time_spectrum"];
+            render::SpectrumSlopeFigure fig;
+            fig.frequency_hz = numbers(t["local_slope"], "frequency_hz");
+            fig.alpha = numbers(t["local_slope"], "alpha");
+            fig.grain_passage_hz = t.value("grain_passage_hz", 0.0);
+            fig.f_top_hz = t.value("f_top_hz", 0.0);
+            const json& s = t["slope"];
+            if (s.value("available", false)) {
+                fig.fit_alpha = s.value("alpha", 0.0);
+                fig.fit_alpha_error = s.value("alpha_error", 0.0);
+                fig.fit_f_lo_hz = s.value("f_lo_hz", 0.0);
+                fig.fit_f_hi_hz = s.value("f_hi_hz", 0.0);
+            } else {
+                fig.note = "no fit: " + s.value("reason", std::string()).substr(0, 80);
+            }
+            render::render_spectrum_slope(fig, p);
         });
     }
     if (available(a, "spatial_spectrum"))

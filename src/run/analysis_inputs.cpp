@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "analysis/jam.hpp"
 #include "core/error.hpp"
+#include "io/csv_state.hpp"
 #include "io/csv_table.hpp"
 #include "run/run_files.hpp"
 #include "run/samplers.hpp"
@@ -29,6 +31,7 @@ ProfileSeries read_profile(const RunData& run) {
     const fs::path file = run.directory / run_files::kProfile;
     const NumericTable t = read_numeric_csv(file);
     const std::size_t cs = column(t, "step", file), ct = column(t, "time", file);
+    require_well_formed(t, file, cs);
     std::vector<std::size_t> cv, cn;
     for (int b = 0; b < Samplers::kProfileBins; ++b) {
         cv.push_back(column(t, fmt::format("vx_{}", b), file));
@@ -56,6 +59,7 @@ WindowSeries read_windows(const RunData& run) {
     const fs::path file = run.directory / run_files::kWindows;
     const NumericTable t = read_numeric_csv(file);
     const std::size_t cs = column(t, "step", file), ct = column(t, "time", file);
+    require_well_formed(t, file, cs);
     WindowSeries w;
     std::vector<std::size_t> cc;
     for (int k = 0; k < Samplers::kWindows; ++k)
@@ -70,11 +74,29 @@ WindowSeries read_windows(const RunData& run) {
     return w;
 }
 
-analysis::DensityField density_field_from(const DensitySeries& d, std::int64_t first_step) {
+RestingStates read_resting_fractions(const RunData& run, std::int64_t final_step,
+                                     double rest_speed_m_s) {
+    RestingStates r;
+    auto add = [&](std::int64_t step, const fs::path& file) {
+        std::vector<double> vx;
+        for (const auto& rec : read_state_csv(file))
+            if (!rec.fixed) vx.push_back(rec.vx);
+        r.step.push_back(step);
+        r.fraction.push_back(analysis::resting_fraction(vx, rest_speed_m_s));
+    };
+    for (const SnapshotFile& s : list_snapshots(run))
+        if (s.step < final_step) add(s.step, s.path);
+    const fs::path final_csv = run.directory / run_files::kFinal;
+    if (fs::exists(final_csv)) add(final_step, final_csv);
+    return r;
+}
+
+analysis::DensityField density_field_from(const DensitySeries& d, std::int64_t first_step,
+                                          std::int64_t last_step) {
     analysis::DensityField f;
     f.bin_width_m = d.bin_width_m;
     for (std::size_t i = 0; i < d.step.size(); ++i) {
-        if (d.step[i] < first_step) continue;
+        if (d.step[i] < first_step || d.step[i] > last_step) continue;
         f.step.push_back(d.step[i]);
         f.time_s.push_back(d.time_s[i]);
         f.x_com_m.push_back(d.x_com_m[i]);

@@ -1,9 +1,10 @@
 // Reading the samplers' files that `granpipe plot` does not need (profile.csv,
-// windows.csv; samplers.cpp writes them), and the density field as the analysis library
-// wants it.
+// windows.csv; samplers.cpp writes them), the grains at rest in the snapshots and the
+// final state, and the density field as the analysis library wants it.
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "analysis/density_field.hpp"
@@ -33,7 +34,18 @@ struct WindowSeries {
 ProfileSeries read_profile(const RunData& run);
 WindowSeries read_windows(const RunData& run);
 
-/// The density series restricted to samples with step >= first_step.
-analysis::DensityField density_field_from(const DensitySeries& d, std::int64_t first_step);
+/// The fraction of grains at rest (|v_x| < rest speed) in each snapshot before final_step
+/// and in final.csv (taken at final_step), in step order; empty without either.
+struct RestingStates {
+    std::vector<std::int64_t> step;
+    std::vector<double> fraction;
+};
+RestingStates read_resting_fractions(const RunData& run, std::int64_t final_step,
+                                     double rest_speed_m_s);
+
+/// The density series restricted to samples with first_step <= step <= last_step.
+analysis::DensityField density_field_from(
+    const DensitySeries& d, std::int64_t first_step,
+    std::int64_t last_step = std::numeric_limits<std::int64_t>::max());
 
 }  // namespace granpipe

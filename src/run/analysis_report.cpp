@@ -5,9 +5,12 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <limits>
 #include <numbers>
+#include <optional>
 
 #include "analysis/autocorrelation.hpp"
+#include "analysis/jam.hpp"
 #include "analysis/log_histogram.hpp"
 #include "analysis/pattern_velocity.hpp"
 #include "analysis/plug_tracking.hpp"
@@ -55,10 +58,63 @@ json summary_of(std::span<const double> x) {
                 {"max", *std::max_element(x.begin(), x.end())}};
 }
 
+/// The steps whose samples describe the plug regime: from the kinetic-energy peak (or the
+/// later half of the record) to the last state seen flowing (all of the record unless the
+/// run jammed; -1 if it never flowed).
 struct Regime {
     std::int64_t start_step = 0;
+    std::int64_t end_step = std::numeric_limits<std::int64_t>::max();
     std::string criterion;
 };
+
+bool in_regime(std::int64_t step, const Regime& r) {
+    return step >= r.start_step && step <= r.end_step;
+}
+
+/// The energy record up to and including end_step.
+EnergySeries energies_until(const EnergySeries& e, std::int64_t end_step) {
+    EnergySeries out;
+    for (std::size_t i = 0; i < e.step.size() && e.step[i] <= end_step; ++i) {
+        out.step.push_back(e.step[i]);
+        out.time_s.push_back(e.time_s[i]);
+        out.e_kin.push_back(e.e_kin[i]);
+        out.e_rot.push_back(e.e_rot[i]);
+        out.e_axial.push_back(e.e_axial[i]);
+        out.e_transverse.push_back(e.e_transverse[i]);
+    }
+    return out;
+}
+
+/// Whether the run jammed, from the grains at rest in its snapshots and final state; a
+/// jammed run's regime ends at the last state seen flowing.
+json flow_section(const RestingStates& resting, double rest_speed_m_s, Regime& regime) {
+    if (resting.step.empty())
+        return unavailable("no snapshots and no final.csv: grains at rest cannot be counted");
+    const ga::JamDetection jam = ga::detect_jam(resting.step, resting.fraction);
+    json j = jam;
+    j["available"] = true;
+    j["rest_speed_m_s"] = rest_speed_m_s;
+    if (jam.jammed) {
+        regime.end_step = jam.flowing_until_step;
+        j["criterion"] = jam.flowing_until_step >= 0
+                             ? fmt::format(
+                                   "jammed: from step {} on, at least {:.0f} % of the grains move "
+                                   "slower than {:.3g} m/s; flow statistics use the samples up to "
+                                   "step {}, the last state seen flowing",
+                                   jam.jammed_from_step, 100.0 * jam.jammed_fraction,
+                                   rest_speed_m_s, jam.flowing_until_step)
+                             : fmt::format(
+                                   "jammed: in every state at least {:.0f} % of the grains move "
+                                   "slower than {:.3g} m/s; no flow to measure",
+                                   100.0 * jam.jammed_fraction, rest_speed_m_s);
+    } else {
+        j["criterion"] = fmt::format(
+            "flowing: in the last state fewer than {:.0f} % of the grains move slower than "
+            "{:.3g} m/s",
+            100.0 * jam.jammed_fraction, rest_speed_m_s);
+    }
+    return j;
+}
 
 // ---- 1. transition ----------------------------------------------------------------
 
@@ -345,12 +401,28 @@ json spatial_section(const ga::DensityField& f, const Decorrelation& dec) {
 
 // ---- 5. spectrum in time -----------------------------------------------------------
 
-json time_spectrum_section(const RunData& run, std::int64_t first_step) {
-    const WindowSeries w = read_windows(run);
+/// 4/3 against the straight fit, if the fit spans the decade a slope needs.
+json four_thirds_test(const ga::SpectralSlope& s) {
+    if (!s.range_ok) {
+        return json{{"tested", false},
+                    {"reason", fmt::format("the straight range {:.3g}-{:.3g} Hz spans {:.2f} "
+                                           "decades, less than one: run longer",
+                                           s.f_lo_hz, s.f_hi_hz, s.decades)}};
+    }
+    const double z = s.alpha_error > 0 ? (s.alpha - 4.0 / 3.0) / s.alpha_error : 0.0;
+    return json{{"tested", true},
+                {"alpha_reference", 4.0 / 3.0},
+                {"z", z},
+                {"consistent_2sigma", std::fabs(z) < 2.0},
+                {"note", "alpha_error is the OLS error of the log-binned fit (optimistic)"}};
+}
+
+json time_spectrum_section(const RunData& run, const WindowSeries& w, const Regime& regime,
+                           double com_velocity_m_s, const AnalysisOptions& o) {
     std::vector<std::vector<double>> counts(w.count.size());
     std::vector<double> t;
     for (std::size_t i = 0; i < w.step.size(); ++i) {
-        if (w.step[i] < first_step) continue;
+        if (!in_regime(w.step[i], regime)) continue;
         t.push_back(w.time_s[i]);
         for (std::size_t k = 0; k < w.count.size(); ++k) counts[k].push_back(w.count[k][i]);
     }
@@ -369,34 +441,51 @@ json time_spectrum_section(const RunData& run, std::int64_t first_step) {
         }
     }
     for (double& v : avg.power) v /= static_cast<double>(counts.size());
-    const ga::SpectralSlope s = ga::fit_spectral_slope_auto(avg);
     json j;
     j["window_length_m"] = w.window_length_m;
     j["windows"] = counts.size();
     j["samples"] = t.size();
     j["dt_s"] = dt;
-    j["first_step"] = first_step;
+    j["first_step"] = regime.start_step;
     j["psd"] = avg;
-    j["slope"] = s;
-    const double z = s.alpha_error > 0 ? (s.alpha - 4.0 / 3.0) / s.alpha_error : 0.0;
-    j["vs_four_thirds"] =
-        json{{"alpha_reference", 4.0 / 3.0},
-             {"z", z},
-             {"consistent_2sigma", std::fabs(z) < 2.0},
-             {"note", "alpha_error is the OLS error of the log-binned fit (optimistic)"}};
+    const ga::SlopeRangeParams lp;
+    j["local_slope"] =
+        ga::local_slopes(avg, avg.frequency_hz.at(1 + lp.skip_low_bins), avg.frequency_hz.back(),
+                         lp.bins_per_decade, lp.window_bins);
+    // Grains of diameter 2<r> passing the window at the flow velocity put a bump into the
+    // spectrum around v / 2<r> (60 Hz in the default run), starting near half of it.
+    const double passage_hz =
+        std::fabs(com_velocity_m_s) / (2.0 * grain_radius_moments(run).mean_m);
+    j["com_velocity_m_s"] = com_velocity_m_s;
+    j["grain_passage_hz"] = passage_hz;
+    ga::StraightRangeParams sp;
+    sp.f_top_hz = passage_hz / o.passage_margin;
+    j["f_top_hz"] = sp.f_top_hz;
+    std::optional<ga::SpectralSlope> slope;
+    j["slope"] = section([&] {
+        if (!std::isfinite(passage_hz) || !(passage_hz > 0.0))
+            throw InputError("no flow velocity, no grain passage frequency to fit below");
+        slope = ga::fit_spectral_slope_straight(avg, sp);
+        json s = *slope;
+        s["criterion"] = fmt::format(
+            "straight part below f_top = grain passage / {} (v / 2<r> = {:.3g} Hz): grown down "
+            "from f_top while each half-decade window's local alpha stays within {} of the fit",
+            o.passage_margin, passage_hz, sp.tolerance);
+        return s;
+    });
+    if (slope) j["vs_four_thirds"] = four_thirds_test(*slope);
     return j;
 }
 
 // ---- 6. velocity profile -----------------------------------------------------------
 
-json profile_section(const RunData& run, std::int64_t first_step) {
-    const ProfileSeries p = read_profile(run);
+json profile_section(const ProfileSeries& p, const Regime& regime) {
     const std::size_t nb = p.vx_m_s.empty() ? 0 : p.vx_m_s.front().size();
     const double h = (p.y_hi_m - p.y_lo_m) / static_cast<double>(std::max<std::size_t>(nb, 1));
     std::vector<double> y, v;
     std::size_t samples = 0;
     for (std::size_t s = 0; s < p.step.size(); ++s) {
-        if (p.step[s] < first_step) continue;
+        if (!in_regime(p.step[s], regime)) continue;
         ++samples;
         for (std::size_t b = 0; b < nb; ++b) {
             if (p.count[s][b] <= 0) continue;
@@ -410,7 +499,7 @@ json profile_section(const RunData& run, std::int64_t first_step) {
     vp.n_bins = nb;
     json j = ga::velocity_profile(y, v, vp);
     j["samples"] = samples;
-    j["first_step"] = first_step;
+    j["first_step"] = regime.start_step;
     j["method"] =
         "per-sample bin means of profile.csv pooled; error bars from their scatter over samples";
     return j;
@@ -425,14 +514,24 @@ json unavailable(const std::string& reason) {
 json analyze_run_directory(const fs::path& dir, const AnalysisOptions& o) {
     const RunData run = open_run(dir);
     const Config& c = run.config;
+    // Every input is read first: a file that is unreadable or malformed is an input error
+    // naming it; a run too short for a section only leaves that section without data.
+    const EnergySeries e = read_energies(run);
+    const DensitySeries d = read_density(run);
+    const WindowSeries windows = read_windows(run);
+    const ProfileSeries profile = read_profile(run);
+    const std::int64_t final_step = e.step.empty() ? 0 : e.step.back();
+    const double rest_speed =
+        ga::rest_speed_m_s(c.integration.gravity_m_s2, grain_radius_moments(run).mean_m);
+    const RestingStates resting = read_resting_fractions(run, final_step, rest_speed);
+
     json out;
     out["granpipe_version"] = GRANPIPE_VERSION;
-    const EnergySeries e = read_energies(run);
     out["run"] =
         json{{"directory", dir.string()},
              {"scenario", c.scenario.name},
              {"seed", c.scenario.seed},
-             {"steps", e.step.empty() ? 0 : e.step.back()},
+             {"steps", final_step},
              {"dt_s", c.integration.dt_s},
              {"grains", c.grains.count},
              {"grain_radius_m", c.grains.radius_m},
@@ -457,37 +556,40 @@ json analyze_run_directory(const fs::path& dir, const AnalysisOptions& o) {
              {"decorrelation_level", o.decorrelation_level}};
 
     Regime regime;
-    regime.start_step = e.step.empty() ? 0 : e.step.back() / 2;
+    out["flow"] = flow_section(resting, rest_speed, regime);
+    const EnergySeries flowing = energies_until(e, regime.end_step);
+    regime.start_step = flowing.step.empty() ? 0 : flowing.step.back() / 2;
     regime.criterion = "no transition detected: the later half of the run";
-    out["transition"] = section([&] { return transition_section(run, e, regime); });
-    out["regime"] = json{{"start_step", regime.start_step}, {"criterion", regime.criterion}};
+    out["transition"] = section([&] { return transition_section(run, flowing, regime); });
+    if (regime.end_step < final_step)
+        regime.criterion += fmt::format(", up to step {} (the run jammed)", regime.end_step);
+    out["regime"] = json{{"start_step", regime.start_step},
+                         {"end_step", std::min(regime.end_step, final_step)},
+                         {"criterion", regime.criterion}};
 
-    DensitySeries d;
-    ga::DensityField f;
-    Decorrelation dec;
-    bool have_density = false;
-    std::string density_problem;
-    try {
-        d = read_density(run);
-        f = density_field_from(d, regime.start_step);
-        dec = density_decorrelation(f, o.decorrelation_level);
-        have_density = f.n_samples() >= 2;
-        if (!have_density)
-            density_problem =
-                fmt::format("{} density samples after step {}", f.n_samples(), regime.start_step);
-    } catch (const std::exception& ex) {
-        density_problem = ex.what();
-    }
-    if (have_density) {
-        out["plugs"] = section([&] { return plugs_section(run, d, f, o); });
-        out["distances"] = section([&] { return distances_section(run, f, dec, o); });
-        out["spatial_spectrum"] = section([&] { return spatial_section(f, dec); });
+    const ga::DensityField f = density_field_from(d, regime.start_step, regime.end_step);
+    const std::string no_flow =
+        regime.end_step < 0 ? out["flow"]["criterion"].get<std::string>() : std::string();
+    auto flow_statistic = [&](auto&& fn) {
+        return no_flow.empty() ? section(fn) : unavailable(no_flow);
+    };
+    if (f.n_samples() >= 2 || !no_flow.empty()) {
+        const Decorrelation dec = density_decorrelation(f, o.decorrelation_level);
+        out["plugs"] = flow_statistic([&] { return plugs_section(run, d, f, o); });
+        out["distances"] = flow_statistic([&] { return distances_section(run, f, dec, o); });
+        out["spatial_spectrum"] = flow_statistic([&] { return spatial_section(f, dec); });
     } else {
-        for (const char* k : {"plugs", "distances", "spatial_spectrum"})
-            out[k] = unavailable(density_problem);
+        const std::string why =
+            fmt::format("{} density samples in the regime (steps {}-{})", f.n_samples(),
+                        regime.start_step, std::min(regime.end_step, final_step));
+        for (const char* k : {"plugs", "distances", "spatial_spectrum"}) out[k] = unavailable(why);
     }
-    out["time_spectrum"] = section([&] { return time_spectrum_section(run, regime.start_step); });
-    out["velocity_profile"] = section([&] { return profile_section(run, regime.start_step); });
+    const double com_velocity = f.n_samples() >= 2
+                                    ? ga::com_velocity(f.time_s, f.x_com_m, f.pipe_length_m())
+                                    : std::numeric_limits<double>::quiet_NaN();
+    out["time_spectrum"] = flow_statistic(
+        [&] { return time_spectrum_section(run, windows, regime, com_velocity, o); });
+    out["velocity_profile"] = flow_statistic([&] { return profile_section(profile, regime); });
     return out;
 }
 

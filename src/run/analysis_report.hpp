@@ -24,6 +24,9 @@ struct AnalysisOptions {
     /// scan_bootstrap bootstrap replicates.
     std::vector<double> scan_dense_fractions{0.9, 0.925, 0.95, 0.975};
     std::size_t scan_bootstrap = 200;
+    /// The spectral slope is fitted below the grain passage frequency v / 2<r> divided by
+    /// this: the bump the passing grains make starts near half of it.
+    double passage_margin = 2.5;
     /// Bootstrap replicates of the power-law goodness of fit (CSN 4.1).
     std::size_t n_bootstrap = 1000;
     std::uint64_t bootstrap_seed = 20090661;

@@ -43,6 +43,19 @@ double mass_from_final(const RunData& run) {
 
 }  // namespace
 
+void require_well_formed(const NumericTable& t, const fs::path& file, std::size_t step_column) {
+    for (std::size_t r = 0; r < t.rows.size(); ++r) {
+        const std::size_t line = r + 2;
+        for (std::size_t c = 0; c < t.rows[r].size(); ++c)
+            if (!std::isfinite(t.rows[r][c]))
+                throw InputError(fmt::format("{}:{}: column '{}': {} is not a finite number",
+                                             file.string(), line, t.header[c], t.rows[r][c]));
+        if (r > 0 && !(t.rows[r][step_column] > t.rows[r - 1][step_column]))
+            throw InputError(fmt::format("{}:{}: step {} does not follow step {}", file.string(),
+                                         line, t.rows[r][step_column], t.rows[r - 1][step_column]));
+    }
+}
+
 RunData open_run(const fs::path& dir) {
     const fs::path config = dir / run_files::kConfig;
     if (!fs::is_directory(dir)) {
@@ -70,9 +83,11 @@ RunData open_run(const fs::path& dir) {
 EnergySeries read_energies(const RunData& run) {
     const fs::path file = run.directory / run_files::kEnergies;
     const NumericTable t = read_numeric_csv(file);
-    const std::size_t cs = column(t, "step", file), ct = column(t, "time", file),
-                      ck = column(t, "e_kin", file), cr = column(t, "e_rot", file),
-                      ca = column(t, "e_kin_axial", file), cy = column(t, "e_kin_transverse", file);
+    const std::size_t cs = column(t, "step", file);
+    require_well_formed(t, file, cs);
+    const std::size_t ct = column(t, "time", file), ck = column(t, "e_kin", file),
+                      cr = column(t, "e_rot", file), ca = column(t, "e_kin_axial", file),
+                      cy = column(t, "e_kin_transverse", file);
     EnergySeries e;
     for (const auto& row : t.rows) {
         e.step.push_back(static_cast<std::int64_t>(std::llround(row[cs])));
@@ -88,8 +103,10 @@ EnergySeries read_energies(const RunData& run) {
 DensitySeries read_density(const RunData& run) {
     const fs::path file = run.directory / run_files::kDensity;
     const NumericTable t = read_numeric_csv(file);
-    const std::size_t cs = column(t, "step", file), ct = column(t, "time", file),
-                      cx = column(t, "x_com", file), first = column(t, "phi_0", file);
+    const std::size_t cs = column(t, "step", file);
+    require_well_formed(t, file, cs);
+    const std::size_t ct = column(t, "time", file), cx = column(t, "x_com", file),
+                      first = column(t, "phi_0", file);
     DensitySeries d;
     const std::size_t bins = t.header.size() - first;
     d.bin_width_m = run.config.pipe.length_m / static_cast<double>(bins);

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "io/csv_table.hpp"
 #include "io/particle_table.hpp"
 #include "observe/density_series.hpp"
 #include "scenario/config.hpp"
@@ -33,6 +34,12 @@ struct RadiusMoments {
     double mean_m = 0.0;
     double mean_square_m2 = 0.0;
 };
+
+/// A table of a run is well formed if every value is finite and its step column rises
+/// strictly; throws InputError naming the file and line otherwise (line 1 is the header:
+/// the samplers write no comment or blank lines).
+void require_well_formed(const NumericTable& table, const std::filesystem::path& file,
+                         std::size_t step_column);
 
 /// Throws InputError naming the file when the directory is not a run directory.
 RunData open_run(const std::filesystem::path& dir);

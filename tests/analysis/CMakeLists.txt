@@ -1,4 +1,4 @@
 # Unit tests of the analysis layer (synthetic data with known answers).
-foreach(t power_law spectrum plugs pattern_velocity energy_history divergence ensemble)
+foreach(t power_law spectrum plugs pattern_velocity jam energy_history divergence ensemble)
   granpipe_test(test_analysis_${t} SOURCES test_${t}.cpp LIBS granpipe_analysis LABELS unit)
 endforeach()

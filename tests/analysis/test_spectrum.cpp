@@ -1,8 +1,10 @@
 // Welch periodogram, spectral slope and spatial-peak test on synthetic signals.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
+#include <cstdio>
 #include <numbers>
 #include <vector>
 
@@ -30,6 +32,23 @@ std::vector<double> coloured(std::size_t n, double alpha, std::uint64_t seed) {
     spec[0] = 0.0;
     for (std::size_t k = 1; k < spec.size(); ++k)
         spec[k] *= std::pow(static_cast<double>(k), -0.5 * alpha);
+    return ga::inverse_real_fft(spec, n);
+}
+
+/// A series whose spectrum is shaped like the pipe's: flat below f_c = 0.3 Hz, f^(-4/3)
+/// above it, a bump at 60 Hz (the grain passage) and f^(-2) beyond 100 Hz. dt = 1 ms.
+std::vector<double> pipe_like(std::size_t n, std::uint64_t seed) {
+    constexpr double dt = 1e-3;
+    auto spec = ga::real_fft(white(n, seed));
+    spec[0] = 0.0;
+    auto shape = [](double f) {
+        const double base = std::pow(1.0 + (f / 0.3) * (f / 0.3), -2.0 / 3.0) *
+                            std::pow(1.0 + (f / 100.0) * (f / 100.0), -1.0 / 3.0);
+        const double at_bump = std::pow(60.0 / 0.3, -4.0 / 3.0);
+        return base + 3.0 * at_bump * std::exp(-0.5 * std::pow((f - 60.0) / 12.0, 2.0));
+    };
+    for (std::size_t k = 1; k < spec.size(); ++k)
+        spec[k] *= std::sqrt(shape(static_cast<double>(k) / (static_cast<double>(n) * dt)));
     return ga::inverse_real_fft(spec, n);
 }
 
@@ -74,6 +93,40 @@ TEST(Welch, AutomaticRangeStopsAtHighFrequencyFloor) {
     EXPECT_LT(s.f_hi_hz, 0.2);  // Nyquist 0.5 Hz; the floor dominates above ~0.06 Hz
     EXPECT_TRUE(s.range_ok);
     EXPECT_NEAR(s.alpha, 2.0, 0.15) << "f_hi " << s.f_hi_hz << " f_lo " << s.f_lo_hz;
+}
+
+TEST(Welch, StraightRangeBelowTheBumpRecoversFourThirds) {
+    const auto p = ga::welch_psd(pipe_like(1 << 20, 25), 1e-3, {1 << 15});
+    // Local slopes: about 4/3 from 2 to 20 Hz, falling to ~0 and below across the bump.
+    const ga::LocalSlopes ls = ga::local_slopes(p, 0.1, 400.0);
+    ASSERT_GT(ls.alpha.size(), 20u);
+    double min_bump = 10.0;
+    for (std::size_t i = 0; i < ls.alpha.size(); ++i) {
+        if (ls.frequency_hz[i] > 3.0 && ls.frequency_hz[i] < 15.0) {
+            EXPECT_NEAR(ls.alpha[i], 4.0 / 3.0, 0.15) << ls.frequency_hz[i];
+        }
+        if (ls.frequency_hz[i] > 40.0 && ls.frequency_hz[i] < 70.0)
+            min_bump = std::min(min_bump, ls.alpha[i]);
+    }
+    EXPECT_LT(min_bump, 0.5);
+    // The straight fit below f_top = 24 Hz: one decade or more, 4/3, not into the bend.
+    ga::StraightRangeParams sp;
+    sp.f_top_hz = 24.0;
+    const ga::SpectralSlope s = ga::fit_spectral_slope_straight(p, sp);
+    std::printf("straight range %.3g-%.3g Hz: alpha %.3f +- %.3f\n", s.f_lo_hz, s.f_hi_hz, s.alpha,
+                s.alpha_error);
+    EXPECT_EQ(s.range_method, "straight");
+    EXPECT_TRUE(s.range_ok);
+    EXPECT_LE(s.f_hi_hz, 24.0);
+    EXPECT_GT(s.f_lo_hz, 0.5);  // the spectrum bends below ~1 Hz
+    EXPECT_LT(s.f_lo_hz, 2.4);
+    EXPECT_NEAR(s.alpha, 4.0 / 3.0, 0.06);
+    // The automatic range runs one straight line through the bump and beyond.
+    const ga::SpectralSlope whole = ga::fit_spectral_slope_auto(p);
+    EXPECT_GT(whole.f_hi_hz, 100.0);
+    // Too short a record for any window below f_top: an input error.
+    sp.f_top_hz = 0.05;
+    EXPECT_THROW(ga::fit_spectral_slope_straight(p, sp), granpipe::InputError);
 }
 
 TEST(Welch, TooShortSeriesThrows) {

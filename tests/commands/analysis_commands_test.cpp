@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <string>
@@ -38,6 +39,18 @@ int granpipe(const std::string& args, const fs::path& out = {}) {
     cmd += out.empty() ? " > /dev/null 2>&1" : fmt::format(" > '{}' 2>/dev/null", out.string());
     const int status = std::system(cmd.c_str());
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+/// Runs `granpipe ARGS` with stderr into `err`; returns the exit status.
+int granpipe_stderr(const std::string& args, const fs::path& err) {
+    const std::string cmd = fmt::format("{} {} > /dev/null 2> '{}'", bin(), args, err.string());
+    const int status = std::system(cmd.c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string read_text(const fs::path& p) {
+    std::ifstream in(p);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 json read_json(const fs::path& p) {
@@ -80,8 +93,8 @@ TEST(AnalyzeCommand, RunWritesAnalysisWithEverySection) {
     EXPECT_TRUE(j["distances"]["fit"].contains("available"));  // fitted or says why not
     const json& ts = j["time_spectrum"];
     ASSERT_TRUE(ts["available"].get<bool>());
-    EXPECT_GT(ts["slope"]["alpha"].get<double>(), 0.0);
-    EXPECT_GT(ts["slope"]["f_hi_hz"].get<double>(), ts["slope"]["f_lo_hz"].get<double>());
+    EXPECT_FALSE(ts["psd"]["power"].empty());
+    EXPECT_TRUE(ts["slope"].contains("available"));  // fitted, or says why not
     ASSERT_TRUE(j["velocity_profile"]["available"].get<bool>());
     EXPECT_GT(j["velocity_profile"]["constant_m_s"].get<double>(), 0.0);
     ASSERT_TRUE(j["spatial_spectrum"]["available"].get<bool>());
@@ -112,6 +125,90 @@ TEST(AnalyzeCommand, MissingDataIsReportedInsteadOfFailing) {
     EXPECT_FALSE(why["available"].get<bool>());
     EXPECT_FALSE(why["reason"].get<std::string>().empty());
     EXPECT_EQ(granpipe("analyze /nonexistent/run/dir"), 2);
+}
+
+TEST(AnalyzeCommand, PlugsByDensePackingAndBandVelocity) {
+    ASSERT_EQ(
+        granpipe(fmt::format("analyze '{}' --no-figures --bootstrap 50", short_run().string())), 0);
+    const json j = read_json(short_run() / "analysis.json");
+    // The plug threshold comes from the dense packing of two touching lanes (0.725), not
+    // from the mean area fraction (0.653): the homogeneous initial lattice has no plug.
+    EXPECT_NEAR(j["options"]["dense_packing_phi"].get<double>(), 0.725, 1e-3);
+    EXPECT_NEAR(j["options"]["plug_threshold"].get<double>(), 0.95 * 0.725, 1e-3);
+    EXPECT_EQ(j["plugs"]["first_sample"]["step"].get<int>(), 0);
+    EXPECT_NEAR(j["plugs"]["first_sample"]["mean_phi"].get<double>(), 0.653, 1e-3);
+    EXPECT_EQ(j["plugs"]["first_sample"]["plugs"].get<int>(), 0);
+    // Claim 6 under four criteria, each with its verdict or why there is none.
+    const json& scan = j["distances"]["threshold_scan"]["rows"];
+    ASSERT_EQ(scan.size(), 4u);
+    for (const json& row : scan) {
+        EXPECT_TRUE(row.contains(row["available"].get<bool>() ? "verdict" : "reason"));
+        EXPECT_GT(row["threshold"].get<double>(), 0.65);
+    }
+    // The bands' velocity is resolved between the 0 and 2 m/s of whole bins per sample.
+    const double v = j["plugs"]["velocity"]["pattern_m_s"]["median"].get<double>();
+    EXPECT_GT(v, 1.2);
+    EXPECT_LT(v, 2.5);
+    EXPECT_GT(std::fabs(v - 2.0), 1e-6);
+    EXPECT_FALSE(j["flow"]["jammed"].get<bool>());
+    EXPECT_EQ(j["regime"]["end_step"].get<int>(), 60000);
+    // 0.35 s of plug regime cannot resolve a decade below the grain passage frequency.
+    const json& ts = j["time_spectrum"];
+    EXPECT_NEAR(ts["grain_passage_hz"].get<double>(), 60.0, 10.0);
+    EXPECT_FALSE(ts["slope"]["available"].get<bool>());
+    EXPECT_NE(ts["slope"]["reason"].get<std::string>().find("run longer"), std::string::npos);
+    EXPECT_FALSE(ts["local_slope"]["alpha"].empty());
+}
+
+TEST(AnalyzeCommand, JammedGaussianSeedReportsOnlyItsFlowingPart) {
+    // poschel1992-gauss seed 1 clogs: from 160,000 steps on most grains are at rest (79 % at
+    // 200,000). Its flow statistics must come from the flowing part only.
+    const fs::path d = scratch("jam") / "r";
+    ASSERT_EQ(granpipe(fmt::format("run poschel1992-gauss --seed 1 --out '{}' -q --no-figures "
+                                   "--no-analysis",
+                                   d.string())),
+              0);
+    ASSERT_EQ(granpipe(fmt::format("analyze '{}' --no-figures --bootstrap 20", d.string())), 0);
+    const json j = read_json(d / "analysis.json");
+    const json& flow = j["flow"];
+    EXPECT_TRUE(flow["jammed"].get<bool>());
+    EXPECT_EQ(flow["jammed_from_step"].get<int>(), 160000);
+    EXPECT_EQ(flow["flowing_until_step"].get<int>(), 140000);
+    EXPECT_NEAR(flow["resting_fraction"].back().get<double>(), 0.79, 0.02);
+    EXPECT_EQ(j["regime"]["end_step"].get<int>(), 140000);
+    EXPECT_EQ(j["transition"]["plateau_end_step"].get<int>(), 140000);
+    // While it flowed, plugs moved down the pipe (+x), not at -1.17 m/s.
+    EXPECT_GT(j["plugs"]["velocity"]["plug_m_s"].get<double>(), 0.0);
+    EXPECT_GT(j["plugs"]["velocity"]["pattern_m_s"]["median"].get<double>(), 0.0);
+    EXPECT_LE(j["plugs"]["tracking"]["tracks"].back()["last_time_s"].get<double>(), 1.4 + 1e-9);
+}
+
+TEST(AnalyzeCommand, UnreadableInputsExitTwoNamingFileAndLine) {
+    const fs::path d = scratch("bad") / "r";
+    fs::copy(short_run(), d, fs::copy_options::recursive);
+    const std::string before = read_text(d / "analysis.json");
+    auto corrupt = [&](const char* file, int line, const std::string& text) {
+        const fs::path p = d / file;
+        std::ifstream in(p);
+        std::string all, row;
+        for (int n = 1; std::getline(in, row); ++n) all += (n == line ? text : row) + "\n";
+        in.close();
+        std::ofstream(p) << all;
+    };
+    const fs::path err = d.parent_path() / "err.txt";
+    const fs::path saved = d.parent_path() / "density.csv";
+    fs::copy_file(d / "density.csv", saved);
+    corrupt("density.csv", 5, "4000,0.04,not-a-number");
+    EXPECT_EQ(granpipe_stderr(fmt::format("analyze '{}' --no-figures", d.string()), err), 2);
+    EXPECT_NE(read_text(err).find("density.csv:5"), std::string::npos) << read_text(err);
+    fs::copy_file(saved, d / "density.csv", fs::copy_options::overwrite_existing);
+    corrupt("windows.csv", 7, "60,0.0006,nan,3,4,4");
+    EXPECT_EQ(granpipe_stderr(fmt::format("analyze '{}' --no-figures", d.string()), err), 2);
+    EXPECT_NE(read_text(err).find("windows.csv:7"), std::string::npos) << read_text(err);
+    fs::remove(d / "windows.csv");
+    EXPECT_EQ(granpipe_stderr(fmt::format("analyze '{}' --no-figures", d.string()), err), 2);
+    EXPECT_NE(read_text(err).find("windows.csv"), std::string::npos) << read_text(err);
+    EXPECT_EQ(read_text(d / "analysis.json"), before);  // nothing written over
 }
 
 TEST(AnalyzeCommand, NoAnalysisFlag) {
