@@ -212,6 +212,30 @@ SpectralSlope fit_spectral_slope_straight(const Psd& psd, const StraightRangePar
     return s;
 }
 
+FourThirdsTest compare_with_four_thirds(const SpectralSlope& s) {
+    FourThirdsTest t;
+    if (!s.range_ok) {
+        t.reason = fmt::format("the fit range {:.3g}-{:.3g} Hz spans {:.2f} decades, less than one",
+                               s.f_lo_hz, s.f_hi_hz, s.decades);
+        return t;
+    }
+    t.tested = true;
+    t.z = s.alpha_error > 0.0 ? (s.alpha - 4.0 / 3.0) / s.alpha_error : 0.0;
+    t.consistent_2sigma = std::fabs(t.z) < 2.0;
+    return t;
+}
+
+void to_json(nlohmann::json& j, const FourThirdsTest& t) {
+    j = nlohmann::json{{"tested", t.tested}, {"alpha_reference", 4.0 / 3.0}};
+    if (t.tested) {
+        j["z"] = t.z;
+        j["consistent_2sigma"] = t.consistent_2sigma;
+        j["note"] = "alpha_error is the OLS error of the log-binned fit (optimistic)";
+    } else {
+        j["reason"] = t.reason;
+    }
+}
+
 void to_json(nlohmann::json& j, const LocalSlopes& s) {
     j = nlohmann::json{{"frequency_hz", s.frequency_hz},
                        {"alpha", s.alpha},

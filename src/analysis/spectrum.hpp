@@ -98,6 +98,18 @@ struct StraightRangeParams {
 /// range_method = "straight"; range_ok as for fit_spectral_slope (>= 1 decade).
 SpectralSlope fit_spectral_slope_straight(const Psd& psd, const StraightRangeParams& params);
 
+/// The fitted alpha against the 4/3 law (Moriyama et al. 1998; Peng & Herrmann 1994), made
+/// only if the fit spans the decade a slope needs (range_ok): z = (alpha - 4/3) / error.
+struct FourThirdsTest {
+    bool tested = false;
+    double z = 0.0;
+    bool consistent_2sigma = false;
+    std::string reason;  ///< why not tested
+};
+
+FourThirdsTest compare_with_four_thirds(const SpectralSlope& s);
+
+void to_json(nlohmann::json& j, const FourThirdsTest& t);
 void to_json(nlohmann::json& j, const LocalSlopes& s);
 void to_json(nlohmann::json& j, const Psd& p);
 void to_json(nlohmann::json& j, const SpectralSlope& s);

@@ -2,6 +2,7 @@
 #include "analysis/transition.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "core/error.hpp"
@@ -60,6 +61,17 @@ Transition detect_transition(std::span<const std::int64_t> step, std::span<const
         }
     }
     return tr;
+}
+
+std::int64_t first_contact_step(std::span<const std::int64_t> step,
+                                std::span<const double> e_transverse, double relative_tolerance) {
+    if (step.size() != e_transverse.size())
+        throw InputError("first_contact_step: step and energy must have equal length");
+    if (step.empty()) return -1;
+    const double e0 = e_transverse.front();
+    for (std::size_t i = 1; i < step.size(); ++i)
+        if (std::fabs(e_transverse[i] - e0) > relative_tolerance * std::fabs(e0)) return step[i];
+    return -1;
 }
 
 void to_json(nlohmann::json& j, const Transition& t) {

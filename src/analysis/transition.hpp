@@ -46,6 +46,14 @@ Transition detect_transition(std::span<const std::int64_t> step, std::span<const
                              std::span<const double> e_kin, std::span<const double> e_rot,
                              const TransitionParams& params);
 
+/// The first contact of a run that starts without any: before it the grains fall freely
+/// and their transverse velocities stay exactly as drawn, so the transverse kinetic energy
+/// (J) keeps its first value; returns the first step at which it differs from that by
+/// more than `relative_tolerance`, or -1 if it never does. Resolution: the sampling.
+std::int64_t first_contact_step(std::span<const std::int64_t> step,
+                                std::span<const double> e_transverse,
+                                double relative_tolerance = 1e-9);
+
 void to_json(nlohmann::json& j, const Transition& t);
 
 }  // namespace granpipe::analysis

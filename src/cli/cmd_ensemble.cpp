@@ -73,7 +73,7 @@ void print_ensemble(const nlohmann::json& e) {
                     d["fit"].value("verdict", std::string()).c_str());
     }
     const auto& t = e["pooled"]["time_spectrum"];
-    if (t.value("available", false)) {
+    if (t.value("available", false) && t["slope"].contains("alpha")) {
         std::printf("  pooled time spectrum: alpha %.3g +- %.2g over %.3g-%.3g Hz\n",
                     t["slope"].value("alpha", 0.0), t["slope"].value("alpha_error", 0.0),
                     t["slope"].value("f_lo_hz", 0.0), t["slope"].value("f_hi_hz", 0.0));

@@ -129,6 +129,7 @@ json transition_section(const RunData& run, const EnergySeries& e, Regime& regim
         "peak: maximum of e_kin; plateau: t >= t_peak + {} (t_end - t_peak)",
         p.tolerance, p.min_consecutive, p.settle_fraction);
     j["total_grain_mass_kg"] = p.total_mass_kg;
+    j["first_contact_step"] = ga::first_contact_step(e.step, e.e_transverse);
     if (t.departed) {
         regime.start_step = t.peak_step;
         regime.criterion = "density samples at or after the kinetic-energy peak";
@@ -325,6 +326,7 @@ json distance_fit(const std::vector<double>& d, double pipe_length_m, const Anal
 json threshold_scan(const RunData& run, const ga::DensityField& f, std::size_t stride,
                     const AnalysisOptions& o) {
     json scan = json::array();
+    const std::size_t scan_bootstrap = std::min(o.scan_bootstrap, o.n_bootstrap);
     for (double fraction : o.scan_dense_fractions) {
         AnalysisOptions derived = o;
         derived.plug_threshold = 0.0;
@@ -334,7 +336,7 @@ json threshold_scan(const RunData& run, const ga::DensityField& f, std::size_t s
                  {"threshold", pp.threshold},
                  {"plugs_per_sample", d.plugs_per_sample},
                  {"n", d.values_m.size()}};
-        const json fit = distance_fit(d.values_m, f.pipe_length_m(), o, o.scan_bootstrap);
+        const json fit = distance_fit(d.values_m, f.pipe_length_m(), o, scan_bootstrap);
         row["available"] = fit.value("available", false);
         if (row["available"].get<bool>()) {
             row["verdict"] = fit["verdict"];
@@ -350,7 +352,7 @@ json threshold_scan(const RunData& run, const ga::DensityField& f, std::size_t s
         }
         scan.push_back(row);
     }
-    return json{{"bootstrap", o.scan_bootstrap}, {"rows", scan}};
+    return json{{"bootstrap", scan_bootstrap}, {"rows", scan}};
 }
 
 json distances_section(const RunData& run, const ga::DensityField& f, const Decorrelation& dec,
@@ -400,22 +402,6 @@ json spatial_section(const ga::DensityField& f, const Decorrelation& dec) {
 }
 
 // ---- 5. spectrum in time -----------------------------------------------------------
-
-/// 4/3 against the straight fit, if the fit spans the decade a slope needs.
-json four_thirds_test(const ga::SpectralSlope& s) {
-    if (!s.range_ok) {
-        return json{{"tested", false},
-                    {"reason", fmt::format("the straight range {:.3g}-{:.3g} Hz spans {:.2f} "
-                                           "decades, less than one: run longer",
-                                           s.f_lo_hz, s.f_hi_hz, s.decades)}};
-    }
-    const double z = s.alpha_error > 0 ? (s.alpha - 4.0 / 3.0) / s.alpha_error : 0.0;
-    return json{{"tested", true},
-                {"alpha_reference", 4.0 / 3.0},
-                {"z", z},
-                {"consistent_2sigma", std::fabs(z) < 2.0},
-                {"note", "alpha_error is the OLS error of the log-binned fit (optimistic)"}};
-}
 
 json time_spectrum_section(const RunData& run, const WindowSeries& w, const Regime& regime,
                            double com_velocity_m_s, const AnalysisOptions& o) {
@@ -473,7 +459,7 @@ json time_spectrum_section(const RunData& run, const WindowSeries& w, const Regi
             o.passage_margin, passage_hz, sp.tolerance);
         return s;
     });
-    if (slope) j["vs_four_thirds"] = four_thirds_test(*slope);
+    if (slope) j["vs_four_thirds"] = ga::compare_with_four_thirds(*slope);
     return j;
 }
 

@@ -21,7 +21,7 @@ struct AnalysisOptions {
     /// Plugs shorter than this many grain diameters are not plugs.
     double min_plug_diameters = 3.0;
     /// Claim 6 (plug distances) is also assessed with these dense fractions, each with
-    /// scan_bootstrap bootstrap replicates.
+    /// scan_bootstrap bootstrap replicates (at most n_bootstrap).
     std::vector<double> scan_dense_fractions{0.9, 0.925, 0.95, 0.975};
     std::size_t scan_bootstrap = 200;
     /// The spectral slope is fitted below the grain passage frequency v / 2<r> divided by

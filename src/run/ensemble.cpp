@@ -42,6 +42,7 @@ const std::vector<std::pair<std::string, std::string>>& observables() {
         {"plugs_per_sample", "/plugs/count_per_sample/mean"},
         {"plug_length_m", "/plugs/length_m/mean"},
         {"plug_velocity_m_s", "/plugs/velocity/plug_m_s"},
+        {"pattern_velocity_m_s", "/plugs/velocity/pattern_m_s/median"},
         {"com_velocity_m_s", "/plugs/velocity/com_m_s"},
         {"merges", "/plugs/events/merges"},
         {"splits", "/plugs/events/splits"},
@@ -158,6 +159,7 @@ json pool_analyses(const std::vector<json>& analyses, const AnalysisOptions& o) 
     json ts;
     std::vector<double> f, power;
     std::size_t n_psd = 0;
+    double f_top_sum = 0.0;
     for (const auto& a : analyses) {
         if (!a.contains("time_spectrum") || !a["time_spectrum"].value("available", false)) continue;
         const auto fa = numbers(a["time_spectrum"]["psd"]["frequency_hz"]);
@@ -170,6 +172,7 @@ json pool_analyses(const std::vector<json>& analyses, const AnalysisOptions& o) 
         } else {
             continue;
         }
+        f_top_sum += a["time_spectrum"].value("f_top_hz", 0.0);
         ++n_psd;
     }
     if (n_psd > 0 && f.size() >= 8) {
@@ -179,14 +182,19 @@ json pool_analyses(const std::vector<json>& analyses, const AnalysisOptions& o) 
         psd.power = power;
         psd.df_hz = f[1] - f[0];
         psd.segment_length = 2 * (f.size() - 1);
-        const ga::SpectralSlope s = ga::fit_spectral_slope_auto(psd);
         ts["available"] = true;
         ts["seeds"] = n_psd;
         ts["psd"] = json{{"frequency_hz", f}, {"power", power}};
-        ts["slope"] = s;
-        const double z = s.alpha_error > 0 ? (s.alpha - 4.0 / 3.0) / s.alpha_error : 0.0;
-        ts["vs_four_thirds"] = json{
-            {"alpha_reference", 4.0 / 3.0}, {"z", z}, {"consistent_2sigma", std::fabs(z) < 2.0}};
+        // The straight part below the grain passage, as each seed fits it (analysis.md).
+        ga::StraightRangeParams sp;
+        sp.f_top_hz = f_top_sum / static_cast<double>(n_psd);
+        try {
+            const ga::SpectralSlope s = ga::fit_spectral_slope_straight(psd, sp);
+            ts["slope"] = s;
+            ts["vs_four_thirds"] = ga::compare_with_four_thirds(s);
+        } catch (const InputError& ex) {
+            ts["slope"] = unavailable(ex.what());
+        }
     } else {
         ts = unavailable("no time spectra in the seeds' analyses");
     }

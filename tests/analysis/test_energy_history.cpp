@@ -58,6 +58,17 @@ TEST(Transition, PureFreeFallNeverDeparts) {
     EXPECT_FALSE(ga::detect_transition(step, t, ek, {}, p).departed);
 }
 
+TEST(Transition, FirstContactIsTheFirstChangeOfTheTransverseEnergy) {
+    const std::vector<std::int64_t> step{0, 100, 200, 300, 400};
+    const double e0 = 1.234567e-7;
+    EXPECT_EQ(ga::first_contact_step(step, std::vector<double>{e0, e0, e0, e0 * 0.97, e0 * 0.9}),
+              300);
+    EXPECT_EQ(ga::first_contact_step(step, std::vector<double>{e0, e0, e0, e0, e0}), -1);
+    // Round-off below the tolerance is no contact.
+    EXPECT_EQ(ga::first_contact_step(step, std::vector<double>{e0, e0 * (1 + 1e-13), e0, e0, e0}),
+              -1);
+}
+
 TEST(Autocorrelation, Ar1TauAndStandardError) {
     // AR(1) x_t = r x_{t-1} + e: tau_int = (1 + r) / (2 (1 - r)).
     const double r = 0.8;
