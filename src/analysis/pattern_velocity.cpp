@@ -118,6 +118,12 @@ PatternVelocity pattern_velocity(const DensityField& f, const PatternVelocityPar
     const long window =
         std::max(1L, std::lround(params.max_shift_fraction * static_cast<double>(nb)));
 
+    // The ridge is followed from the first lag outwards: at each lag the peak is sought
+    // between no shift and twice the shift the last lag's peak extrapolates to (at least
+    // +-3 bins), so that a pattern that has changed shape is not matched to the next band
+    // along a nearly regular train; the first lag searches +-L/4.
+    std::size_t last_lag = 0;
+    double last_shift = 0.0;  // bins
     for (std::size_t lag : ridge_lags(out.lag_samples, params.ridge_points)) {
         const auto starts = pair_starts(c, lag);
         if (starts.empty()) continue;
@@ -130,7 +136,15 @@ PatternVelocity pattern_velocity(const DensityField& f, const PatternVelocityPar
         }
         for (auto& v : mean_x) v /= static_cast<double>(starts.size());
         dt /= static_cast<double>(starts.size());
-        const Peak p = find_peak(inverse_real_fft(mean_x, nb), 0.0, window, params.sub_bin);
+        const double expected =
+            last_lag == 0 ? 0.0
+                          : last_shift * static_cast<double>(lag) / static_cast<double>(last_lag);
+        const long half = last_lag == 0
+                              ? window
+                              : std::min(window, std::max(3L, std::lround(std::fabs(expected))));
+        const Peak p = find_peak(inverse_real_fft(mean_x, nb), expected, half, params.sub_bin);
+        last_lag = lag;
+        last_shift = p.shift_bins;
         out.ridge_lag_s.push_back(dt);
         out.ridge_displacement_m.push_back(p.shift_bins * f.bin_width_m);
         out.ridge_velocity_m_s.push_back(p.shift_bins * f.bin_width_m / dt);
@@ -139,12 +153,17 @@ PatternVelocity pattern_velocity(const DensityField& f, const PatternVelocityPar
     if (out.ridge_lag_s.empty())
         throw InputError("pattern_velocity: no two density profiles with a pattern to compare");
 
+    // Each pair at the lag is searched within half the ridge's shift of it (at least +-3
+    // bins): a pair's own best match elsewhere is another band, not this one moved.
+    const double ridge_shift = out.ridge_displacement_m.back() / f.bin_width_m;
+    const long pair_half =
+        std::min(window, std::max(3L, std::lround(0.5 * std::fabs(ridge_shift))));
     double total_dt = 0.0;
     for (std::size_t s : pair_starts(c, out.lag_samples)) {
         const double dt = f.time_s[s + out.lag_samples] - f.time_s[s];
         if (!(dt > 0.0)) continue;
         const auto r = inverse_real_fft(cross_spectrum(c[s], c[s + out.lag_samples]), nb);
-        const Peak p = find_peak(r, 0.0, window, params.sub_bin);
+        const Peak p = find_peak(r, ridge_shift, pair_half, params.sub_bin);
         if (!p.interior) continue;  // the best match at the window's edge is no match
         out.pair_velocity_m_s.push_back(p.shift_bins * f.bin_width_m / dt);
         total_dt += dt;

@@ -30,7 +30,8 @@ struct PatternVelocityParams {
     /// half the record). 0.2 s: the grain texture is forgotten, a band has moved about
     /// 20 bins and is still recognisable.
     double lag_s = 0.2;
-    /// At the lag, shifts are searched within +-(this fraction of the bins): +-L/4.
+    /// At the first lag, shifts are searched within +-(this fraction of the bins): +-L/4;
+    /// further lags follow the ridge (pattern_velocity).
     double max_shift_fraction = 0.25;
     /// Lags at which the ridge (mean correlation) is evaluated, evenly spread over
     /// 1..lag_samples.

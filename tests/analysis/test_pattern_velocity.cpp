@@ -162,6 +162,28 @@ TEST(PatternVelocity, BandsAreToldFromTheGrainTexture) {
     EXPECT_LT(v.ridge_velocity_m_s.front(), 1.5);  // one sample apart: mostly the texture
 }
 
+TEST(PatternVelocity, RegularTrainIsNotMatchedToTheNextBand) {
+    // Seven bands L/7 = 0.95 m apart creep at 0.4 m/s while their heights forget
+    // themselves within a few samples (memory 0.8 per sample): 0.2 s apart, the profile
+    // matches itself shifted by 0.08 m about as well as shifted by one band spacing more.
+    // Following the ridge out from short lags keeps the band on itself.
+    granpipe::Random rng(17);
+    std::vector<Band> bands;
+    for (int k = 0; k < 7; ++k) bands.push_back({k * kL / 7.0, 0.1, 0.1, 0.4});
+    ga::DensityField f = empty_field();
+    for (std::size_t s = 0; s < 200; ++s) {
+        std::vector<double> phi(kNb, 0.6);
+        add_bands(phi, bands);
+        for (double& p : phi) p += 0.005 * rng.normal();
+        push(f, std::move(phi), s);
+        advance(bands, rng, 0.0);
+        for (Band& b : bands) b.height = 0.1 + 0.8 * (b.height - 0.1) + 0.6 * 0.05 * rng.normal();
+    }
+    const nlohmann::json j = ga::pattern_velocity(f);
+    EXPECT_NEAR(j["median"].get<double>(), 0.4, 0.05);
+    EXPECT_NEAR(j["ridge"]["velocity_m_s"].back().get<double>(), 0.4, 0.05);
+}
+
 TEST(PatternVelocity, RefusesTooLittleData) {
     ga::DensityField f;
     f.bin_width_m = kW;

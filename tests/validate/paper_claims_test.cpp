@@ -1,5 +1,6 @@
 // `make validate`: the paper's claims on an ensemble of full-length runs (8 seeds x
-// 200,000 steps of poschel1992, under a minute on 2 cores, plus a twin run). Each assertion is one
+// 200,000 steps of poschel1992, under a minute on 2 cores), a twin run and a 30 s run for
+// the time spectrum (a few minutes). Each assertion is one
 // claim of docs/model.md, "What the paper reports", with a margin around what
 // docs/reproduction.md measured; a change in the physics that breaks a claim fails here.
 #include <gtest/gtest.h>
@@ -32,8 +33,25 @@ TEST(PaperClaims, EnsembleOfEightFullRuns) {
     EXPECT_GT(mean_of(e, "plugs_per_sample"), 5.0);
     EXPECT_GT(mean_of(e, "merges"), 50.0);
     EXPECT_GT(mean_of(e, "splits"), 50.0);
-    // Literature: density fluctuations at a fixed height go as f^(-4/3).
-    EXPECT_NEAR(mean_of(e, "time_spectrum_alpha"), 4.0 / 3.0, 0.2);
+    // Dense bands travel faster than the grains (Lee & Leibig 1994).
+    EXPECT_GT(mean_of(e, "pattern_velocity_m_s"), 1.3 * mean_of(e, "com_velocity_m_s"));
+}
+
+TEST(PaperClaims, TimeSpectrumOfALongRun) {
+    // Literature: density fluctuations at a fixed height go as f^(-4/3). A 2 s run cannot
+    // span a decade below the grain passage frequency; 30 s can (docs/reproduction.md:
+    // 100 s runs give alpha 1.27-1.29 over 1.5-23 Hz).
+    ScratchDir dir;
+    const CliResult r = run_cli(
+        "run poschel1992 --steps 3000000 --out long -q --no-figures --set output.snapshot_every=0",
+        dir.path());
+    ASSERT_EQ(r.status, 0) << r.output;
+    const auto a = nlohmann::json::parse(read_text(dir / "long" / "analysis.json"));
+    const auto& s = a["time_spectrum"]["slope"];
+    ASSERT_TRUE(s.value("available", false)) << s.dump(1);
+    EXPECT_TRUE(s["range_ok"].get<bool>()) << s.dump(1);
+    EXPECT_LT(s["f_hi_hz"].get<double>(), a["time_spectrum"]["grain_passage_hz"].get<double>());
+    EXPECT_NEAR(s["alpha"].get<double>(), 1.28, 0.1) << s.dump(1);
 }
 
 TEST(PaperClaims, TinyPerturbationGrowsExponentially) {
