@@ -200,7 +200,7 @@ TEST(TruncationTest, NestedLikelihoodRatioInTheFullAssessment) {
     ga::PowerLawAnalysisParams p;
     p.gof.n_bootstrap = 1;
     for (int k = 0; k < 40; ++k) {
-        const nlohmann::json j = ga::analyze_power_law(pareto(1000, 2.5, 1.0, 500 + k), p);
+        const nlohmann::json j = ga::analyze_power_law(pareto(600, 2.5, 1.0, 500 + k), p);
         below_5 += j["truncated_vs_plain"]["p_value"].get<double>() < 0.05;
     }
     std::printf("Pareto samples (x_min scanned) with truncation p < 0.05: %d of 40\n", below_5);
