@@ -2,6 +2,7 @@
 #include "analysis/transition.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "core/error.hpp"
@@ -49,6 +50,7 @@ Transition detect_transition(std::span<const std::int64_t> step, std::span<const
     if (n - first >= 8) {
         tr.has_plateau = true;
         tr.plateau_start_step = step[first];
+        tr.plateau_end_step = step[n - 1];
         tr.plateau_e_kin = series_statistics(e_kin.subspan(first));
         if (!e_rot.empty()) {
             tr.plateau_e_rot = series_statistics(e_rot.subspan(first));
@@ -61,6 +63,17 @@ Transition detect_transition(std::span<const std::int64_t> step, std::span<const
     return tr;
 }
 
+std::int64_t first_contact_step(std::span<const std::int64_t> step,
+                                std::span<const double> e_transverse, double relative_tolerance) {
+    if (step.size() != e_transverse.size())
+        throw InputError("first_contact_step: step and energy must have equal length");
+    if (step.empty()) return -1;
+    const double e0 = e_transverse.front();
+    for (std::size_t i = 1; i < step.size(); ++i)
+        if (std::fabs(e_transverse[i] - e0) > relative_tolerance * std::fabs(e0)) return step[i];
+    return -1;
+}
+
 void to_json(nlohmann::json& j, const Transition& t) {
     j = nlohmann::json{{"departed", t.departed},
                        {"departure_step", t.departure_step},
@@ -71,6 +84,7 @@ void to_json(nlohmann::json& j, const Transition& t) {
                        {"peak_ratio_to_free_fall", t.peak_ratio_to_free_fall},
                        {"has_plateau", t.has_plateau},
                        {"plateau_start_step", t.plateau_start_step},
+                       {"plateau_end_step", t.plateau_end_step},
                        {"plateau_e_kin", t.plateau_e_kin},
                        {"plateau_e_rot", t.plateau_e_rot},
                        {"plateau_rot_over_kin", t.plateau_rot_over_kin}};
