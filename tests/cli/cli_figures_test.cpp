@@ -132,10 +132,11 @@ TEST_F(PaperRunFigures, PlotDrawsEveryFigureTheAnalysisFiguresIncluded) {
     ASSERT_EQ(res.status, 0) << res.output;
     EXPECT_TRUE(fs::exists(r / "analysis.json"));  // made for the analysis figures
     const auto pdf = names_in(r / "figures", ".pdf");
-    // energy, 2 space-time, density profile, 4 snapshots, enlargement, 4 analysis figures.
-    EXPECT_EQ(pdf.size(), 13u) << res.output;
-    for (const char* f : {"plug_distances.pdf", "time_spectrum.pdf", "spatial_spectrum.pdf",
-                          "velocity_profile.pdf", "spacetime_comoving.pdf", "energy.pdf"})
+    // energy, 2 space-time, density profile, 4 snapshots, enlargement, 5 analysis figures.
+    EXPECT_EQ(pdf.size(), 14u) << res.output;
+    for (const char* f : {"plug_distances.pdf", "time_spectrum.pdf", "time_spectrum_slope.pdf",
+                          "spatial_spectrum.pdf", "velocity_profile.pdf", "spacetime_comoving.pdf",
+                          "energy.pdf"})
         EXPECT_TRUE(pdf.count(f)) << f;
     // `plot` prints the files of the new set.
     EXPECT_NE(res.output.find("velocity_profile.pdf"), std::string::npos);
