@@ -1,10 +1,32 @@
-// granpipe: the command-line entry point. Exit status: 0 success, 2 bad input (one
-// message naming the problem), 1 an internal error, 128 + signal when interrupted.
+// granpipe: the command-line entry point. Every error is one line on stderr and one exit
+// status, as listed in core/error.hpp (README.md, "Exit status"): 0 success, 1 an
+// internal error, 2 bad input, 3 the environment (a path that cannot be created, written
+// or read), 4 a blow-up, 128 + signal when interrupted.
 #include <cstdio>
 #include <exception>
+#include <filesystem>
+#include <string>
+#include <system_error>
 
 #include "cli/commands.hpp"
 #include "core/error.hpp"
+
+namespace {
+
+/// A file-system error as "what failed [paths]: cause", without the library's prefix.
+std::string describe(const std::filesystem::filesystem_error& e) {
+    std::string what = e.what();
+    const std::string prefix = "filesystem error: ";
+    if (what.starts_with(prefix)) what.erase(0, prefix.size());
+    return what;
+}
+
+int report(const char* kind, const std::string& message, int status) {
+    std::fprintf(stderr, "granpipe: %s: %s\n", kind, message.c_str());
+    return status;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
     using namespace granpipe;
@@ -36,10 +58,20 @@ int main(int argc, char** argv) {
     try {
         return action ? action() : 0;
     } catch (const InputError& e) {
-        std::fprintf(stderr, "granpipe: error: %s\n", e.what());
-        return kExitBadInput;
+        return report("error", e.what(), kExitBadInput);
+    } catch (const EnvironmentError& e) {
+        return report("error", e.what(), kExitEnvironment);
+    } catch (const BlowUpError& e) {
+        return report("blow-up", e.what(), kExitBlowUp);
+    } catch (const std::filesystem::filesystem_error& e) {
+        // A directory that cannot be created or listed, a name too long, ...: the machine's
+        // answer, wherever in the program it came from.
+        return report("error", describe(e), kExitEnvironment);
+    } catch (const std::system_error& e) {
+        // Write, fsync or rename failures of the I/O layers (a full disk, a read-only file
+        // system), and threads the system would not start.
+        return report("error", e.what(), kExitEnvironment);
     } catch (const std::exception& e) {
-        std::fprintf(stderr, "granpipe: internal error: %s\n", e.what());
-        return 1;
+        return report("internal error", e.what(), kExitInternal);
     }
 }

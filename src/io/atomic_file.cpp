@@ -5,18 +5,26 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <system_error>
+#include <cstring>
 #include <utility>
+
+#include "core/error.hpp"
 
 namespace granpipe {
 namespace {
 
 [[noreturn]] void throw_errno(const std::string& what, const std::filesystem::path& path,
                               int error) {
-    throw std::system_error(error, std::generic_category(), what + " '" + path.string() + "'");
+    throw EnvironmentError(what + " '" + path.string() + "': " + std::strerror(error));
 }
 
 }  // namespace
+
+void throw_rename_error(const std::filesystem::path& from, const std::filesystem::path& to,
+                        const std::error_code& ec) {
+    throw EnvironmentError("cannot rename '" + from.string() + "' to '" + to.string() +
+                           "': " + ec.message());
+}
 
 std::filesystem::path AtomicFile::temp_path_for(const std::filesystem::path& target) {
     std::filesystem::path temp = target;
@@ -65,9 +73,7 @@ void AtomicFile::commit() {
     sync_path(temp_);
     std::error_code ec;
     std::filesystem::rename(temp_, target_, ec);
-    if (ec)
-        throw std::system_error(
-            ec, "cannot rename '" + temp_.string() + "' to '" + target_.string() + "'");
+    if (ec) throw_rename_error(temp_, target_, ec);
     committed_ = true;
     const std::filesystem::path dir =
         target_.has_parent_path() ? target_.parent_path() : std::filesystem::path(".");

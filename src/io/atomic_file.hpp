@@ -6,13 +6,15 @@
 #include <filesystem>
 #include <fstream>
 #include <string_view>
+#include <system_error>
 
 namespace granpipe {
 
 /// A file written through a temporary `<target>.part` in the same directory. commit()
 /// flushes, fsyncs and renames it onto the target (atomic on POSIX); destroying an
-/// uncommitted AtomicFile removes the temporary. Write failures throw
-/// std::system_error naming the file.
+/// uncommitted AtomicFile removes the temporary. Failures to open, write, fsync or
+/// rename throw EnvironmentError naming the file and the cause (a full disk, a read-only
+/// or missing directory, a directory in the way).
 class AtomicFile {
   public:
     /// Opens (truncates) `<target>.part` for writing; the directory must exist.
@@ -45,7 +47,11 @@ class AtomicFile {
 /// Writes `content` to `path` atomically (AtomicFile + commit).
 void write_file_atomically(const std::filesystem::path& path, std::string_view content);
 
-/// fsync()s the file or directory at `path`; throws std::system_error on failure.
+/// fsync()s the file or directory at `path`; throws EnvironmentError on failure.
 void sync_path(const std::filesystem::path& path);
+
+/// Throws EnvironmentError "cannot rename 'from' to 'to': <cause>".
+[[noreturn]] void throw_rename_error(const std::filesystem::path& from,
+                                     const std::filesystem::path& to, const std::error_code& ec);
 
 }  // namespace granpipe

@@ -14,15 +14,21 @@
 
 namespace granpipe::test {
 
-/// The message of the InputError `action` throws (fails the test if none is thrown).
-inline std::string input_error(const std::function<void()>& action) {
+/// The message of the `Error` that `action` throws (fails the test if none is thrown).
+template <typename Error>
+std::string error_message(const std::function<void()>& action) {
     try {
         action();
-    } catch (const InputError& e) {
+    } catch (const Error& e) {
         return e.what();
     }
-    ADD_FAILURE() << "expected an InputError";
+    ADD_FAILURE() << "expected an exception of the type expected";
     return {};
+}
+
+/// The message of the InputError `action` throws (fails the test if none is thrown).
+inline std::string input_error(const std::function<void()>& action) {
+    return error_message<InputError>(action);
 }
 
 /// A fresh directory, removed with its contents at the end of the test.
