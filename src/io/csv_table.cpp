@@ -7,6 +7,7 @@
 #include <cstring>
 #include <optional>
 #include <stdexcept>
+#include <string>
 #include <system_error>
 #include <utility>
 
@@ -44,42 +45,24 @@ bool is_skipped(std::string_view line) {
 }
 
 [[noreturn]] void throw_write_error(const std::filesystem::path& path) {
-    throw std::system_error(errno ? errno : EIO, std::generic_category(),
-                            "cannot write '" + path.string() + "'");
+    throw EnvironmentError("cannot write '" + path.string() +
+                           "': " + std::strerror(errno ? errno : EIO));
 }
 
-}  // namespace
+/// The rows of one candidate source of a resume, up to the checkpoint's step.
+struct KeptRows {
+    std::vector<std::string> rows;
+    std::optional<double> last_step;  // first column of the last kept row
+};
 
-CsvTableWriter::CsvTableWriter(std::filesystem::path path, std::vector<std::string> columns)
-    : path_(std::move(path)),
-      temp_(AtomicFile::temp_path_for(path_)),
-      columns_(std::move(columns)) {
-    out_.open(temp_, std::ios::binary | std::ios::trunc);
-    if (!out_) throw_write_error(temp_);
-    out_ << header_line(columns_) << '\n';
-}
-
-CsvTableWriter::CsvTableWriter(std::filesystem::path path, std::vector<std::string> columns,
-                               AppendTag)
-    : path_(std::move(path)),
-      temp_(AtomicFile::temp_path_for(path_)),
-      columns_(std::move(columns)) {
-    out_.open(temp_, std::ios::binary | std::ios::app);
-    if (!out_) throw_write_error(temp_);
-}
-
-CsvTableWriter CsvTableWriter::resume(std::filesystem::path path, std::vector<std::string> columns,
-                                      std::int64_t step) {
-    const std::filesystem::path temp = AtomicFile::temp_path_for(path);
-    std::error_code ec;
-    // A finished table is the complete record; a .part is what a crashed run left.
-    const std::filesystem::path source = std::filesystem::exists(path, ec) ? path : temp;
+KeptRows read_rows_up_to(const std::filesystem::path& source,
+                         const std::vector<std::string>& columns, std::int64_t step) {
     std::ifstream in(source, std::ios::binary);
     if (!in)
-        throw InputError(fmt::format("{}: cannot resume the table: neither it nor '{}' exists",
-                                     path.string(), temp.string()));
+        throw InputError(fmt::format("{}: cannot resume the table: cannot read it ({})",
+                                     source.string(), std::strerror(errno)));
+    KeptRows kept;
     std::string line;
-    std::vector<std::string> kept;
     std::size_t line_number = 0;
     bool have_header = false;
     while (std::getline(in, line)) {
@@ -103,21 +86,85 @@ CsvTableWriter CsvTableWriter::resume(std::filesystem::path path, std::vector<st
                                          source.string(), line_number, line));
         }
         if (*first > static_cast<double>(step)) break;  // rows are in step order
-        kept.push_back(line);
+        kept.rows.push_back(line);
+        kept.last_step = *first;
     }
     if (!have_header)
         throw InputError(fmt::format("{}: cannot resume: no header", source.string()));
+    return kept;
+}
 
+std::string describe_end(const std::filesystem::path& source, const KeptRows& k) {
+    return k.last_step ? fmt::format("'{}' ends at step {}", source.string(), *k.last_step)
+                       : fmt::format("'{}' has no rows", source.string());
+}
+
+}  // namespace
+
+CsvTableWriter::CsvTableWriter(std::filesystem::path path, std::vector<std::string> columns)
+    : path_(std::move(path)),
+      temp_(AtomicFile::temp_path_for(path_)),
+      columns_(std::move(columns)) {
+    out_.open(temp_, std::ios::binary | std::ios::trunc);
+    if (!out_) throw_write_error(temp_);
+    line_ = header_line(columns_);
+    write_line();
+    mark();
+}
+
+CsvTableWriter::CsvTableWriter(std::filesystem::path path, std::vector<std::string> columns,
+                               AppendTag)
+    : path_(std::move(path)),
+      temp_(AtomicFile::temp_path_for(path_)),
+      columns_(std::move(columns)) {
+    out_.open(temp_, std::ios::binary | std::ios::app);
+    if (!out_) throw_write_error(temp_);
+}
+
+CsvTableResume CsvTableWriter::prepare_resume(std::filesystem::path path,
+                                              std::vector<std::string> columns, std::int64_t step,
+                                              std::optional<std::int64_t> last_row_step) {
+    // The .part first: when both exist, the finished table is what an earlier part of the
+    // run left, and the .part (started from it) holds its rows and the newer ones.
+    const std::filesystem::path temp = AtomicFile::temp_path_for(path);
+    std::string ends;
+    for (const std::filesystem::path& source : {temp, path}) {
+        std::error_code ec;
+        if (!std::filesystem::exists(source, ec)) continue;
+        KeptRows kept = read_rows_up_to(source, columns, step);
+        if (last_row_step && kept.last_step != static_cast<double>(*last_row_step)) {
+            ends += (ends.empty() ? "" : ", ") + describe_end(source, kept);
+            continue;
+        }
+        return {std::move(path), source, std::move(columns), std::move(kept.rows)};
+    }
+    if (ends.empty())
+        throw InputError(fmt::format("{}: cannot resume the table: neither it nor '{}' exists",
+                                     path.string(), temp.string()));
+    throw InputError(fmt::format(
+        "{}: cannot resume at step {}: the table must reach step {}, but {} (rows are missing)",
+        path.string(), step, *last_row_step, ends));
+}
+
+CsvTableWriter CsvTableWriter::resume(CsvTableResume plan) {
     // Rewrite the .part from the kept rows through a temporary of its own, so that a
     // crash now still leaves a consistent .part.
+    std::uintmax_t bytes = 0;
     {
-        AtomicFile part(temp);
-        part.stream() << header_line(columns) << '\n';
-        for (const auto& row : kept) part.stream() << row << '\n';
+        AtomicFile part(AtomicFile::temp_path_for(plan.path));
+        const std::string header = header_line(plan.columns);
+        part.stream() << header << '\n';
+        bytes += header.size() + 1;
+        for (const auto& row : plan.rows) {
+            part.stream() << row << '\n';
+            bytes += row.size() + 1;
+        }
         part.commit();
     }
-    CsvTableWriter writer(std::move(path), std::move(columns), AppendTag{});
-    writer.rows_ = kept.size();
+    CsvTableWriter writer(std::move(plan.path), std::move(plan.columns), AppendTag{});
+    writer.rows_ = plan.rows.size();
+    writer.bytes_ = bytes;
+    writer.mark();
     return writer;
 }
 
@@ -130,26 +177,34 @@ void CsvTableWriter::check_width(std::size_t n) const {
                         path_.string(), n, columns_.size()));
 }
 
+void CsvTableWriter::write_line() {
+    line_ += '\n';
+    out_ << line_;
+    bytes_ += line_.size();
+}
+
 void CsvTableWriter::add_row(std::span<const double> values) {
     check_width(values.size());
-    for (std::size_t i = 0; i < values.size(); ++i)
-        out_ << (i ? "," : "") << format_double(values[i]);
-    out_ << '\n';
+    line_.clear();
+    for (std::size_t i = 0; i < values.size(); ++i) {
+        if (i) line_ += ',';
+        line_ += format_double(values[i]);
+    }
+    write_line();
     ++rows_;
 }
 
 void CsvTableWriter::add_row(std::initializer_list<CsvCell> values) {
     check_width(values.size());
-    bool first = true;
+    line_.clear();
     for (const auto& cell : values) {
-        if (!first) out_ << ',';
-        first = false;
+        if (!line_.empty()) line_ += ',';
         if (const auto* i = std::get_if<std::int64_t>(&cell))
-            out_ << *i;
+            line_ += std::to_string(*i);
         else
-            out_ << format_double(std::get<double>(cell));
+            line_ += format_double(std::get<double>(cell));
     }
-    out_ << '\n';
+    write_line();
     ++rows_;
 }
 
@@ -159,15 +214,31 @@ void CsvTableWriter::flush() {
     sync_path(temp_);
 }
 
+void CsvTableWriter::mark() {
+    marked_rows_ = rows_;
+    marked_bytes_ = bytes_;
+}
+
+void CsvTableWriter::rollback() {
+    if (finished_) throw std::logic_error("CsvTableWriter: rollback after finish");
+    if (bytes_ == marked_bytes_) return;
+    out_.close();
+    std::error_code ec;
+    std::filesystem::resize_file(temp_, marked_bytes_, ec);
+    if (ec) throw EnvironmentError("cannot truncate '" + temp_.string() + "': " + ec.message());
+    out_.open(temp_, std::ios::binary | std::ios::app);
+    if (!out_) throw_write_error(temp_);
+    rows_ = marked_rows_;
+    bytes_ = marked_bytes_;
+}
+
 void CsvTableWriter::finish() {
     if (finished_) return;
     flush();
     out_.close();
     std::error_code ec;
     std::filesystem::rename(temp_, path_, ec);
-    if (ec)
-        throw std::system_error(
-            ec, "cannot rename '" + temp_.string() + "' to '" + path_.string() + "'");
+    if (ec) throw_rename_error(temp_, path_, ec);
     finished_ = true;
 }
 

@@ -1,12 +1,14 @@
 // Numeric time-series tables (energies.csv, density fields): a streaming writer that
-// appears under its real name only when finished, can resume a crashed or finished
-// run at a checkpoint step, and a strict reader.
+// appears under its real name only when finished, can resume a crashed, stopped or
+// finished run at a checkpoint step and drop rows written since a mark, and a strict
+// reader.
 #pragma once
 
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
+#include <optional>
 #include <span>
 #include <string>
 #include <variant>
@@ -18,21 +20,43 @@ namespace granpipe {
 /// round-trip form.
 using CsvCell = std::variant<std::int64_t, double>;
 
+/// What resuming a table will keep, read and checked but not yet written (a resume
+/// checks every file it needs before it changes any: CsvTableWriter::prepare_resume).
+struct CsvTableResume {
+    std::filesystem::path path;        ///< the table's real name
+    std::filesystem::path source;      ///< the file the rows come from (path or its .part)
+    std::vector<std::string> columns;  ///< the header
+    std::vector<std::string> rows;     ///< the kept rows, as written, without '\n'
+};
+
 /// Writes `<path>.part` row by row and renames it to `path` in finish(). If it is
 /// destroyed unfinished (a crash, an exception) the `.part` file stays, so that
-/// resume() can continue it. Write failures throw std::system_error.
+/// resume() can continue it. Write failures throw EnvironmentError.
 class CsvTableWriter {
   public:
     /// Starts a new table with this header (first column: the step, by convention).
     CsvTableWriter(std::filesystem::path path, std::vector<std::string> columns);
 
-    /// Continues a table after a restart from the checkpoint at `step`: takes the rows
-    /// of `path` (or of `<path>.part` when the run died before finishing) whose first
-    /// column is <= `step`, drops later rows and a torn last line, and appends from
-    /// there. The header must equal `columns`. Throws InputError if there is no table
-    /// to resume or it does not match.
+    /// Reads what a restart from the checkpoint at `step` keeps of a table, writing
+    /// nothing: the rows whose first column is <= `step`, without a torn last line. They
+    /// come from `<path>.part` when it exists (it is always the newer: finish() renames it
+    /// away, and a resumed run writes a new one from the finished table), else from `path`.
+    /// `last_row_step`, when given, is the step of the last row the table must hold (the
+    /// last sample at or before `step`); a file that does not reach it is passed over, and
+    /// if neither does, the resume is refused. The header must equal `columns`. Throws
+    /// InputError if there is no table to resume, it does not match, or rows are missing.
+    static CsvTableResume prepare_resume(std::filesystem::path path,
+                                         std::vector<std::string> columns, std::int64_t step,
+                                         std::optional<std::int64_t> last_row_step = {});
+    /// Continues a prepared table: rewrites `<path>.part` with the kept rows (through a
+    /// temporary of its own, so a crash now leaves the old or the new .part, both
+    /// complete) and appends from there.
+    static CsvTableWriter resume(CsvTableResume plan);
+    /// prepare_resume and resume in one.
     static CsvTableWriter resume(std::filesystem::path path, std::vector<std::string> columns,
-                                 std::int64_t step);
+                                 std::int64_t step) {
+        return resume(prepare_resume(std::move(path), std::move(columns), step));
+    }
 
     CsvTableWriter(CsvTableWriter&&) = default;
     CsvTableWriter& operator=(CsvTableWriter&&) = default;
@@ -46,6 +70,12 @@ class CsvTableWriter {
     /// that a resume finds every row up to it).
     void flush();
 
+    /// Remembers the rows written so far as good (cheap: no I/O).
+    void mark();
+    /// Drops every row written since the last mark() (or since the table was started or
+    /// resumed): the rows of states found bad afterwards (a blow-up, run/health_check.hpp).
+    void rollback();
+
     /// Flushes, fsyncs and renames `<path>.part` to `path`. No rows after this.
     void finish();
 
@@ -56,12 +86,17 @@ class CsvTableWriter {
     struct AppendTag {};
     CsvTableWriter(std::filesystem::path path, std::vector<std::string> columns, AppendTag);
     void check_width(std::size_t n) const;
+    void write_line();  // line_ + '\n' to the file
 
     std::filesystem::path path_;
     std::filesystem::path temp_;
     std::vector<std::string> columns_;
     std::ofstream out_;
-    std::size_t rows_ = 0;
+    std::string line_;             // the row being written (capacity reused)
+    std::size_t rows_ = 0;         // rows in the file
+    std::uintmax_t bytes_ = 0;     // bytes in the file
+    std::size_t marked_rows_ = 0;  // mark()
+    std::uintmax_t marked_bytes_ = 0;
     bool finished_ = false;
 };
 

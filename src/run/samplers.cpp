@@ -36,10 +36,9 @@ std::vector<std::string> window_columns() {
     return c;
 }
 
-CsvTableWriter open_table(const std::filesystem::path& path, std::vector<std::string> columns,
-                          std::optional<std::int64_t> resume_step) {
-    if (resume_step) return CsvTableWriter::resume(path, std::move(columns), *resume_step);
-    return CsvTableWriter(path, std::move(columns));
+/// The step of the last row a table written every `every` steps holds at `step`.
+std::int64_t last_row_at(std::int64_t step, std::int64_t every) {
+    return step - step % every;
 }
 
 }  // namespace
@@ -49,18 +48,54 @@ double free_width_m(const Config& c) {
                                           : c.pipe.width_m;
 }
 
+SamplerResume Samplers::prepare_resume(const std::filesystem::path& dir, const Config& config,
+                                       std::int64_t step) {
+    const auto& o = config.output;
+    const DensityBins bins =
+        make_density_bins(config.pipe.length_m, o.density_bin_m, free_width_m(config));
+    auto table = [&](const char* name, std::vector<std::string> columns, std::int64_t every) {
+        return CsvTableWriter::prepare_resume(dir / name, std::move(columns), step,
+                                              last_row_at(step, every));
+    };
+    return {table(run_files::kEnergies, energy_columns(), o.energies_every),
+            table(run_files::kDensity, density_columns(bins.bins), o.density_every),
+            table(run_files::kProfile, profile_columns(), o.density_every),
+            table(run_files::kWindows, window_columns(), kWindowEvery)};
+}
+
+Samplers::Samplers(const std::filesystem::path& dir, const Config& config)
+    : Samplers(config, CsvTableWriter(dir / run_files::kEnergies, energy_columns()),
+               CsvTableWriter(dir / run_files::kDensity,
+                              density_columns(make_density_bins(config.pipe.length_m,
+                                                                config.output.density_bin_m,
+                                                                free_width_m(config))
+                                                  .bins)),
+               CsvTableWriter(dir / run_files::kProfile, profile_columns()),
+               CsvTableWriter(dir / run_files::kWindows, window_columns())) {}
+
+Samplers::Samplers(const Config& config, SamplerResume resume)
+    : Samplers(config, CsvTableWriter::resume(std::move(resume.energies)),
+               CsvTableWriter::resume(std::move(resume.density)),
+               CsvTableWriter::resume(std::move(resume.profile)),
+               CsvTableWriter::resume(std::move(resume.windows))) {}
+
 Samplers::Samplers(const std::filesystem::path& dir, const Config& config,
                    std::optional<std::int64_t> resume_step)
+    : Samplers(resume_step ? Samplers(config, prepare_resume(dir, config, *resume_step))
+                           : Samplers(dir, config)) {}
+
+Samplers::Samplers(const Config& config, CsvTableWriter energies, CsvTableWriter density,
+                   CsvTableWriter profile, CsvTableWriter windows)
     : config_(config),
       bins_(make_density_bins(config.pipe.length_m, config.output.density_bin_m,
                               free_width_m(config))),
       y_lo_(0.5 * (config.pipe.width_m - free_width_m(config))),
       y_hi_(config.pipe.width_m - y_lo_),
       window_length_(window_length_m(config)),
-      energies_(open_table(dir / run_files::kEnergies, energy_columns(), resume_step)),
-      density_(open_table(dir / run_files::kDensity, density_columns(bins_.bins), resume_step)),
-      profile_(open_table(dir / run_files::kProfile, profile_columns(), resume_step)),
-      windows_(open_table(dir / run_files::kWindows, window_columns(), resume_step)) {
+      energies_(std::move(energies)),
+      density_(std::move(density)),
+      profile_(std::move(profile)),
+      windows_(std::move(windows)) {
     row_.reserve(static_cast<std::size_t>(bins_.bins) + 3);
 }
 
@@ -132,6 +167,14 @@ void Samplers::flush() {
     density_.flush();
     profile_.flush();
     windows_.flush();
+}
+
+void Samplers::mark() {
+    for (CsvTableWriter* t : {&energies_, &density_, &profile_, &windows_}) t->mark();
+}
+
+void Samplers::rollback() {
+    for (CsvTableWriter* t : {&energies_, &density_, &profile_, &windows_}) t->rollback();
 }
 
 void Samplers::finish() {

@@ -16,17 +16,36 @@ namespace granpipe {
 /// Free cross-section width of the pipe (m): between the wall grains' inner surfaces.
 double free_width_m(const Config& config);
 
+/// What a resume keeps of the four tables (read and checked; nothing written yet).
+struct SamplerResume {
+    CsvTableResume energies, density, profile, windows;
+};
+
 class Samplers {
   public:
-    /// New tables in `dir`, or (resume_step set) the tables continued after that step.
+    /// Reads and checks the tables in `dir` for a restart from the checkpoint at `step`:
+    /// each must hold its rows up to its last sample at or before `step` (InputError
+    /// otherwise). Writes nothing.
+    static SamplerResume prepare_resume(const std::filesystem::path& dir, const Config& config,
+                                        std::int64_t step);
+    /// New tables in `dir`.
+    Samplers(const std::filesystem::path& dir, const Config& config);
+    /// The tables continued after the checkpoint's step.
+    Samplers(const Config& config, SamplerResume resume);
+    /// New tables, or (resume_step set) prepare_resume and the tables continued.
     Samplers(const std::filesystem::path& dir, const Config& config,
              std::optional<std::int64_t> resume_step);
+    Samplers(Samplers&&) = default;
     /// Records whatever is due at the simulation's current step.
     void sample(const Simulation& sim);
     /// The first step after `step` at which sample() records something.
     std::int64_t next_due(std::int64_t step) const;
     /// Makes every row so far durable (before a checkpoint).
     void flush();
+    /// The rows so far are of states found good (run/health_check.hpp).
+    void mark();
+    /// Drops the rows written since mark(): a blow-up was found after them.
+    void rollback();
     /// Renames the tables into place (the run ends).
     void finish();
     /// The translational kinetic energy at the last energy row (J), for progress.
@@ -39,6 +58,8 @@ class Samplers {
     static double window_length_m(const Config& config) { return 4.0 * config.grains.radius_m; }
 
   private:
+    Samplers(const Config& config, CsvTableWriter energies, CsvTableWriter density,
+             CsvTableWriter profile, CsvTableWriter windows);
     void sample_energies(const Simulation& sim);
     void sample_density(const Simulation& sim);
     void sample_profile(const Simulation& sim);

@@ -103,6 +103,74 @@ TEST(CsvTable, ResumeAfterACrashUsesThePartFileAndDropsATornLine) {
     EXPECT_EQ(t.rows[4], (std::vector<double>{400, 40, 1.0 / 3.0}));
 }
 
+TEST(CsvTable, ResumePrefersTheNewerPartToTheFinishedTable) {
+    // A finished run extended: its .part holds the finished rows and newer ones; a kill
+    // after the checkpoint of step 700 leaves both. The finished table alone would lose
+    // the rows 600 and 700.
+    const test::ScratchDir dir;
+    const auto path = dir.path() / "energies.csv";
+    {
+        CsvTableWriter w(path, kColumns);
+        write_steps(w, 0, 500);
+        w.finish();
+    }
+    {
+        CsvTableWriter w = CsvTableWriter::resume(path, kColumns, 500);
+        write_steps(w, 600, 900);
+        w.flush();  // then killed
+    }
+    CsvTableWriter w = CsvTableWriter::resume(path, kColumns, 700);
+    EXPECT_EQ(w.rows_written(), 8u);  // 0 .. 700
+    write_steps(w, 800, 800);
+    w.finish();
+    const NumericTable t = read_numeric_csv(path);
+    ASSERT_EQ(t.rows.size(), 9u);
+    for (std::size_t i = 0; i < t.rows.size(); ++i) EXPECT_EQ(t.rows[i][0], 100.0 * i);
+}
+
+TEST(CsvTable, PrepareResumeWritesNothingAndRefusesMissingRows) {
+    const test::ScratchDir dir;
+    const auto path = dir.path() / "energies.csv";
+    {
+        CsvTableWriter w(path, kColumns);
+        write_steps(w, 0, 300);
+        w.finish();
+    }
+    const std::string before = slurp(path);
+    const CsvTableResume plan = CsvTableWriter::prepare_resume(path, kColumns, 250, 200);
+    EXPECT_EQ(plan.rows.size(), 3u);
+    EXPECT_EQ(plan.source, path);
+    EXPECT_EQ(slurp(path), before);
+    EXPECT_FALSE(std::filesystem::exists(AtomicFile::temp_path_for(path)));
+    // The checkpoint of step 450 needs the row of step 400, which the table lacks.
+    const std::string missing =
+        input_error([&] { CsvTableWriter::prepare_resume(path, kColumns, 450, 400); });
+    EXPECT_NE(missing.find("must reach step 400"), std::string::npos) << missing;
+    EXPECT_NE(missing.find("ends at step 300"), std::string::npos) << missing;
+}
+
+TEST(CsvTable, RollbackDropsTheRowsSinceTheMark) {
+    const test::ScratchDir dir;
+    const auto path = dir.path() / "energies.csv";
+    CsvTableWriter w(path, kColumns);
+    write_steps(w, 0, 200);
+    w.mark();
+    write_steps(w, 300, 500);
+    w.flush();
+    w.rollback();
+    EXPECT_EQ(w.rows_written(), 3u);
+    write_steps(w, 300, 300);
+    w.rollback();  // back to the same mark
+    w.mark();
+    w.rollback();  // nothing since
+    w.finish();
+    EXPECT_EQ(slurp(path),
+              "step,e_kin,e_rot\n"
+              "0,0,0.3333333333333333\n"
+              "100,10,0.3333333333333333\n"
+              "200,20,0.3333333333333333\n");
+}
+
 TEST(CsvTable, ResumeErrors) {
     const test::ScratchDir dir;
     const auto path = dir.path() / "energies.csv";
