@@ -87,7 +87,7 @@ void Simulation::advance(std::int64_t steps, const FunctionRef<bool()>& stop) {
     const double rebuilt_before = neighbors_.rebuild_seconds();
     std::int64_t k = 0;
     while (k < steps) {
-        const bool last = k + 1 == steps || (stop && stop());
+        const bool last = k + 1 == steps || (stop && stop()) || ran_away();
         const std::size_t levels = last ? 0 : block_levels(steps - k);
         if (levels > 0) {
             const bool closes = k + static_cast<std::int64_t>(levels) == steps;

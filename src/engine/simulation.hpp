@@ -86,7 +86,16 @@ class Simulation {
     /// gives the same bits. stop, when given, is asked before each step run on its own
     /// and before each wavefront block (at most block_steps steps); once it answers true,
     /// the next step is the call's last (a stop signal ends a long call within a block).
+    /// The call also ends early, the same way, once ran_away().
     void advance(std::int64_t steps, const FunctionRef<bool()>& stop = {});
+
+    /// Watches for a grain running away (a blow-up, run/health_check.hpp): ran_away() is
+    /// true once a grain's next position is more than `displacement_m` from where it was
+    /// at the last list rebuild (the bound the corrector computes anyway; 0: off).
+    void watch_runaway(double displacement_m) { runaway_d2_ = displacement_m * displacement_m; }
+    bool ran_away() const {
+        return runaway_d2_ > 0.0 && moves_known_ && moves_.max_d2 > runaway_d2_;
+    }
     void step() { advance(1); }
     void run(std::int64_t steps) { advance(steps); }
 
@@ -137,6 +146,7 @@ class Simulation {
     bool moves_known_ = false;  // moves_ bounds the displacements of the next prediction
     DisplacementBounds moves_;
     std::vector<DisplacementBounds> slab_moves_;  // per slab, merged into moves_
+    double runaway_d2_ = 0.0;                     // watch_runaway(), squared (m^2)
     bool wall_forces_zero_ = false;  // wall entries of fx, fy, torque are zero (force_field)
     // The wavefront blocks.
     StaleForecast forecast_;

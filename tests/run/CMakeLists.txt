@@ -1,0 +1,2 @@
+# The run layer: health checks of a state, checkpoints.
+granpipe_test(run_health_check_test SOURCES health_check_test.cpp LIBS granpipe_run LABELS unit)
