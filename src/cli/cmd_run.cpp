@@ -11,6 +11,8 @@
 #include "core/error.hpp"
 #include "run/run_driver.hpp"
 #include "run/run_files.hpp"
+#include "run/signals.hpp"
+#include "run/test_signal.hpp"
 
 namespace granpipe::cli {
 
@@ -33,24 +35,34 @@ void print_summary(const fs::path& dir, const RunOutcome& o, const Config& c) {
     std::printf(
         "granpipe: %s, %s steps %lld -> %lld (t = %.4g s) in %.1f s: %.0f steps/s, %.3g "
         "grain-steps/s\n",
-        c.scenario.name.c_str(), o.exit_code == 0 ? "ran" : "interrupted at",
+        c.scenario.name.c_str(), o.complete ? "ran" : "interrupted at",
         static_cast<long long>(o.first_step), static_cast<long long>(o.last_step),
         static_cast<double>(o.last_step) * c.integration.dt_s, o.wall_s, rate,
         rate * c.grains.count);
     std::printf("granpipe: results in %s/ (energies.csv, density.csv, final.csv, %s)\n",
-                dir.c_str(), o.exit_code == 0 ? "figures/, summary.json" : "checkpoint.bin");
-    if (o.exit_code != 0) {
+                dir.c_str(), o.complete ? "figures/, summary.json" : "checkpoint.bin");
+    if (!o.complete) {
         std::printf("granpipe: continue with: granpipe run --resume %s\n", dir.c_str());
+    } else if (o.exit_code != 0) {
+        std::printf(
+            "granpipe: the run is complete; its analysis and figures were interrupted: "
+            "granpipe analyze %s, granpipe plot %s\n",
+            dir.c_str(), dir.c_str());
     }
 }
 
 int run(const RunOptions& opt) {
+    // Before anything is written: a stop signal from here on ends the run resumably
+    // (the default action would kill it with a half-made directory).
+    install_stop_handlers();
+    test_signal::at(test_signal::Point::Start);
     RunRequest request;
     request.quiet = opt.quiet;
     if (!opt.resume.empty()) {
         request.directory = opt.resume;
         request.resume = true;
-        if (!fs::exists(request.directory / run_files::kCheckpoint)) {
+        std::error_code ec;
+        if (!fs::exists(request.directory / run_files::kCheckpoint, ec)) {
             throw InputError(fmt::format("--resume {}: no {} there (not a granpipe run directory?)",
                                          opt.resume, run_files::kCheckpoint));
         }

@@ -2,12 +2,18 @@
 
 #include <fmt/format.h>
 
+#include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <limits>
+#include <string_view>
+#include <type_traits>
 
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
+#include "run/test_signal.hpp"
 
 namespace granpipe {
 
@@ -114,12 +120,67 @@ void copy_saved_arrays(const Particles& from, Particles& to) {
     });
 }
 
+[[noreturn]] void refuse(const std::string& name, const std::string& what) {
+    throw InputError(fmt::format("{}: corrupt checkpoint: {}", name, what));
+}
+
+/// The state read is checked like any input: a checksum only says the bytes are those
+/// written, not that a run wrote them.
+void check_contents(Checkpoint& c, const std::string& name) {
+    if (c.step < 0 || c.rebuilds < 0)
+        refuse(name, fmt::format("step {}, rebuilds {} (must be >= 0)", c.step, c.rebuilds));
+    if (c.run_id.empty()) refuse(name, "no run id");
+    if (!std::isfinite(c.reference.energy_J) || c.reference.energy_J < 0 ||
+        !std::isfinite(c.reference.mass_moment_kg_m))
+        refuse(name, "the energy reference is not finite");
+    Particles& p = c.particles;
+    if (p.n_grains == 0) refuse(name, "no mobile grains");
+    if (p.n_grains > std::numeric_limits<std::uint32_t>::max())
+        refuse(name, fmt::format("{} grains", p.n_grains));
+    const char* names[] = {"x",  "y",     "vx",    "vy",     "omega",    "radius",     "mass",
+                           "ax", "ay",    "x3",    "y3",     "x4",       "y4",         "x5",
+                           "y5", "angle", "alpha", "angle3", "inv_mass", "inv_inertia"};
+    std::size_t array = 0;
+    visit_arrays(p, [&](auto& a, std::size_t n) {
+        using T = typename std::remove_reference_t<decltype(a)>::value_type;
+        if constexpr (std::is_same_v<T, double>) {
+            const std::string_view field = names[array++];
+            const bool positive = field == "radius" || field == "mass" || field == "inv_mass" ||
+                                  field == "inv_inertia";
+            for (std::size_t k = 0; k < n; ++k) {
+                if (!std::isfinite(a[k]) || (positive && !(a[k] > 0.0)))
+                    refuse(name, fmt::format("{} of particle {} is {} (must be finite{})", field, k,
+                                             a[k], positive ? " and > 0" : ""));
+            }
+        }
+    });
+    for (const std::vector<double>* ref : {&c.x_ref, &c.y_ref}) {
+        for (const double v : *ref) {
+            if (!std::isfinite(v))
+                refuse(name, "a neighbour-list reference position is not finite");
+        }
+    }
+    // The ids are the grains' identities, 0 .. n - 1 each once (the outputs list the
+    // grains by them).
+    std::vector<bool> seen(p.n_grains, false);
+    for (std::size_t k = 0; k < p.n_grains; ++k) {
+        const std::uint32_t id = p.id[k];
+        if (id >= p.n_grains || seen[id])
+            refuse(name, fmt::format("grain ids are not 0 .. {} each once (id {} at {})",
+                                     p.n_grains - 1, id, k));
+        seen[id] = true;
+    }
+}
+
 }  // namespace
 
-Checkpoint capture_checkpoint(const Simulation& sim, std::string config_toml) {
+Checkpoint capture_checkpoint(const Simulation& sim, std::string config_toml, std::string run_id,
+                              const EnergyReference& reference) {
     Checkpoint c;
     c.step = sim.step_count();
     c.rebuilds = sim.neighbors().rebuilds();
+    c.run_id = std::move(run_id);
+    c.reference = reference;
     c.config_toml = std::move(config_toml);
     c.particles.resize(sim.particles().n_grains, sim.particles().n_walls);
     copy_saved_arrays(sim.particles(), c.particles);
@@ -132,6 +193,9 @@ void write_checkpoint(const std::filesystem::path& path, const Checkpoint& ckpt)
     Writer w;
     w.pod(ckpt.step);
     w.pod(ckpt.rebuilds);
+    w.text(ckpt.run_id);
+    w.pod(ckpt.reference.energy_J);
+    w.pod(ckpt.reference.mass_moment_kg_m);
     w.text(ckpt.config_toml);
     w.pod<std::uint64_t>(ckpt.particles.n_grains);
     w.pod<std::uint64_t>(ckpt.particles.n_walls);
@@ -147,15 +211,25 @@ void write_checkpoint(const std::filesystem::path& path, const Checkpoint& ckpt)
     const std::uint64_t size = w.bytes().size(), sum = fnv1a(w.bytes());
     out.write(reinterpret_cast<const char*>(&version), sizeof version);
     out.write(reinterpret_cast<const char*>(&size), sizeof size);
-    out.write(w.bytes().data(), static_cast<std::streamsize>(size));
+    // In two halves, so that a test can kill the run with half a checkpoint on disk.
+    const std::size_t half = size / 2;
+    out.write(w.bytes().data(), static_cast<std::streamsize>(half));
+    out.flush();
+    test_signal::at(test_signal::Point::CheckpointWrite, ckpt.step);
+    out.write(w.bytes().data() + half, static_cast<std::streamsize>(size - half));
     out.write(reinterpret_cast<const char*>(&sum), sizeof sum);
     file.commit();
 }
 
 Checkpoint read_checkpoint(const std::filesystem::path& path) {
     const std::string name = path.string();
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec))
+        throw EnvironmentError(fmt::format("{}: is a directory, not a checkpoint file", name));
     std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(fmt::format("{}: cannot open checkpoint", name));
+    if (!in)
+        throw InputError(
+            fmt::format("{}: cannot open checkpoint ({})", name, std::strerror(errno)));
     const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     constexpr std::size_t head = sizeof kMagic + sizeof(std::uint32_t) + sizeof(std::uint64_t);
     if (bytes.size() < head || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0) {
@@ -166,8 +240,13 @@ Checkpoint read_checkpoint(const std::filesystem::path& path) {
     std::memcpy(&version, bytes.data() + sizeof kMagic, sizeof version);
     std::memcpy(&size, bytes.data() + sizeof kMagic + sizeof version, sizeof size);
     if (version != kCheckpointVersion) {
-        throw InputError(fmt::format("{}: checkpoint version {} (this granpipe reads version {})",
-                                     name, version, kCheckpointVersion));
+        throw InputError(fmt::format(
+            "{}: checkpoint version {}, this granpipe reads version {}{}", name, version,
+            kCheckpointVersion,
+            version < kCheckpointVersion
+                ? " (written by an older granpipe, before runs had ids: it cannot be continued; "
+                  "run the scenario again from the directory's config.toml)"
+                : " (written by a newer granpipe)"));
     }
     if (bytes.size() != head + size + sizeof(std::uint64_t)) {
         throw InputError(fmt::format("{}: truncated or padded checkpoint ({} bytes, expected {})",
@@ -185,6 +264,9 @@ Checkpoint read_checkpoint(const std::filesystem::path& path) {
     Checkpoint c;
     c.step = r.pod<std::int64_t>();
     c.rebuilds = r.pod<std::int64_t>();
+    c.run_id = r.text();
+    c.reference.energy_J = r.pod<double>();
+    c.reference.mass_moment_kg_m = r.pod<double>();
     c.config_toml = r.text();
     const auto grains = r.pod<std::uint64_t>();
     const auto walls = r.pod<std::uint64_t>();
@@ -193,6 +275,7 @@ Checkpoint read_checkpoint(const std::filesystem::path& path) {
     r.array(c.x_ref, grains);
     r.array(c.y_ref, grains);
     if (!r.done()) throw InputError(fmt::format("{}: corrupt checkpoint (trailing bytes)", name));
+    check_contents(c, name);
     return c;
 }
 

@@ -1,7 +1,12 @@
 // Checkpoints: the complete state of a run at one step, enough to continue it bit for
 // bit (particle arrays, motion history, neighbour-list reference positions, the
-// resolved scenario). Binary, versioned and self-checking:
+// resolved scenario), and whose run it is (the run id of run.json, run/run_identity.hpp)
+// with the energy reference its health checks judge by. Binary, versioned and
+// self-checking:
 //   magic "GRANPIPE" "CKPT" | u32 version | u64 payload bytes | payload | u64 FNV-1a
+// payload (version 2): i64 step | i64 rebuilds | text run id | f64 E_0 | f64 sum m X_0 |
+//   text scenario TOML | u64 grains | u64 walls | the arrays of visit_arrays (each u64
+//   count, then the values) | x_ref | y_ref;  text = u64 bytes, then the bytes.
 // Numbers are stored in the machine's native little-endian layout (x86_64, arm64);
 // a file from another layout fails the magic/checksum test with a clear message.
 #pragma once
@@ -11,28 +16,35 @@
 #include <string>
 
 #include "engine/simulation.hpp"
+#include "run/health_check.hpp"
 #include "scenario/config.hpp"
 
 namespace granpipe {
 
-inline constexpr std::uint32_t kCheckpointVersion = 1;
+inline constexpr std::uint32_t kCheckpointVersion = 2;
 
 struct Checkpoint {
     std::int64_t step = 0;
     std::int64_t rebuilds = 0;
-    std::string config_toml;  ///< the resolved scenario of the run
-    Particles particles;      ///< owned grains and walls (no ghosts)
+    std::string run_id;         ///< the run's id (run.json)
+    EnergyReference reference;  ///< the run's start, for its health checks
+    std::string config_toml;    ///< the resolved scenario of the run
+    Particles particles;        ///< owned grains and walls (no ghosts)
     std::vector<double> x_ref, y_ref;
 };
 
 /// Captures a simulation's state.
-Checkpoint capture_checkpoint(const Simulation& sim, std::string config_toml);
+Checkpoint capture_checkpoint(const Simulation& sim, std::string config_toml, std::string run_id,
+                              const EnergyReference& reference);
 
-/// Writes atomically (temp file, fsync, rename).
+/// Writes atomically (temp file, fsync, rename): the previous checkpoint stays in place
+/// until the new one is complete on disk.
 void write_checkpoint(const std::filesystem::path& path, const Checkpoint& ckpt);
 
 /// Reads and verifies; throws InputError naming the file and what is wrong (missing,
-/// not a checkpoint, other version, truncated, checksum mismatch).
+/// not a checkpoint, other version, truncated, checksum mismatch, a value no run writes:
+/// a non-finite number, a radius or mass <= 0, ids that are not 0 .. grains - 1), and
+/// EnvironmentError when the path is a directory.
 Checkpoint read_checkpoint(const std::filesystem::path& path);
 
 /// A Simulation in exactly the saved state.

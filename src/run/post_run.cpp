@@ -9,32 +9,52 @@
 
 namespace granpipe {
 
-void post_run(const std::filesystem::path& run_dir, bool figures, bool analysis, bool quiet,
-              const std::string& figure_format) {
+PostRunResult post_run(const std::filesystem::path& run_dir, bool figures, bool analysis,
+                       bool quiet, const std::string& figure_format,
+                       const FunctionRef<bool()>& stop) {
+    PostRunResult result;
+    auto stopped = [&] { return stop && stop(); };
     nlohmann::json report;
     if (analysis) {
         // First, so the energy figure can mark the transition. Sections that lack data say
         // so inside analysis.json; anything else is reported but does not fail the run.
-        try {
-            report = write_run_analysis(run_dir);
-            if (!quiet)
-                std::fprintf(stderr, "granpipe: analysis in %s/analysis.json\n", run_dir.c_str());
-        } catch (const std::exception& e) {
-            std::fprintf(stderr, "granpipe: warning: analysis failed: %s\n", e.what());
+        if (stopped()) {
+            result.analysis = "interrupted";
+        } else {
+            try {
+                report = write_run_analysis(run_dir);
+                result.analysis = "done";
+                if (!quiet)
+                    std::fprintf(stderr, "granpipe: analysis in %s/analysis.json\n",
+                                 run_dir.c_str());
+            } catch (const std::exception& e) {
+                result.analysis = "failed";
+                std::fprintf(stderr, "granpipe: warning: analysis failed: %s\n", e.what());
+            }
         }
     }
     if (figures) {
+        if (stopped()) {
+            result.figures = "interrupted";
+            return result;
+        }
         FigureRequest request;
         request.format = figure_format;
         auto files = make_figures(run_dir, request);
         if (!report.is_null()) {
+            if (stopped()) {
+                result.figures = "interrupted";
+                return result;
+            }
             const auto more = make_analysis_figures(run_dir, report, figure_format);
             files.insert(files.end(), more.begin(), more.end());
         }
+        result.figures = "done";
         if (!quiet)
             std::fprintf(stderr, "granpipe: %zu figures in %s/figures\n", files.size(),
                          run_dir.c_str());
     }
+    return result;
 }
 
 }  // namespace granpipe

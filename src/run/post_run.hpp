@@ -1,12 +1,27 @@
-// What follows a completed run: the analysis (analysis.json) and the figures.
+// What follows a completed run: the analysis (analysis.json) and the figures. A stop
+// signal (Ctrl-C) ends it cleanly between its parts: the run itself is complete, and
+// what was not done yet is redone by `granpipe analyze` / `granpipe plot`.
 #pragma once
 
 #include <filesystem>
 #include <string>
 
+#include "core/function_ref.hpp"
+
 namespace granpipe {
 
-void post_run(const std::filesystem::path& run_dir, bool figures, bool analysis, bool quiet,
-              const std::string& figure_format = "png");
+/// How each part of the post-run went: "done", "skipped" (not asked for), "failed" (the
+/// analysis only: reported, it does not fail the run) or "interrupted".
+struct PostRunResult {
+    std::string analysis = "skipped";
+    std::string figures = "skipped";
+    bool interrupted() const { return analysis == "interrupted" || figures == "interrupted"; }
+};
+
+/// `stop`, when given, is asked before each part (the analysis, the run's figures, the
+/// analysis figures); once it answers true, the parts not begun are "interrupted".
+PostRunResult post_run(const std::filesystem::path& run_dir, bool figures, bool analysis,
+                       bool quiet, const std::string& figure_format = "png",
+                       const FunctionRef<bool()>& stop = {});
 
 }  // namespace granpipe

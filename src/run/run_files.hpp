@@ -3,6 +3,7 @@
 
 namespace granpipe::run_files {
 
+inline constexpr const char* kRun = "run.json";               ///< run id: written first
 inline constexpr const char* kConfig = "config.toml";         ///< resolved scenario
 inline constexpr const char* kEnergies = "energies.csv";      ///< energies every N steps
 inline constexpr const char* kDensity = "density.csv";        ///< area fraction along x

@@ -1,3 +1,6 @@
 granpipe_test(cli_errors_test SOURCES cli_errors_test.cpp LIBS granpipe_io LABELS integration)
-granpipe_test(cli_run_test SOURCES cli_run_test.cpp LIBS granpipe_io nlohmann_json::nlohmann_json LABELS integration)
+granpipe_test(cli_run_test SOURCES cli_run_test.cpp LIBS granpipe_run nlohmann_json::nlohmann_json LABELS integration)
 granpipe_test(cli_figures_test SOURCES cli_figures_test.cpp LIBS granpipe_run LABELS integration)
+granpipe_test(cli_resume_test SOURCES cli_resume_test.cpp LIBS granpipe_run LABELS integration)
+granpipe_test(cli_environment_test SOURCES cli_environment_test.cpp LIBS granpipe_run LABELS integration)
+granpipe_test(cli_blowup_test SOURCES cli_blowup_test.cpp LIBS granpipe_run LABELS integration)

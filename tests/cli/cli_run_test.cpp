@@ -5,12 +5,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <thread>
 
-#include "cli_test_util.hpp"
+#include "cli_run_util.hpp"
 #include "io/csv_state.hpp"
 #include "io/csv_table.hpp"
 #include "io/lammps_data.hpp"
@@ -77,6 +75,7 @@ void expect_resume_equals_uninterrupted(const std::string& opts, int steps, int 
     const CliResult r = run_cli("run --resume part" + total + kQuick, dir.path());
     ASSERT_EQ(r.status, 0) << r.output;
     expect_same_files(dir / "full", dir / "part", files);
+    expect_same_run(dir / "full", dir / "part");  // every file, checkpoints by their state
 }
 
 TEST(CliRun, ResumedRunEqualsUninterruptedRun) {
@@ -85,7 +84,7 @@ TEST(CliRun, ResumedRunEqualsUninterruptedRun) {
         " --set output.trajectory_format=both --set output.snapshot_every=5000",
         20000, 10000,
         {"energies.csv", "density.csv", "profile.csv", "windows.csv", "final.csv", "config.toml",
-         "checkpoint.bin", "snapshots/step_0000020000.csv", "trajectory/trajectory.lammpstrj",
+         "snapshots/step_0000020000.csv", "trajectory/trajectory.lammpstrj",
          "trajectory/trajectory.pvd", "trajectory/trajectory_0000020000.vtp"});
 }
 
@@ -97,46 +96,68 @@ TEST(CliRun, ResumedLongPipeEqualsUninterruptedRun) {
     expect_resume_equals_uninterrupted(
         " --set grains.count=24000 --set pipe.length_m=266.4 --set grains.transverse_speed_m_s=1"
         " --set output.checkpoint_every=1500 --set output.snapshot_every=3000",
-        3000, 1700,
-        {"energies.csv", "density.csv", "final.csv", "checkpoint.bin",
-         "snapshots/step_0000003000.csv"});
+        3000, 1700, {"energies.csv", "density.csv", "final.csv", "snapshots/step_0000003000.csv"});
 }
 
 TEST(CliRun, SigintLeavesACheckpointFromWhichTheRunCompletes) {
+    // The run pauses itself at step 5,000 (GRANPIPE_TEST_SIGNAL=STOP@5000), the test sends
+    // it a real SIGINT and lets it go on: the signal arrives at a known step, whatever the
+    // machine's speed.
     ScratchDir dir;
-    const pid_t child = fork();
-    ASSERT_GE(child, 0);
-    if (child == 0) {
-        chdir(dir.path().c_str());
-        freopen("/dev/null", "w", stdout);
-        freopen("/dev/null", "w", stderr);
-        execl(granpipe_bin().c_str(), "granpipe", "run", "--steps", "400000", "--out", "r", "-q",
-              "--no-figures", "--no-analysis", static_cast<char*>(nullptr));
-        _exit(127);
-    }
-    // Wait until the run is under way (its first table exists), then interrupt it.
-    for (int k = 0; k < 200 && !fs::exists(dir / "r" / "energies.csv.part"); ++k) {
-        std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(300));
-    kill(child, SIGINT);
-    int status = 0;
-    waitpid(child, &status, 0);
-    ASSERT_TRUE(WIFEXITED(status));
-    EXPECT_EQ(WEXITSTATUS(status), 130);
+    SpawnedRun run(
+        {"run", "--steps", "400000", "--out", "r", "-q", "--no-figures", "--no-analysis"},
+        dir.path(), "STOP@5000");
+    ASSERT_TRUE(run.wait_stopped()) << run.output();
+    run.resume(SIGINT);
+    EXPECT_EQ(run.wait_exit(), 130) << run.output();
     EXPECT_TRUE(fs::exists(dir / "r" / "checkpoint.bin"));
     EXPECT_FALSE(fs::exists(dir / "r" / "summary.json"));  // incomplete, recognisably
-
-    // Continue 10,000 steps past the interruption (wherever the run had got to).
     const NumericTable rows = read_numeric_csv(dir / "r" / "energies.csv");
     ASSERT_FALSE(rows.rows.empty());
-    const auto stopped = static_cast<long long>(rows.rows.back()[0]);
-    ASSERT_LT(stopped, 400000) << "the run finished before the signal";
-    const std::string steps = " --steps " + std::to_string(stopped + 10000);
-    const CliResult resumed = run_cli("run --resume r" + steps + kQuick, dir.path());
+    EXPECT_EQ(rows.rows.back()[0], 5000.0);
+
+    // Continue 10,000 steps past the interruption.
+    const CliResult resumed = run_cli("run --resume r --steps 15000" + kQuick, dir.path());
     ASSERT_EQ(resumed.status, 0) << resumed.output;
-    ASSERT_EQ(run_cli("run --out ref" + steps + kQuick, dir.path()).status, 0);
-    expect_same_files(dir / "r", dir / "ref", {"energies.csv", "density.csv", "final.csv"});
+    ASSERT_EQ(run_cli("run --out ref --steps 15000" + kQuick, dir.path()).status, 0);
+    expect_same_run(dir / "ref", dir / "r");
+}
+
+TEST(CliRun, SigintBeforeAnythingIsWrittenLeavesAResumableRun) {
+    // The signal arrives before the run directory exists; the default action would have
+    // killed the run with a directory that cannot be resumed.
+    ScratchDir dir;
+    SpawnedRun run({"run", "--steps", "3000", "--out", "r", "-q", "--no-figures", "--no-analysis"},
+                   dir.path(), "STOP@start");
+    ASSERT_TRUE(run.wait_stopped()) << run.output();
+    run.resume(SIGINT);
+    EXPECT_EQ(run.wait_exit(), 130) << run.output();
+    EXPECT_FALSE(fs::exists(dir / "r" / "summary.json"));
+    EXPECT_EQ(read_numeric_csv(dir / "r" / "energies.csv").rows.size(), 1u);  // step 0
+    ASSERT_EQ(run_cli("run --resume r" + kQuick, dir.path()).status, 0);
+    ASSERT_EQ(run_cli("run --out ref --steps 3000" + kQuick, dir.path()).status, 0);
+    expect_same_run(dir / "ref", dir / "r");
+}
+
+TEST(CliRun, SigintDuringTheAnalysisEndsItCleanly) {
+    // The run is complete and summary.json says so, with the analysis and figures not
+    // made; the exit status says the command was interrupted.
+    ScratchDir dir;
+    SpawnedRun run({"run", "--steps", "3000", "--out", "r", "-q"}, dir.path(), "STOP@post-run");
+    ASSERT_TRUE(run.wait_stopped()) << run.output();
+    run.resume(SIGINT);
+    EXPECT_EQ(run.wait_exit(), 130) << run.output();
+    const auto s = nlohmann::json::parse(read_text(dir / "r" / "summary.json"));
+    EXPECT_EQ(s["status"], "complete");
+    EXPECT_EQ(s["steps"], 3000);
+    EXPECT_EQ(s["analysis"], "interrupted");
+    EXPECT_EQ(s["figures"], "interrupted");
+    EXPECT_FALSE(fs::exists(dir / "r" / "analysis.json"));
+    EXPECT_TRUE(fs::exists(dir / "r" / "final.csv"));
+    // The run is complete: a resume without more steps is refused, the analysis redone.
+    EXPECT_EQ(run_cli("run --resume r -q", dir.path()).status, 2);
+    EXPECT_EQ(run_cli("analyze r --no-figures", dir.path()).status, 0);
+    EXPECT_TRUE(fs::exists(dir / "r" / "analysis.json"));
 }
 
 TEST(CliRun, FinalStateIsAValidInitialState) {
