@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "state/vector_clones.hpp"
 
 namespace granpipe {
 
@@ -29,6 +30,25 @@ std::size_t lowest_id_where(const Particles& p, Bad&& bad) {
         if (bad(k) && (found == p.n_grains || p.id[k] < p.id[found])) found = k;
     }
     return found;
+}
+
+/// How many of the n grains have a position outside [x_lo, x_hi] x [y_lo, y_hi] or a
+/// velocity or spin that is not finite. Comparisons only (NaN fails each), summed without
+/// a branch, so the loop vectorises: the check of a healthy state costs a pass over five
+/// arrays.
+GRANPIPE_VECTOR_CLONES
+std::size_t count_outside(const double* __restrict x, const double* __restrict y,
+                          const double* __restrict vx, const double* __restrict vy,
+                          const double* __restrict omega, std::size_t n, double x_lo, double x_hi,
+                          double y_lo, double y_hi) {
+    std::size_t bad = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const bool inside = (x[i] >= x_lo) & (x[i] <= x_hi) & (y[i] >= y_lo) & (y[i] <= y_hi) &
+                            (std::fabs(vx[i]) <= DBL_MAX) & (std::fabs(vy[i]) <= DBL_MAX) &
+                            (std::fabs(omega[i]) <= DBL_MAX);
+        bad += inside ? 0 : 1;
+    }
+    return bad;
 }
 
 struct GrainEnergy {
@@ -120,15 +140,13 @@ void HealthCheck::check(const Simulation& sim) const {
 void HealthCheck::check_grains(const Particles& p, std::int64_t step) const {
     const double x_lo = -length_m_, x_hi = 2.0 * length_m_;
     const double y_lo = walled_ ? 0.0 : -DBL_MAX, y_hi = walled_ ? width_m_ : DBL_MAX;
-    // Written so that NaN fails every comparison: one pass, no branch per grain.
+    const std::size_t bad = count_outside(p.x.data(), p.y.data(), p.vx.data(), p.vy.data(),
+                                          p.omega.data(), p.n_grains, x_lo, x_hi, y_lo, y_hi);
+    if (bad == 0) return;
     auto outside = [&](std::size_t i) {
-        return !(p.x[i] >= x_lo && p.x[i] <= x_hi) || !(p.y[i] >= y_lo && p.y[i] <= y_hi) ||
-               !(std::fabs(p.vx[i]) <= DBL_MAX) || !(std::fabs(p.vy[i]) <= DBL_MAX) ||
-               !(std::fabs(p.omega[i]) <= DBL_MAX);
+        return count_outside(&p.x[i], &p.y[i], &p.vx[i], &p.vy[i], &p.omega[i], 1, x_lo, x_hi, y_lo,
+                             y_hi) != 0;
     };
-    bool any = false;
-    for (std::size_t i = 0; i < p.n_grains; ++i) any |= outside(i);
-    if (!any) return;
     const std::size_t k = lowest_id_where(p, outside);
     const std::string where = fmt::format("step {}: grain {}", step, p.id[k]);
     auto not_finite = [](double v) { return !std::isfinite(v); };
