@@ -201,6 +201,19 @@ RunOutcome RunInProgress::run(bool quiet) {
     const std::int64_t ckpt_every = config_.output.checkpoint_every;
     const std::int64_t snap_every = config_.output.snapshot_every;
     auto stop_requested = [] { return pending_stop_signal() != 0; };
+    auto elapsed_s = [&] {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    };
+    // A healthy state: the rows so far are good. Else the run ends here (blow_up).
+    auto check = [&] {
+        try {
+            health_->check(*sim_);
+        } catch (const BlowUpError& e) {
+            outcome.wall_s = elapsed_s();
+            progress.finish(sim_->step_count(), samplers_->last_e_kin());
+            blow_up(e, outcome);
+        }
+    };
     while (sim_->step_count() < last && !stop_requested()) {
         // To the next step at which anything is due, in one call (the engine fuses the
         // steps in between), at most kMaxStretch steps (progress), ended early by a stop
@@ -213,33 +226,30 @@ RunOutcome RunInProgress::run(bool quiet) {
              next_multiple(now, HealthCheck::kCheckEvery), hook > now ? hook : kNeverDue});
         sim_->advance(due - now, stop_requested);
         const std::int64_t s = sim_->step_count();
-        const bool check = s % HealthCheck::kCheckEvery == 0 || writes_more_than_rows(s) ||
-                           s == last || stop_requested() || sim_->ran_away();
-        if (check) {
-            try {
-                health_->check(*sim_);
-            } catch (const BlowUpError& e) {
-                outcome.wall_s =
-                    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-                progress.finish(s, samplers_->last_e_kin());
-                blow_up(e, outcome);
-            }
-        }
+        const bool checked = s % HealthCheck::kCheckEvery == 0 || writes_more_than_rows(s) ||
+                             s == last || stop_requested() || sim_->ran_away();
+        if (checked) check();
         record();
         if (ckpt_every > 0 && s % ckpt_every == 0 && s < last) write_checkpoint_now();
-        if (check) {
+        if (checked) {
             samplers_->mark();
             last_good_step_ = s;
         }
         progress.update(s, samplers_->last_e_kin());
         test_signal::at(test_signal::Point::Step, s);
     }
+    if (last_good_step_ != sim_->step_count()) {
+        // A stop signal came after the last look at the state: the checkpoint and
+        // final.csv to come are of a checked state all the same.
+        check();
+        samplers_->mark();
+        last_good_step_ = sim_->step_count();
+    }
     outcome.complete = sim_->step_count() >= last;
     if (const int sig = pending_stop_signal(); sig != 0 && !outcome.complete) {
         outcome.exit_code = 128 + sig;
     }
-    outcome.wall_s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    outcome.wall_s = elapsed_s();
     outcome.last_step = sim_->step_count();
     progress.finish(outcome.last_step, samplers_->last_e_kin());
     return outcome;
