@@ -87,7 +87,7 @@ TEST_F(ResumeChains, KillThenKillThenResume) {
 TEST_F(ResumeChains, StopThenStopThenResume) {
     // Stops between the steps at which the run looks at its state (every 100).
     run_chain("stop-stop",
-              {{"INT@2500", kSteps, kInt}, {"TERM@5000", kSteps, kTerm}, {"", kSteps, 0}});
+              {{"INT@2550", kSteps, kInt}, {"TERM@5037", kSteps, kTerm}, {"", kSteps, 0}});
 }
 
 TEST_F(ResumeChains, FinishedRunExtendedKilledAndResumed) {
