@@ -89,6 +89,18 @@ TEST_F(HealthCheckTest, CoincidentGrainsOverlapByTwoRadii) {
                     {"grain 3", "grain 4", "overlap", "2 times the smaller radius"});
 }
 
+TEST(HealthCheck, AGrainPressedIntoAFlatWall) {
+    Config c = small_pipe();
+    c.pipe.wall = WallKind::Flat;
+    Simulation sim = make_simulation(c);
+    const HealthCheck health(c, HealthCheck(c, {}).reference_of(sim));
+    EXPECT_EQ(blow_up(health, sim), "");
+    Particles& p = sim.mutable_particles();
+    const std::size_t k = index_of(p, 5);
+    p.y[k] = 0.3 * p.radius[k];  // 0.7 r into the lower wall
+    expect_contains(blow_up(health, sim), {"grain 5", "overlap with the flat wall", "0.7 times"});
+}
+
 TEST_F(HealthCheckTest, EnergyFromNowhere) {
     // Every grain ten times faster than gravity and the start could have made it.
     sim_.advance(100);
