@@ -114,6 +114,12 @@ TEST_F(ResumeChains, KillDuringALaterCheckpointKeepsThePreviousOne) {
         {{"INT@1000", kSteps, kInt}, {"KILL@checkpoint-6000", kSteps, kKill}, {"", kSteps, 0}});
 }
 
+TEST_F(ResumeChains, KillAfterTheLastStepBeforeTheSummaryIsCompleted) {
+    // Every step done, every file written but summary.json: a resume without more steps
+    // completes the run.
+    run_chain("kill-before-summary", {{"KILL@post-run", kSteps, kKill}, {"", kSteps, 0}});
+}
+
 TEST_F(ResumeChains, StopAtTheVeryStartLeavesAResumableDirectory) {
     // The signal arrives before the run directory exists: the handlers are in already.
     run_chain("stop-at-start", {{"INT@start", kSteps, kInt}, {"", kSteps, 0}});
