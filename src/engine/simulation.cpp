@@ -107,7 +107,7 @@ std::size_t Simulation::block_levels(std::int64_t room) {
     const std::size_t slabs = sp.count();
     // The bounds of this step's positions must be known (the store holds its prediction,
     // or the corrected state of the step before when the block opens a call).
-    if (params_.block_steps < 2 || room < 2 || !moves_known_) return 0;
+    if (params_.block_steps < 2 || room < 2 || !moves_known_ || ran_away()) return 0;
     // The slabs shared out among the threads; the most levels the shares allow.
     const bool parallel = particles_.n_grains >= kParallelMinElements && omp_get_max_threads() > 1;
     const std::size_t shares = parallel ? static_cast<std::size_t>(omp_get_max_threads()) : 1;
@@ -240,6 +240,22 @@ void Simulation::step_block(std::size_t levels, bool closes_call) {
     stats_.blocked_steps += static_cast<std::int64_t>(levels);
 }
 
+void Simulation::update_lists() {
+    Particles& p = particles_;
+    if (!moves_known_ && runaway_d2_ > 0.0 && neighbors_.x_ref().size() == p.n_grains) {
+        // The bounds the lists would find themselves, so that a runaway is seen first.
+        moves_ = neighbors_.displacement_since_rebuild(p.x.data(), p.y.data(), 0, p.n_grains);
+        moves_known_ = true;
+    }
+    if (ran_away()) {
+        // No neighbour search over positions that left physics (grains kilometres away
+        // would all fall into the border cells); this step is the call's last.
+        neighbors_.refresh_ghosts(p);
+        return;
+    }
+    neighbors_.update(p, moves_known_ ? &moves_ : nullptr);
+}
+
 void Simulation::step_once(bool last) {
     Particles& p = particles_;
     const Integrator& integrator = *integrator_;
@@ -265,14 +281,14 @@ void Simulation::step_once(bool last) {
     SlabHook before;
     if (predicted_) {
         // The last step predicted this one; moves_ bounds its positions.
-        neighbors_.update(p, &moves_);
+        update_lists();
     } else if (moves_known_ && !neighbors_.stale(p, moves_)) {
         before = predict;  // the lists hold for the forecast positions
     } else {
         // A rebuild, or an unknown state: every grain is predicted before the lists are
         // rebuilt at the predicted positions.
         integrator.predict(p);
-        neighbors_.update(p, moves_known_ ? &moves_ : nullptr);
+        update_lists();
     }
     slab_moves_.assign(neighbors_.slabs().count(), DisplacementBounds{});
     compute_forces(p, neighbors_, params_.forces, wall_forces_zero_, {before, finish});

@@ -89,9 +89,10 @@ class Simulation {
     /// The call also ends early, the same way, once ran_away().
     void advance(std::int64_t steps, const FunctionRef<bool()>& stop = {});
 
-    /// Watches for a grain running away (a blow-up, run/health_check.hpp): ran_away() is
-    /// true once a grain's next position is more than `displacement_m` from where it was
-    /// at the last list rebuild (the bound the corrector computes anyway; 0: off).
+    /// Watches for a grain running away (a blow-up): ran_away() is true once a grain's next
+    /// position is more than `displacement_m` from where it was at the last list rebuild
+    /// (the bound the corrector computes anyway; 0: off). The lists are then no longer
+    /// rebuilt, and the call of advance() ends.
     void watch_runaway(double displacement_m) { runaway_d2_ = displacement_m * displacement_m; }
     bool ran_away() const {
         return runaway_d2_ > 0.0 && moves_known_ && moves_.max_d2 > runaway_d2_;
@@ -129,6 +130,9 @@ class Simulation {
     NeighborList neighbors_;
 
     void step_once(bool last);
+    /// The neighbour lists for the predicted positions: rebuilt when stale, but not when a
+    /// grain ran away (ran_away()).
+    void update_lists();
     /// Steps the next wavefront block may take, at most `room` and not room - 1 when it can be
     /// shorter (the call's last step is not left on its own) (0: no block; a block may
     /// be as short as 2 steps before a rebuild, in a system wide enough for kMinBlockSteps). When

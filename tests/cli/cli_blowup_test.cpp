@@ -53,7 +53,7 @@ TEST(CliBlowUp, TimeStepFarTooLong) {
 }
 
 TEST(CliBlowUp, TimeStepTooLong) {
-    expect_blow_up({"integration.dt_s=1e-4", {"grain", "outside the pipe"}, 2000, true});
+    expect_blow_up({"integration.dt_s=1e-4", {"step 14", "grain"}, 2000, true});
 }
 
 TEST(CliBlowUp, TransverseSpeedAbsurd) {
