@@ -39,20 +39,25 @@ build: deps $(BUILD)/CMakeCache.txt
 run: build
 	./$(BUILD)/granpipe run poschel1992 $(if $(STEPS),--steps $(STEPS),)
 
-# Whole suite: warnings as errors, the release build's tests, then the unit tests again
-# under AddressSanitizer + UndefinedBehaviorSanitizer.
+# Whole suite: warnings as errors, the release build's tests, then every test again (unit,
+# CLI and integration) under AddressSanitizer + UndefinedBehaviorSanitizer.
 test: deps
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DGRANPIPE_WERROR=ON $(CMAKE_FLAGS)
 	cmake --build $(BUILD) -j $(JOBS)
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) -LE validate
 	$(MAKE) asan
 
+# The tests but the long validation runs, in a sanitizer build; the CLI tests run that
+# build's granpipe (GRANPIPE_BIN, tests/CMakeLists.txt), so the runs they start are checked
+# too.
+# -O1, as the sanitizers advise for test runs: the same checks, several times faster than -O0.
 asan: deps
-	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=Debug -DGRANPIPE_WERROR=ON -DGRANPIPE_SANITIZE=ON $(CMAKE_FLAGS)
-	cmake --build $(ASAN_BUILD) -j $(JOBS) --target \
-	  $$(cd $(ASAN_BUILD) && ctest -N -L unit | awk '/Test +#/ {print $$3}')
+	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-g -O1" \
+	  -DGRANPIPE_WERROR=ON -DGRANPIPE_SANITIZE=ON $(CMAKE_FLAGS)
+	cmake --build $(ASAN_BUILD) -j $(JOBS) --target granpipe \
+	  $$(cd $(ASAN_BUILD) && ctest -N -LE validate | awk '/Test +#/ {print $$3}')
 	cd $(ASAN_BUILD) && LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitizer/lsan.supp \
-	  UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j $(JOBS) -L unit
+	  UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j $(JOBS) -LE validate
 
 # Long validation runs (minutes to hours); not part of CI.
 validate: build

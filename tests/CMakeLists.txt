@@ -1,6 +1,7 @@
 # Tests are GoogleTest executables, one per concept, registered with ctest.
-# Labels: "unit" (fast, also run under ASan+UBSan), "integration" (runs the CLI or
-# the engine for seconds), "validate" (long; `make validate` only, not CI).
+# Labels: "unit" (fast), "integration" (runs the CLI or the engine for seconds), both also
+# run under ASan+UBSan by `make test` (the CLI tests with that build's granpipe), and
+# "validate" (long; `make validate` only, not CI).
 function(granpipe_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})

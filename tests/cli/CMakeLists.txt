@@ -4,3 +4,6 @@ granpipe_test(cli_figures_test SOURCES cli_figures_test.cpp LIBS granpipe_run LA
 granpipe_test(cli_resume_test SOURCES cli_resume_test.cpp LIBS granpipe_run LABELS integration)
 granpipe_test(cli_environment_test SOURCES cli_environment_test.cpp LIBS granpipe_run LABELS integration)
 granpipe_test(cli_blowup_test SOURCES cli_blowup_test.cpp LIBS granpipe_run LABELS integration)
+# Under ASan: full stacks for the allocations of PDF and SVG figures, so that cairo's own
+# leaks can be told from granpipe's (tests/sanitizer/lsan.supp).
+set_property(TEST cli_figures_test APPEND PROPERTY ENVIRONMENT "ASAN_OPTIONS=fast_unwind_on_malloc=0")

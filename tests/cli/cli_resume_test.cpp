@@ -13,11 +13,20 @@ namespace granpipe::testing {
 namespace {
 
 // Every output on: tables, snapshots, trajectories in both formats, checkpoints every
-// 3,000 steps of 12,000.
-const std::string kOutputs =
-    " --set output.checkpoint_every=3000 --set output.snapshot_every=2000"
-    " --set output.trajectory_every=2000 --set output.trajectory_format=both";
+// 3,000 steps of 12,000. The steps below are those of a release build; a sanitizer build
+// runs a third of each (scaled()).
+const std::string kOutputs = " --set output.checkpoint_every=" + std::to_string(scaled(3000)) +
+                             " --set output.snapshot_every=" + std::to_string(scaled(2100)) +
+                             " --set output.trajectory_every=" + std::to_string(scaled(2100)) +
+                             " --set output.trajectory_format=both";
 constexpr int kSteps = 12000;
+
+/// "KILL@4500", "KILL@checkpoint-3000" with the step scaled(); "INT@start" as it is.
+std::string scaled_signal(const std::string& signal) {
+    const auto digits = signal.find_first_of("0123456789");
+    if (digits == std::string::npos) return signal;
+    return signal.substr(0, digits) + std::to_string(scaled(std::stoi(signal.substr(digits))));
+}
 
 struct Segment {
     std::string signal;  ///< GRANPIPE_TEST_SIGNAL, or empty
@@ -47,10 +56,10 @@ class ResumeChains : public ::testing::Test {
         const fs::path& cwd = scratch_->path();
         for (std::size_t k = 0; k < segments.size(); ++k) {
             const Segment& seg = segments[k];
-            const std::string steps = " --steps " + std::to_string(seg.steps);
+            const std::string steps = " --steps " + std::to_string(scaled(seg.steps));
             const std::string args = k == 0 ? "run --out " + name + steps + kOutputs + kQuiet
                                             : "run --resume " + name + steps + kQuiet;
-            const CliResult r = run_cli_signalled(seg.signal, args, cwd);
+            const CliResult r = run_cli_signalled(scaled_signal(seg.signal), args, cwd);
             ASSERT_EQ(r.status, seg.status)
                 << "segment " << k << " (" << seg.signal << "): " << r.output;
             if (seg.status != 0) {
@@ -76,12 +85,12 @@ TEST_F(ResumeChains, StopThenKillAfterACheckpointThenResume) {
 
 TEST_F(ResumeChains, KillThenStopThenResume) {
     run_chain("kill-stop",
-              {{"KILL@4500", kSteps, kKill}, {"TERM@8000", kSteps, kTerm}, {"", kSteps, 0}});
+              {{"KILL@4500", kSteps, kKill}, {"TERM@8100", kSteps, kTerm}, {"", kSteps, 0}});
 }
 
 TEST_F(ResumeChains, KillThenKillThenResume) {
     run_chain("kill-kill",
-              {{"KILL@4500", kSteps, kKill}, {"KILL@7000", kSteps, kKill}, {"", kSteps, 0}});
+              {{"KILL@4500", kSteps, kKill}, {"KILL@6900", kSteps, kKill}, {"", kSteps, 0}});
 }
 
 TEST_F(ResumeChains, StopThenStopThenResume) {
@@ -93,12 +102,12 @@ TEST_F(ResumeChains, StopThenStopThenResume) {
 TEST_F(ResumeChains, FinishedRunExtendedKilledAndResumed) {
     // The case: a finished run's tables, a .part started from them, a kill after
     // the next checkpoint.
-    run_chain("extended", {{"", 4000, 0}, {"KILL@7000", kSteps, kKill}, {"", kSteps, 0}});
+    run_chain("extended", {{"", 3900, 0}, {"KILL@6900", kSteps, kKill}, {"", kSteps, 0}});
 }
 
 TEST_F(ResumeChains, FinishedRunExtendedTwiceWithAStop) {
     run_chain("extended-twice",
-              {{"", 3000, 0}, {"", 7000, 0}, {"INT@9100", kSteps, kInt}, {"", kSteps, 0}});
+              {{"", 3000, 0}, {"", 6900, 0}, {"INT@9090", kSteps, kInt}, {"", kSteps, 0}});
 }
 
 TEST_F(ResumeChains, KillDuringTheFirstCheckpointKeepsTheStartOne) {
@@ -111,7 +120,7 @@ TEST_F(ResumeChains, KillDuringTheFirstCheckpointKeepsTheStartOne) {
 TEST_F(ResumeChains, KillDuringALaterCheckpointKeepsThePreviousOne) {
     run_chain(
         "kill-in-checkpoint",
-        {{"INT@1000", kSteps, kInt}, {"KILL@checkpoint-6000", kSteps, kKill}, {"", kSteps, 0}});
+        {{"INT@900", kSteps, kInt}, {"KILL@checkpoint-6000", kSteps, kKill}, {"", kSteps, 0}});
 }
 
 TEST_F(ResumeChains, KillAfterTheLastStepBeforeTheSummaryIsCompleted) {

@@ -79,34 +79,41 @@ void expect_resume_equals_uninterrupted(const std::string& opts, int steps, int 
 }
 
 TEST(CliRun, ResumedRunEqualsUninterruptedRun) {
+    const int steps = scaled(21000), every = scaled(6000);
+    const std::string e = std::to_string(every);
     expect_resume_equals_uninterrupted(
-        " --set output.checkpoint_every=7000 --set output.trajectory_every=5000"
-        " --set output.trajectory_format=both --set output.snapshot_every=5000",
-        20000, 10000,
+        " --set output.checkpoint_every=" + std::to_string(scaled(7500)) +
+            " --set output.trajectory_every=" + e +
+            " --set output.trajectory_format=both --set output.snapshot_every=" + e,
+        steps, scaled(10500),
         {"energies.csv", "density.csv", "profile.csv", "windows.csv", "final.csv", "config.toml",
-         "snapshots/step_0000020000.csv", "trajectory/trajectory.lammpstrj",
-         "trajectory/trajectory.pvd", "trajectory/trajectory_0000020000.vtp"});
+         snapshot_name(3 * every), "trajectory/trajectory.lammpstrj", "trajectory/trajectory.pvd"});
 }
 
 TEST(CliRun, ResumedLongPipeEqualsUninterruptedRun) {
-    // 24,000 grains in a pipe 40 times the paper's: 23 slabs, grains sorted into them at
-    // every rebuild and resumed in that order (the outputs list grains by identity), most
-    // steps in wavefront blocks on one thread or two, the resumed run's blocks starting
-    // at other steps than the uninterrupted run's.
+    // 24,000 grains in a pipe 40 times the paper's (a third in a sanitizer build): 23
+    // slabs (7), grains sorted into them at every rebuild and resumed in that order (the
+    // outputs list grains by identity), most steps in wavefront blocks on one thread or
+    // two, the resumed run's blocks starting at other steps than the uninterrupted run's.
+    const int grains = kSanitized ? 8000 : 24000;
+    const std::string length_m = kSanitized ? "88.8" : "266.4";
+    const int steps = kSanitized ? 1200 : 3000;
     expect_resume_equals_uninterrupted(
-        " --set grains.count=24000 --set pipe.length_m=266.4 --set grains.transverse_speed_m_s=1"
-        " --set output.checkpoint_every=1500 --set output.snapshot_every=3000",
-        3000, 1700, {"energies.csv", "density.csv", "final.csv", "snapshots/step_0000003000.csv"});
+        " --set grains.count=" + std::to_string(grains) + " --set pipe.length_m=" + length_m +
+            " --set grains.transverse_speed_m_s=1" + " --set output.checkpoint_every=" +
+            std::to_string(steps / 2) + " --set output.snapshot_every=" + std::to_string(steps),
+        steps, steps * 17 / 30, {"energies.csv", "density.csv", "final.csv", snapshot_name(steps)});
 }
 
 TEST(CliRun, SigintLeavesACheckpointFromWhichTheRunCompletes) {
-    // The run pauses itself at step 5,000 (GRANPIPE_TEST_SIGNAL=STOP@5000), the test sends
-    // it a real SIGINT and lets it go on: the signal arrives at a known step, whatever the
-    // machine's speed.
+    // The run pauses itself at step 6,000 (GRANPIPE_TEST_SIGNAL=STOP@6000; 2,000 in a
+    // sanitizer build), the test sends it a real SIGINT and lets it go on: the signal
+    // arrives at a known step, whatever the machine's speed.
     ScratchDir dir;
+    const int stop = scaled(6000);
     SpawnedRun run(
         {"run", "--steps", "400000", "--out", "r", "-q", "--no-figures", "--no-analysis"},
-        dir.path(), "STOP@5000");
+        dir.path(), "STOP@" + std::to_string(stop));
     ASSERT_TRUE(run.wait_stopped()) << run.output();
     run.resume(SIGINT);
     EXPECT_EQ(run.wait_exit(), 130) << run.output();
@@ -114,12 +121,13 @@ TEST(CliRun, SigintLeavesACheckpointFromWhichTheRunCompletes) {
     EXPECT_FALSE(fs::exists(dir / "r" / "summary.json"));  // incomplete, recognisably
     const NumericTable rows = read_numeric_csv(dir / "r" / "energies.csv");
     ASSERT_FALSE(rows.rows.empty());
-    EXPECT_EQ(rows.rows.back()[0], 5000.0);
+    EXPECT_EQ(rows.rows.back()[0], stop);
 
-    // Continue 10,000 steps past the interruption.
-    const CliResult resumed = run_cli("run --resume r --steps 15000" + kQuick, dir.path());
+    // Continue past the interruption.
+    const std::string steps = " --steps " + std::to_string(3 * stop);
+    const CliResult resumed = run_cli("run --resume r" + steps + kQuick, dir.path());
     ASSERT_EQ(resumed.status, 0) << resumed.output;
-    ASSERT_EQ(run_cli("run --out ref --steps 15000" + kQuick, dir.path()).status, 0);
+    ASSERT_EQ(run_cli("run --out ref" + steps + kQuick, dir.path()).status, 0);
     expect_same_run(dir / "ref", dir / "r");
 }
 

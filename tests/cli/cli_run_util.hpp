@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <map>
 #include <set>
 #include <string>
@@ -19,6 +20,26 @@
 namespace granpipe::testing {
 
 inline const std::string kQuiet = " -q --no-figures --no-analysis";
+
+/// A sanitizer build runs the engine some ten times slower: its runs are made shorter (the
+/// same checks, on fewer steps or grains), so that `make test` stays within minutes.
+#if defined(__SANITIZE_ADDRESS__)
+inline constexpr bool kSanitized = true;
+#else
+inline constexpr bool kSanitized = false;
+#endif
+
+/// `n` steps, a third of them in a sanitizer build.
+inline int scaled(int n) {
+    return kSanitized ? n / 3 : n;
+}
+
+/// The name of the snapshot of `step` in a run directory.
+inline std::string snapshot_name(int step) {
+    char name[40];
+    std::snprintf(name, sizeof name, "snapshots/step_%010d.csv", step);
+    return name;
+}
 
 /// `granpipe ARGS` in `cwd` with GRANPIPE_TEST_SIGNAL=`signal` (none when empty).
 inline CliResult run_cli_signalled(const std::string& signal, const std::string& args,
