@@ -40,7 +40,7 @@ class ResumeChains : public ::testing::Test {
     static void SetUpTestSuite() {
         scratch_ = new ScratchDir("ResumeChains");
         const CliResult r =
-            run_cli("run --out full --steps " + std::to_string(kSteps) + kOutputs + kQuiet,
+            run_cli("run --out full --steps " + std::to_string(scaled(kSteps)) + kOutputs + kQuiet,
                     scratch_->path());
         ASSERT_EQ(r.status, 0) << r.output;
     }

@@ -2,7 +2,8 @@
 // to operator new, on one thread and on two, for the paper's system (one slab) and for a
 // long pipe of several slabs (the slab sweep). Rebuilds reuse their capacity too, but may
 // still grow it when the lists reach a new largest size, so they are not counted.
-// Global operator new is replaced in this executable only (not run under ASan).
+// Global operator new is replaced in this executable only (under ASan too: it calls malloc,
+// which ASan checks).
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -21,12 +22,17 @@ void* operator new(std::size_t n) {
     if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
     throw std::bad_alloc();
 }
+// Inlined into a `delete` of what the replaced operator new returned, GCC takes the free()
+// for a mismatch (-Wmismatched-new-delete at -O1); both come from malloc here.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 void operator delete(void* p) noexcept {
     std::free(p);
 }
 void operator delete(void* p, std::size_t) noexcept {
     std::free(p);
 }
+#pragma GCC diagnostic pop
 
 namespace granpipe {
 namespace {
