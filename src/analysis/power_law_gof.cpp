@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "core/parallel_errors.hpp"
 #include "core/random.hpp"
 
 namespace granpipe::analysis {
@@ -28,27 +29,31 @@ PowerLawGof power_law_goodness_of_fit(std::span<const double> data, const PowerL
 
     const auto nb = static_cast<long>(params.n_bootstrap);
     long exceed = 0;
+    ParallelErrors errors;  // a bad_alloc of one synthetic set must not leave the region
 #pragma omp parallel for schedule(dynamic) reduction(+ : exceed)
     for (long b = 0; b < nb; ++b) {
-        Random rng(params.seed + static_cast<std::uint64_t>(b));
-        std::vector<double> synth(n_total);
-        for (double& s : synth) {
-            if (below.empty() || rng.uniform() < p_tail) {
-                // Inverse CDF of the power law: x = x_min (1 - u)^(-1/(alpha-1)).
-                s = fit.xmin * std::pow(1.0 - rng.uniform(), inv_exponent);
-            } else {
-                const auto idx =
-                    static_cast<std::size_t>(rng.uniform() * static_cast<double>(below.size()));
-                s = below[std::min(idx, below.size() - 1)];
+        errors.run([&] {
+            Random rng(params.seed + static_cast<std::uint64_t>(b));
+            std::vector<double> synth(n_total);
+            for (double& s : synth) {
+                if (below.empty() || rng.uniform() < p_tail) {
+                    // Inverse CDF of the power law: x = x_min (1 - u)^(-1/(alpha-1)).
+                    s = fit.xmin * std::pow(1.0 - rng.uniform(), inv_exponent);
+                } else {
+                    const auto idx =
+                        static_cast<std::size_t>(rng.uniform() * static_cast<double>(below.size()));
+                    s = below[std::min(idx, below.size() - 1)];
+                }
             }
-        }
-        try {
-            const PowerLawFit f = fit_power_law(synth, synth_params);
-            if (f.ks_distance >= fit.ks_distance) ++exceed;
-        } catch (const InputError&) {
-            ++exceed;  // degenerate synthetic set: counted against rejection (conservative)
-        }
+            try {
+                const PowerLawFit f = fit_power_law(synth, synth_params);
+                if (f.ks_distance >= fit.ks_distance) ++exceed;
+            } catch (const InputError&) {
+                ++exceed;  // degenerate synthetic set: counted against rejection (conservative)
+            }
+        });
     }
+    errors.rethrow_first();
     PowerLawGof g;
     g.n_bootstrap = params.n_bootstrap;
     g.p_value = static_cast<double>(exceed) / static_cast<double>(params.n_bootstrap);
