@@ -6,10 +6,10 @@
 #include <cstdlib>
 #include <string>
 
-#include "engine/bench_suite.hpp"
-#include "engine/system_builder.hpp"
+#include "bench/bench_suite.hpp"
 #include "io/lammps_data.hpp"
 #include "scenario/config.hpp"
+#include "setup/system_builder.hpp"
 
 int main(int argc, char** argv) {
     if (argc < 2) {
@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
     box.ylo = ylo - 1e-3;
     box.yhi = yhi + 1e-3;
     write_lammps_data(argv[1], make_lammps_data(table, box, c.grains.density_kg_m3));
-    std::printf("%s: %zu grains, %zu wall grains, L = %.10g m\n", argv[1],
-                sim.particles().n_grains, sim.particles().n_walls, length);
+    std::printf("%s: %zu grains, %zu wall grains, L = %.10g m\n", argv[1], sim.particles().n_grains,
+                sim.particles().n_walls, length);
     return 0;
 }

@@ -7,7 +7,7 @@
 #include <map>
 #include <memory>
 
-#include "engine/bench_suite.hpp"
+#include "bench/bench_suite.hpp"
 #include "engine/force_field.hpp"
 #include "integrate/gear.hpp"
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/bench_suite.hpp"
+#include "bench/bench_suite.hpp"
 
 namespace {
 

@@ -5,9 +5,9 @@
 #include <iostream>
 #include <memory>
 
+#include "bench/bench_suite.hpp"
 #include "cli/commands.hpp"
 #include "cli/number_flags.hpp"
-#include "engine/bench_suite.hpp"
 
 namespace granpipe::cli {
 

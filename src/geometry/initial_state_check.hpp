@@ -12,7 +12,7 @@
 #include <string>
 
 #include "core/function_ref.hpp"
-#include "io/particle_table.hpp"
+#include "state/particle_table.hpp"
 
 namespace granpipe {
 

@@ -11,7 +11,7 @@
 #include <string>
 #include <string_view>
 
-#include "io/particle_table.hpp"
+#include "state/particle_table.hpp"
 
 namespace granpipe {
 

@@ -2,7 +2,7 @@
 // CSV (io/csv_state.hpp), `.dump` or `.lammpstrj` a LAMMPS dump whose last frame is the
 // state (io/lammps_dump.hpp), anything else a LAMMPS data file (io/lammps_data.hpp).
 // All three read columns by name and keep the file's ids, lines and box for the checks
-// of engine/system_builder.hpp, which builds the system. A run starts with
+// of setup/system_builder.hpp, which builds the system. A run starts with
 //
 //   BuiltSystem built = build_run_system(config);  // print built.warnings
 //   config = built.config;                          // what runs (the file's grain count)
@@ -11,10 +11,10 @@
 
 #include <filesystem>
 
-#include "engine/memory_budget.hpp"
-#include "engine/system_builder.hpp"
-#include "io/particle_table.hpp"
 #include "scenario/config.hpp"
+#include "setup/system_builder.hpp"
+#include "state/memory_budget.hpp"
+#include "state/particle_table.hpp"
 
 namespace granpipe {
 

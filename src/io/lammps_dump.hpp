@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "io/atomic_file.hpp"
-#include "io/particle_table.hpp"
+#include "state/particle_table.hpp"
 
 namespace granpipe {
 

@@ -14,7 +14,7 @@
 #include <string_view>
 #include <vector>
 
-#include "io/particle_table.hpp"
+#include "state/particle_table.hpp"
 
 namespace granpipe {
 

@@ -5,9 +5,9 @@
 
 #include <cairo.h>
 
-#include "io/particle_table.hpp"
 #include "render/internal_plot_stream.hpp"
 #include "render/pipe_snapshot.hpp"
+#include "state/particle_table.hpp"
 
 namespace granpipe::render::internal {
 

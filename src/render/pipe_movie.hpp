@@ -9,8 +9,8 @@
 #include <span>
 #include <string>
 
-#include "io/particle_table.hpp"
 #include "render/pipe_snapshot.hpp"
+#include "state/particle_table.hpp"
 
 namespace granpipe::render {
 

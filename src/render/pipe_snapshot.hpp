@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <limits>
 
-#include "io/particle_table.hpp"
+#include "state/particle_table.hpp"
 
 namespace granpipe::render {
 

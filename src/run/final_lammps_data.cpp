@@ -2,8 +2,8 @@
 
 #include <numbers>
 
-#include "engine/system_builder.hpp"
 #include "physics/grain_mass.hpp"
+#include "setup/system_builder.hpp"
 #include "state/grain_order.hpp"
 
 namespace granpipe {

@@ -3,11 +3,11 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
-#include "engine/system_builder.hpp"
 #include "run/health_check.hpp"
 #include "run/run_files.hpp"
 #include "scenario/config_loader.hpp"
 #include "scenario/config_validate.hpp"
+#include "setup/system_builder.hpp"
 
 namespace granpipe {
 

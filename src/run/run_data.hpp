@@ -7,9 +7,9 @@
 #include <vector>
 
 #include "io/csv_table.hpp"
-#include "io/particle_table.hpp"
 #include "observe/density_series.hpp"
 #include "scenario/config.hpp"
+#include "state/particle_table.hpp"
 
 namespace granpipe {
 

@@ -8,7 +8,6 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
-#include "engine/system_builder.hpp"
 #include "io/atomic_file.hpp"
 #include "io/csv_state.hpp"
 #include "io/initial_state.hpp"
@@ -28,6 +27,7 @@
 #include "run/trajectories.hpp"
 #include "scenario/config_validate.hpp"
 #include "scenario/config_writer.hpp"
+#include "setup/system_builder.hpp"
 
 namespace granpipe {
 
@@ -138,7 +138,8 @@ class RunInProgress {
     }
 
     RunOutcome run(bool quiet);
-    /// The last checkpoint, the tables and trajectories renamed into place, final.csv and final.data.
+    /// The last checkpoint, the tables and trajectories renamed into place, final.csv and
+    /// final.data.
     void finish_outputs();
     void write_summary_now(const RunOutcome& outcome, const Ending& ending) {
         write_summary(dir_, config_, identity_, *sim_, outcome, ending);

@@ -1,7 +1,7 @@
 #include "run/trajectories.hpp"
 
-#include "engine/system_builder.hpp"
 #include "run/run_files.hpp"
+#include "setup/system_builder.hpp"
 
 namespace granpipe {
 

@@ -12,7 +12,6 @@
 #include "analysis/stats.hpp"
 #include "analysis/transition.hpp"
 #include "core/error.hpp"
-#include "engine/system_builder.hpp"
 #include "io/atomic_file.hpp"
 #include "io/csv_state.hpp"
 #include "io/initial_state.hpp"
@@ -25,6 +24,7 @@
 #include "run/samplers.hpp"
 #include "run/schedule.hpp"
 #include "scenario/config_writer.hpp"
+#include "setup/system_builder.hpp"
 #include "state/grain_order.hpp"
 
 namespace granpipe {

@@ -11,10 +11,10 @@
 #include <string_view>
 
 #include "core/error.hpp"
-#include "engine/system_builder.hpp"
 #include "geometry/grain_placement.hpp"
 #include "physics/grain_mass.hpp"
 #include "scenario/config_fields.hpp"
+#include "setup/system_builder.hpp"
 
 namespace granpipe {
 namespace {

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "engine/memory_budget.hpp"
 #include "scenario/config.hpp"
+#include "state/memory_budget.hpp"
 
 namespace granpipe {
 

@@ -9,9 +9,9 @@
 #include "analysis/plugs.hpp"
 #include "analysis/stats.hpp"
 #include "core/error.hpp"
-#include "engine/system_builder.hpp"
 #include "observe/density_field.hpp"
 #include "scenario/config.hpp"
+#include "setup/system_builder.hpp"
 
 namespace ga = granpipe::analysis;
 

@@ -8,8 +8,6 @@ granpipe_test(input_parallel_errors_test SOURCES parallel_errors_test.cpp LIBS g
               LABELS unit)
 granpipe_test(input_cell_budget_test SOURCES cell_budget_test.cpp LIBS granpipe_engine LABELS unit)
 granpipe_test(input_state_readers_test SOURCES state_readers_test.cpp LIBS granpipe_io LABELS unit)
-granpipe_test(input_initial_state_test SOURCES initial_state_test.cpp LIBS granpipe_engine
-              LABELS unit)
 granpipe_test(input_initial_state_run_test SOURCES initial_state_run_test.cpp
               LIBS granpipe_io nlohmann_json::nlohmann_json LABELS integration)
 # The corpus runs one granpipe process per case (about 0.1 s each, most of it loading the

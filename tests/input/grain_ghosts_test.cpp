@@ -7,8 +7,8 @@
 #include <cmath>
 #include <limits>
 
-#include "engine/system_builder.hpp"
 #include "neighbor/neighbor_list.hpp"
+#include "setup/system_builder.hpp"
 
 namespace granpipe {
 namespace {

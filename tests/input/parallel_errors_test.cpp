@@ -13,8 +13,8 @@
 #include <stdexcept>
 
 #include "core/parallel_range.hpp"
-#include "engine/system_builder.hpp"
 #include "neighbor/counting_sort.hpp"
+#include "setup/system_builder.hpp"
 
 namespace {
 // While set, every allocation made inside an OpenMP parallel region fails (those of the

@@ -6,5 +6,3 @@ granpipe_test(test_perf_thread_determinism SOURCES thread_determinism_test.cpp
               LIBS granpipe_engine fmt::fmt LABELS integration)
 granpipe_test(test_perf_no_allocation SOURCES no_allocation_test.cpp
               LIBS granpipe_engine fmt::fmt LABELS integration)
-granpipe_test(test_perf_bench_ratios SOURCES bench_ratios_test.cpp LIBS granpipe_engine fmt::fmt
-              LABELS unit)

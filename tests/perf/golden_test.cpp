@@ -22,8 +22,8 @@
 #include <string>
 #include <vector>
 
-#include "engine/system_builder.hpp"
 #include "observe/energies.hpp"
+#include "setup/system_builder.hpp"
 
 namespace granpipe {
 namespace {

@@ -11,7 +11,7 @@
 #include <cstdlib>
 #include <new>
 
-#include "engine/system_builder.hpp"
+#include "setup/system_builder.hpp"
 
 namespace {
 std::atomic<long> g_allocations{0};

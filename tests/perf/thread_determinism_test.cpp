@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
-#include "engine/system_builder.hpp"
+#include "setup/system_builder.hpp"
 #include "state_hash.hpp"
 
 namespace granpipe {

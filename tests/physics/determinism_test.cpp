@@ -4,7 +4,7 @@
 
 #include <cstring>
 
-#include "engine/system_builder.hpp"
+#include "setup/system_builder.hpp"
 
 namespace granpipe::test {
 namespace {

@@ -9,8 +9,8 @@
 
 #include "core/error.hpp"
 #include "core/random.hpp"
-#include "engine/system_builder.hpp"
 #include "geometry/rough_wall.hpp"
+#include "setup/system_builder.hpp"
 #include "support/brute_force_contacts.hpp"
 
 namespace granpipe::test {

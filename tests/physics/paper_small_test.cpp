@@ -7,8 +7,8 @@
 #include <cstdio>
 #include <vector>
 
-#include "engine/system_builder.hpp"
 #include "observe/energies.hpp"
+#include "setup/system_builder.hpp"
 
 namespace granpipe::test {
 namespace {

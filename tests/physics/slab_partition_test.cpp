@@ -11,8 +11,8 @@
 #include <numeric>
 
 #include "core/random.hpp"
-#include "engine/system_builder.hpp"
 #include "observe/energies.hpp"
+#include "setup/system_builder.hpp"
 
 namespace granpipe {
 namespace {

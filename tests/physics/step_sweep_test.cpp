@@ -16,9 +16,9 @@
 #include <vector>
 
 #include "core/random.hpp"
-#include "engine/system_builder.hpp"
 #include "integrate/gear.hpp"
 #include "integrate/velocity_verlet.hpp"
+#include "setup/system_builder.hpp"
 
 namespace granpipe {
 namespace {

@@ -8,7 +8,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
-#include "engine/system_builder.hpp"
+#include "setup/system_builder.hpp"
 #include "support/input_error_util.hpp"
 
 namespace granpipe {

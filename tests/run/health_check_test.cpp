@@ -9,7 +9,7 @@
 #include <string>
 
 #include "core/error.hpp"
-#include "engine/system_builder.hpp"
+#include "setup/system_builder.hpp"
 
 namespace granpipe {
 namespace {

@@ -8,9 +8,9 @@
 #include <type_traits>
 #include <vector>
 
-#include "engine/system_builder.hpp"
 #include "scenario/config_fields.hpp"
 #include "scenario/config_loader.hpp"
+#include "setup/system_builder.hpp"
 #include "support/input_error_util.hpp"
 
 namespace granpipe {

@@ -3,7 +3,7 @@
 // of radius R between them.
 #pragma once
 
-#include "io/particle_table.hpp"
+#include "state/particle_table.hpp"
 
 namespace granpipe::test {
 

@@ -44,7 +44,7 @@ struct ParticleFile {
 };
 
 /// How many particles a reader may read at most (the memory of the machine: see
-/// engine/memory_budget.hpp); the particle past it is an InputError naming its line,
+/// state/memory_budget.hpp); the particle past it is an InputError naming its line,
 /// `max_rows` and `reason`.
 struct RowLimit {
     std::size_t max_rows = static_cast<std::size_t>(-1);

@@ -1,4 +1,4 @@
-// The ratio columns of `granpipe bench` (engine/bench_suite.hpp): ratios taken round by
+// The ratio columns of `granpipe bench` (bench/bench_suite.hpp): ratios taken round by
 // round between windows timed side by side, their median and range; the host yardstick
 // timed next to them; and the suite run end to end on a small pipe.
 #include <gtest/gtest.h>
@@ -7,8 +7,8 @@
 #include <sstream>
 #include <vector>
 
-#include "engine/bench_suite.hpp"
-#include "engine/host_yardstick.hpp"
+#include "bench/bench_suite.hpp"
+#include "bench/host_yardstick.hpp"
 
 namespace granpipe {
 namespace {

@@ -61,7 +61,7 @@ struct BenchRow {
     PairedRatio speedup;
     /// The host's own speedup for this thread count in the same rounds (as `speedup`):
     /// register-only arithmetic, and streaming reads of this system's store
-    /// (engine/host_yardstick.hpp). speedup / host_arithmetic is granpipe's share of it.
+    /// (bench/host_yardstick.hpp). speedup / host_arithmetic is granpipe's share of it.
     PairedRatio host_arithmetic, host_streaming;
     double blocked_share = 0;  ///< share of the timed steps run in wavefront blocks
     /// Shares of the timed wall-clock time (all rounds) spent in list rebuilds and in steps

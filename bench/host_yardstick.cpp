@@ -1,4 +1,4 @@
-#include "engine/host_yardstick.hpp"
+#include "bench/host_yardstick.hpp"
 
 #include <omp.h>
 

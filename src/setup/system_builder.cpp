@@ -1,4 +1,4 @@
-#include "engine/system_builder.hpp"
+#include "setup/system_builder.hpp"
 
 #include <fmt/format.h>
 

@@ -1,14 +1,15 @@
-// Building a run from a state file (engine/system_builder.hpp, build_system): the file's
+// Building a run from a state file (setup/system_builder.hpp, build_system): the file's
 // count wins, its walls are used or the scenario's wall is built around its grains, its
 // ids keep the grains' identities, its box must be the pipe's period, and its particles
 // are checked as geometry, each refusal naming the row (and the other particle of an
 // overlap).
+#include "setup/system_builder.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 
-#include "engine/system_builder.hpp"
 #include "geometry/initial_state_check.hpp"
 #include "support/input_error_util.hpp"
 

@@ -1,4 +1,4 @@
-#include "engine/bench_suite.hpp"
+#include "bench/bench_suite.hpp"
 
 #include <fmt/format.h>
 #include <omp.h>
@@ -14,8 +14,8 @@
 #include <string>
 #include <string_view>
 
-#include "engine/host_yardstick.hpp"
-#include "engine/system_builder.hpp"
+#include "bench/host_yardstick.hpp"
+#include "setup/system_builder.hpp"
 
 namespace granpipe {
 
@@ -72,7 +72,7 @@ struct TimedSystem {
     Simulation* sim;
     std::int64_t steps;                             // per window
     std::vector<std::vector<Window>> windows = {};  // [thread count][round]
-    // The host yardstick (engine/host_yardstick.hpp) after each round's windows, per
+    // The host yardstick (bench/host_yardstick.hpp) after each round's windows, per
     // thread count and round: arithmetic operations and bytes streamed per second.
     std::vector<std::vector<double>> arithmetic = {}, streaming = {};
 };

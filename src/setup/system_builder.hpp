@@ -8,11 +8,11 @@
 #include <string>
 #include <vector>
 
-#include "engine/memory_budget.hpp"
 #include "engine/simulation.hpp"
 #include "geometry/grain_placement.hpp"
-#include "io/particle_table.hpp"
 #include "scenario/config.hpp"
+#include "state/memory_budget.hpp"
+#include "state/particle_table.hpp"
 
 namespace granpipe {
 
@@ -48,7 +48,7 @@ struct BuiltSystem {
 };
 
 /// The system of a run, checked before anything large is allocated: its estimated memory
-/// against `memory` (engine/memory_budget.hpp), and for a state file (`file`, read by
+/// against `memory` (state/memory_budget.hpp), and for a state file (`file`, read by
 /// io/initial_state.hpp) the box against pipe.length_m and every particle as geometry
 /// (geometry/initial_state_check.hpp). The file's wall grains are the wall; a file
 /// without wall grains gets the scenario's wall (pipe.wall: the rough rows drawn from

@@ -1,4 +1,4 @@
-#include "engine/memory_budget.hpp"
+#include "state/memory_budget.hpp"
 
 #include <fmt/format.h>
 #include <sys/resource.h>
