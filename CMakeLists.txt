@@ -5,6 +5,8 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Every library can go into a shared object (a Python module) as well as the executables.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
@@ -12,6 +14,11 @@ endif()
 option(GRANPIPE_WERROR "Treat warnings as errors" OFF)
 option(GRANPIPE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(GRANPIPE_NATIVE "Optimise for the build machine (-march=native)" OFF)
+option(GRANPIPE_BUILD_RENDER "Figures (Cairo, PLplot); OFF: `granpipe plot` says so, exit 3" ON)
+option(GRANPIPE_BUILD_BENCH "The bench suite of `granpipe bench` and the Google Benchmark \
+microbenchmarks of bench/" ON)
+include(CTest)  # BUILD_TESTING: the tests of tests/ (GoogleTest)
+include(GNUInstallDirs)
 
 # Flags shared by every target of the project.
 add_library(granpipe_flags INTERFACE)
@@ -30,6 +37,10 @@ endif()
 # Bit-for-bit reproducibility: no FMA contraction, so results do not depend on the
 # compiler's choice of fused multiply-adds.
 target_compile_options(granpipe_flags INTERFACE -ffp-contract=off)
+# Position-independent code without the cost of symbol interposition: calls inside a
+# library may be inlined as in an executable (no library of granpipe is meant to be
+# interposed).
+target_compile_options(granpipe_flags INTERFACE -fno-semantic-interposition)
 target_compile_definitions(granpipe_flags INTERFACE GRANPIPE_VERSION="${PROJECT_VERSION}")
 
 find_package(PkgConfig REQUIRED)
@@ -39,16 +50,26 @@ find_package(nlohmann_json REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
-pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
-pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++)
 pkg_check_modules(FFTW REQUIRED IMPORTED_TARGET fftw3)
 pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)
-find_package(GTest REQUIRED)
-find_package(benchmark REQUIRED)
+if(GRANPIPE_BUILD_RENDER)
+  pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+  pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++)
+endif()
+if(GRANPIPE_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+endif()
+if(BUILD_TESTING)
+  find_package(GTest REQUIRED)
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+endif()
 
-# One folder per layer; each defines its own library target (see ARCHITECTURE.md).
+# One target per layer folder, linked as the table of ARCHITECTURE.md says.
+include(cmake/GranpipeLayers.cmake)
 add_subdirectory(src)
-
-enable_testing()
-add_subdirectory(tests)
-add_subdirectory(bench)
+if(GRANPIPE_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

@@ -96,6 +96,7 @@ int analyze(const AnalyzeOptions& o) {
     const std::filesystem::path dir(o.directory);
     require_run_files(dir, "analyze",
                       {run_files::kConfig, run_files::kEnergies, run_files::kDensity});
+    if (!o.no_figures) require_figure_tools({});  // before analysis.json is written
     const nlohmann::json j = write_run_analysis(dir, o.analysis);
     print_headline(j);
     if (!o.no_figures) {

@@ -9,7 +9,6 @@
 #include "cli/commands.hpp"
 #include "cli/run_directory.hpp"
 #include "core/error.hpp"
-#include "render/pipe_movie.hpp"
 #include "run/analysis_report.hpp"
 #include "run/figures.hpp"
 #include "run/run_data.hpp"
@@ -72,7 +71,7 @@ void add_plot_command(CLI::App& app, Action& action) {
         action = [opt] {
             require_run_files(opt->dir, "plot",
                               {run_files::kConfig, run_files::kEnergies, run_files::kDensity});
-            if (opt->request.movie) render::require_ffmpeg();
+            require_figure_tools(opt->request);
             const nlohmann::json analysis = analysis_for(opt->dir);
             FigureRequest request = opt->request;
             request.analysis = analysis.is_null() ? nullptr : &analysis;

@@ -34,9 +34,9 @@
 #include "engine/force_field.hpp"
 #include "engine/share_balancer.hpp"
 #include "integrate/integrator.hpp"
+#include "integrate/integrator_kind.hpp"
 #include "neighbor/neighbor_list.hpp"
 #include "neighbor/stale_forecast.hpp"
-#include "scenario/config.hpp"
 #include "state/motion_snapshot.hpp"
 #include "state/particles.hpp"
 

@@ -11,7 +11,7 @@
 #include <string>
 #include <string_view>
 
-#include "state/particle_table.hpp"
+#include "io/particle_file.hpp"
 
 namespace granpipe {
 

@@ -23,10 +23,4 @@ ParticleFile read_initial_state(const std::filesystem::path& path, const Availab
     return read_lammps_state(path, limit);
 }
 
-BuiltSystem build_run_system(const Config& config, const AvailableMemory& memory) {
-    if (config.grains.initial_state.empty()) return build_system(config, nullptr, memory);
-    const ParticleFile file = read_initial_state(config.grains.initial_state, memory);
-    return build_system(config, &file, memory);
-}
-
 }  // namespace granpipe

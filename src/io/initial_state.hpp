@@ -2,19 +2,13 @@
 // CSV (io/csv_state.hpp), `.dump` or `.lammpstrj` a LAMMPS dump whose last frame is the
 // state (io/lammps_dump.hpp), anything else a LAMMPS data file (io/lammps_data.hpp).
 // All three read columns by name and keep the file's ids, lines and box for the checks
-// of setup/system_builder.hpp, which builds the system. A run starts with
-//
-//   BuiltSystem built = build_run_system(config);  // print built.warnings
-//   config = built.config;                          // what runs (the file's grain count)
-//   Simulation sim = make_simulation(std::move(built));
+// of setup/system_builder.hpp, which builds the system.
 #pragma once
 
 #include <filesystem>
 
-#include "scenario/config.hpp"
-#include "setup/system_builder.hpp"
+#include "io/particle_file.hpp"
 #include "state/memory_budget.hpp"
-#include "state/particle_table.hpp"
 
 namespace granpipe {
 
@@ -22,11 +16,5 @@ namespace granpipe {
 /// machine's memory could run.
 ParticleFile read_initial_state(const std::filesystem::path& path,
                                 const AvailableMemory& memory = available_memory());
-
-/// The system of a run: generated from the Config, or built from the state file
-/// config.grains.initial_state; checked as build_system says, before anything large is
-/// allocated.
-BuiltSystem build_run_system(const Config& config,
-                             const AvailableMemory& memory = available_memory());
 
 }  // namespace granpipe

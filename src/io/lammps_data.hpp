@@ -12,7 +12,7 @@
 #include <string_view>
 #include <vector>
 
-#include "state/particle_table.hpp"
+#include "io/particle_file.hpp"
 
 namespace granpipe {
 

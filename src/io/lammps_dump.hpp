@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "io/atomic_file.hpp"
-#include "state/particle_table.hpp"
+#include "io/particle_file.hpp"
 
 namespace granpipe {
 

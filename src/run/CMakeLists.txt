@@ -1,6 +1,10 @@
-# The run layer: one run from scenario to run directory (samplers, checkpoints,
-# progress, signals, figures, post-run analysis). Used by the CLI and the tests.
-file(GLOB run_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(granpipe_run STATIC ${run_sources})
-target_link_libraries(granpipe_run PUBLIC granpipe_engine granpipe_scenario granpipe_io
-                      granpipe_render granpipe_analysis fmt::fmt nlohmann_json::nlohmann_json)
+# One run from scenario to run directory (samplers, checkpoints, progress, signals,
+# figures, post-run analysis). Without figures (GRANPIPE_BUILD_RENDER=OFF) the files that
+# draw give way to figures_unavailable.cpp, whose functions say so (exit 3).
+set(drawing figures.cpp analysis_figures.cpp twin_figures.cpp)
+if(GRANPIPE_BUILD_RENDER)
+  granpipe_layer(run EXCLUDE figures_unavailable.cpp)
+else()
+  granpipe_layer(run EXCLUDE ${drawing})
+endif()
+target_link_libraries(granpipe_run PUBLIC nlohmann_json::nlohmann_json PRIVATE fmt::fmt)

@@ -190,9 +190,17 @@ MovingFrameChoice moving_frame_for(const json* analysis) {
     return f;
 }
 
+bool figures_built() {
+    return true;
+}
+
+void require_figure_tools(const FigureRequest& request) {
+    if (request.movie) render::require_ffmpeg();
+}
+
 std::vector<fs::path> make_figures(const fs::path& run_dir, const FigureRequest& request) {
     const RunData run = open_run(run_dir);
-    if (request.movie) render::require_ffmpeg();  // before anything is drawn
+    require_figure_tools(request);  // before anything is drawn
     FigureDirectory figures(run_dir);
     Drawing d{run, request, figures.staging(), {}};
     const std::vector<SnapshotFile> snaps = list_snapshots(run);

@@ -24,6 +24,19 @@ struct FigureRequest {
     const nlohmann::json* analysis = nullptr;
 };
 
+/// Whether this granpipe draws figures: false when it was built without Cairo and PLplot
+/// (GRANPIPE_BUILD_RENDER=OFF), and then every function that draws throws
+/// EnvironmentError with kFiguresNotBuilt (run/figures_unavailable.cpp).
+bool figures_built();
+inline constexpr const char* kFiguresNotBuilt =
+    "this granpipe draws no figures: it was built with GRANPIPE_BUILD_RENDER=OFF (without "
+    "Cairo and PLplot); configure with -DGRANPIPE_BUILD_RENDER=ON to draw them";
+
+/// Throws EnvironmentError, before anything is written, when this granpipe cannot draw
+/// what `request` asks: it draws no figures (figures_built()), or the movie needs ffmpeg
+/// and there is none.
+void require_figure_tools(const FigureRequest& request);
+
 /// Draws every figure the run's data (and the analysis) allow and puts them in place of
 /// DIR/figures/ once all are drawn; returns the files of the new set. A figure of the
 /// old set not drawn again is gone unless it is still current (another format, or the

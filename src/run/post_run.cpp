@@ -3,7 +3,6 @@
 #include <cstdio>
 #include <exception>
 
-#include "run/analysis_figures.hpp"
 #include "run/analysis_report.hpp"
 #include "run/figures.hpp"
 
@@ -32,6 +31,11 @@ PostRunResult post_run(const std::filesystem::path& run_dir, bool figures, bool 
                 std::fprintf(stderr, "granpipe: warning: analysis failed: %s\n", e.what());
             }
         }
+    }
+    if (figures && !figures_built()) {
+        // The run's data are complete; a build that draws can make the figures later.
+        std::fprintf(stderr, "granpipe: warning: no figures: %s\n", kFiguresNotBuilt);
+        return result;
     }
     if (figures) {
         if (stopped()) {

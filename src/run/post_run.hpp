@@ -10,8 +10,9 @@
 
 namespace granpipe {
 
-/// How each part of the post-run went: "done", "skipped" (not asked for), "failed" (the
-/// analysis only: reported, it does not fail the run) or "interrupted".
+/// How each part of the post-run went: "done", "skipped" (not asked for, or figures by a
+/// granpipe that draws none: run/figures.hpp), "failed" (the analysis only: reported, it
+/// does not fail the run) or "interrupted".
 struct PostRunResult {
     std::string analysis = "skipped";
     std::string figures = "skipped";

@@ -16,13 +16,13 @@
 #include "io/csv_state.hpp"
 #include "io/initial_state.hpp"
 #include "observe/energies.hpp"
-#include "render/analysis_plots.hpp"
 #include "run/analysis_inputs.hpp"
 #include "run/post_run.hpp"
 #include "run/run_data.hpp"
 #include "run/run_files.hpp"
 #include "run/samplers.hpp"
 #include "run/schedule.hpp"
+#include "run/twin_figures.hpp"
 #include "scenario/config_writer.hpp"
 #include "setup/system_builder.hpp"
 #include "state/grain_order.hpp"
@@ -76,76 +76,6 @@ json plateau(const RunData& run) {
         return json(ga::detect_transition(e.step, e.time_s, e.e_kin, e.e_rot, p));
     } catch (const std::exception& ex) {
         return json{{"available", false}, {"reason", ex.what()}};
-    }
-}
-
-void twin_figures(const fs::path& dir, const json& tj, const std::vector<double>& t,
-                  const std::vector<double>& d, const EnergySeries& ea, const EnergySeries& eb,
-                  const std::vector<double>& tc, const std::vector<double>& corr,
-                  const std::string& ext) {
-    using render::Chart;
-    using render::SeriesColour;
-    using render::SeriesStyle;
-    fs::create_directories(dir / run_files::kFigures);
-    {
-        Chart c;
-        c.title = "Twin runs: phase-space separation";
-        c.x_label = "t (s)";
-        c.y_label = "separation d (dimensionless)";
-        c.log_y = true;
-        c.series.push_back({"d(t)", t, d, {}, SeriesStyle::Line, SeriesColour::Blue});
-        const json& f = tj["divergence"];
-        if (f.value("range_ok", false) || f.value("t_hi_s", 0.0) > f.value("t_lo_s", 0.0)) {
-            const double a = f["fit"].value("intercept", 0.0), b = f["fit"].value("slope", 0.0);
-            std::vector<double> x, y;
-            for (int i = 0; i <= 20; ++i) {
-                const double q = f.value("t_lo_s", 0.0) +
-                                 (f.value("t_hi_s", 0.0) - f.value("t_lo_s", 0.0)) * i / 20.0;
-                x.push_back(q);
-                y.push_back(std::exp(a + b * q));
-            }
-            c.series.push_back(
-                {fmt::format("fit λ = {:.3g} ± {:.2g} /s", f.value("rate_per_s", 0.0),
-                             f.value("rate_error_per_s", 0.0)),
-                 x,
-                 y,
-                 {},
-                 SeriesStyle::Dashed,
-                 SeriesColour::Red});
-        }
-        c.notes.push_back(fmt::format("ε = {:g} R", tj.value("epsilon", 0.0)));
-        render::render_chart(c, dir / run_files::kFigures / ("twin_separation" + ext));
-    }
-    {
-        Chart c;
-        c.title = "Twin runs: energy histories";
-        c.x_label = "time step";
-        c.y_label = "energy (J)";
-        c.log_y = true;
-        auto steps = [](const EnergySeries& e) {
-            return std::vector<double>(e.step.begin(), e.step.end());
-        };
-        c.series.push_back(
-            {"E#dk#u run a", steps(ea), ea.e_kin, {}, SeriesStyle::Line, SeriesColour::Blue});
-        c.series.push_back({"E#dk#u run b (perturbed)",
-                            steps(eb),
-                            eb.e_kin,
-                            {},
-                            SeriesStyle::Dashed,
-                            SeriesColour::Red});
-        c.series.push_back(
-            {"E#dr#u run a", steps(ea), ea.e_rot, {}, SeriesStyle::Line, SeriesColour::Grey});
-        c.series.push_back(
-            {"E#dr#u run b", steps(eb), eb.e_rot, {}, SeriesStyle::Dashed, SeriesColour::Green});
-        render::render_chart(c, dir / run_files::kFigures / ("twin_energies" + ext));
-    }
-    if (!tc.empty()) {
-        Chart c;
-        c.title = "Twin runs: correlation of the two density fields";
-        c.x_label = "t (s)";
-        c.y_label = "Pearson r of phi#da#u(x), phi#db#u(x)";
-        c.series.push_back({"r(t)", tc, corr, {}, SeriesStyle::Line, SeriesColour::Blue});
-        render::render_chart(c, dir / run_files::kFigures / ("twin_density_correlation" + ext));
     }
 }
 
@@ -298,8 +228,8 @@ json run_twin(const TwinRequest& rq) {
     write_file_atomically(rq.directory / "twin.json", tj.dump(1) + "\n");
     if (rq.figures) {
         try {
-            twin_figures(rq.directory, tj, ts, dphase, ea, eb, tc, corr,
-                         "." + c.output.figure_format);
+            draw_twin_figures(rq.directory, tj, ts, dphase, ea, eb, tc, corr,
+                              "." + c.output.figure_format);
         } catch (const std::exception& e) {
             std::fprintf(stderr, "granpipe: warning: twin figures: %s\n", e.what());
         }

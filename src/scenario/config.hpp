@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <string>
 
+#include "integrate/integrator_kind.hpp"
 #include "scenario/config_sources.hpp"
 
 namespace granpipe {
@@ -14,7 +15,6 @@ enum class RadiusDistribution { Monodisperse, Gaussian };
 enum class InertiaShape { Sphere, Disc };   ///< I = 2/5 m r^2  or  1/2 m r^2
 enum class WallKind { Rough, Flat, None };  ///< rows of fixed spheres, two lines, or none
 enum class WallMass { Infinite, Density };  ///< m_eff = m_grain, or from rho
-enum class IntegratorKind { Gear, VelocityVerlet };
 
 struct ScenarioInfo {
     std::string name = "poschel1992";

@@ -14,7 +14,7 @@
 #include "geometry/grain_placement.hpp"
 #include "physics/grain_mass.hpp"
 #include "scenario/config_fields.hpp"
-#include "setup/system_builder.hpp"
+#include "scenario/initial_layout.hpp"
 
 namespace granpipe {
 namespace {

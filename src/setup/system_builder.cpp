@@ -13,6 +13,7 @@
 #include "geometry/grain_placement.hpp"
 #include "geometry/initial_state_check.hpp"
 #include "geometry/rough_wall.hpp"
+#include "io/initial_state.hpp"
 #include "physics/grain_mass.hpp"
 #include "state/grain_order.hpp"
 
@@ -64,18 +65,6 @@ void set_wall(Particles& p, std::size_t k, double x, double y, double radius, do
 }
 
 }  // namespace
-
-Channel initial_channel(const Config& c) {
-    const double wall_surface = c.pipe.wall == WallKind::Rough ? c.pipe.wall_radius_m : 0.0;
-    return {c.pipe.length_m, wall_surface, c.pipe.width_m - wall_surface};
-}
-
-std::uint64_t expected_wall_grains(const Config& c) {
-    if (c.pipe.wall != WallKind::Rough) return 0;
-    // Each row holds at most L / s_min + 1 grains.
-    const double per_row = std::floor(c.pipe.length_m / c.pipe.wall_spacing_min_m) + 1.0;
-    return per_row >= 1e18 ? std::uint64_t{1} << 62 : 2 * static_cast<std::uint64_t>(per_row);
-}
 
 SimulationParams simulation_params(const Config& c) {
     SimulationParams s;
@@ -297,6 +286,12 @@ Simulation make_simulation(const Config& c, const ParticleTable* initial) {
     Particles p = initial ? particles_from_table(c, *initial) : generate_particles(c);
     if (p.n_grains == 0) throw InputError("the initial state has no mobile grains");
     return Simulation(std::move(p), simulation_params(c));
+}
+
+BuiltSystem build_run_system(const Config& config, const AvailableMemory& memory) {
+    if (config.grains.initial_state.empty()) return build_system(config, nullptr, memory);
+    const ParticleFile file = read_initial_state(config.grains.initial_state, memory);
+    return build_system(config, &file, memory);
 }
 
 Simulation make_simulation(BuiltSystem&& built) {

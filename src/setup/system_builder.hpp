@@ -1,5 +1,11 @@
 // Turns a resolved Config (and optionally an initial-state table) into the particle
 // store and the parameters of a run: walls, grains, masses, inertia, initial velocities.
+// A run starts with
+//
+//   BuiltSystem built = build_run_system(config);  // print built.warnings
+//   config = built.config;                          // what runs (the file's grain count)
+//   Simulation sim = make_simulation(std::move(built));
+//
 // Random draws, in a fixed order, all from one generator seeded by scenario.seed:
 // wall row(s), radii, then per grain v_y and omega.
 #pragma once
@@ -9,19 +15,12 @@
 #include <vector>
 
 #include "engine/simulation.hpp"
-#include "geometry/grain_placement.hpp"
+#include "io/particle_file.hpp"
 #include "scenario/config.hpp"
+#include "scenario/initial_layout.hpp"
 #include "state/memory_budget.hpp"
-#include "state/particle_table.hpp"
 
 namespace granpipe {
-
-/// The channel the generated grains are packed into (geometry/grain_placement.hpp):
-/// between the wall grains' inner surfaces (rough), or the wall lines.
-Channel initial_channel(const Config& config);
-
-/// Most wall grains the scenario's rough wall can have (both rows; 0 for other walls).
-std::uint64_t expected_wall_grains(const Config& config);
 
 /// Parameters of the run derived from the Config.
 SimulationParams simulation_params(const Config& config);
@@ -57,6 +56,12 @@ struct BuiltSystem {
 /// and line, or the key.
 BuiltSystem build_system(const Config& config, const ParticleFile* file = nullptr,
                          const AvailableMemory& memory = available_memory());
+
+/// The system of a run: generated from the Config, or built from the state file
+/// config.grains.initial_state (read by io/initial_state.hpp); checked as build_system
+/// says, before anything large is allocated.
+BuiltSystem build_run_system(const Config& config,
+                             const AvailableMemory& memory = available_memory());
 
 /// The Simulation of a built system.
 Simulation make_simulation(BuiltSystem&& built);

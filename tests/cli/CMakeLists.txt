@@ -1,6 +1,5 @@
 granpipe_test(cli_errors_test SOURCES cli_errors_test.cpp LIBS granpipe_io LABELS integration)
 granpipe_test(cli_run_test SOURCES cli_run_test.cpp LIBS granpipe_run nlohmann_json::nlohmann_json LABELS integration)
-granpipe_test(cli_figures_test SOURCES cli_figures_test.cpp LIBS granpipe_run LABELS integration)
 granpipe_test(cli_interop_test SOURCES cli_interop_test.cpp LIBS granpipe_io nlohmann_json::nlohmann_json LABELS integration)
 granpipe_test(cli_ensemble_test SOURCES cli_ensemble_test.cpp LIBS nlohmann_json::nlohmann_json LABELS integration)
 granpipe_test(cli_compare_test SOURCES cli_compare_test.cpp LIBS nlohmann_json::nlohmann_json LABELS integration)
@@ -8,6 +7,9 @@ granpipe_test(cli_run_directory_test SOURCES cli_run_directory_test.cpp LABELS i
 granpipe_test(cli_resume_test SOURCES cli_resume_test.cpp LIBS granpipe_run LABELS integration)
 granpipe_test(cli_environment_test SOURCES cli_environment_test.cpp LIBS granpipe_run LABELS integration)
 granpipe_test(cli_blowup_test SOURCES cli_blowup_test.cpp LIBS granpipe_run LABELS integration)
-# Under ASan: full stacks for the allocations of PDF and SVG figures, so that cairo's own
-# leaks can be told from granpipe's (tests/sanitizer/lsan.supp).
-set_property(TEST cli_figures_test APPEND PROPERTY ENVIRONMENT "ASAN_OPTIONS=fast_unwind_on_malloc=0")
+if(GRANPIPE_BUILD_RENDER)
+  granpipe_test(cli_figures_test SOURCES cli_figures_test.cpp LIBS granpipe_run LABELS integration)
+  # Under ASan: full stacks for the allocations of PDF and SVG figures, so that cairo's own
+  # leaks can be told from granpipe's (tests/sanitizer/lsan.supp).
+  set_property(TEST cli_figures_test APPEND PROPERTY ENVIRONMENT "ASAN_OPTIONS=fast_unwind_on_malloc=0")
+endif()

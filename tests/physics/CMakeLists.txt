@@ -7,7 +7,9 @@ set(physics_unit_tests free_fall collision rolling contact_law conservation
     displacement_bounds step_sweep wavefront share_balancer counting_sort grain_order
     huge_pages)
 foreach(t ${physics_unit_tests})
-  granpipe_test(physics_${t}_test SOURCES ${t}_test.cpp LIBS granpipe_engine fmt::fmt LABELS unit)
+  granpipe_test(physics_${t}_test SOURCES ${t}_test.cpp LIBS granpipe_setup granpipe_observe fmt::fmt
+                LABELS unit)
 endforeach()
-granpipe_test(physics_paper_small_test SOURCES paper_small_test.cpp LIBS granpipe_engine fmt::fmt
+granpipe_test(physics_paper_small_test SOURCES paper_small_test.cpp
+              LIBS granpipe_setup granpipe_observe fmt::fmt
               LABELS integration)

@@ -1,3 +1,5 @@
 # The run layer: health checks of a state, checkpoints.
-granpipe_test(run_health_check_test SOURCES health_check_test.cpp LIBS granpipe_run LABELS unit)
-granpipe_test(run_checkpoint_test SOURCES checkpoint_test.cpp LIBS granpipe_run LABELS unit)
+granpipe_test(run_health_check_test SOURCES health_check_test.cpp LIBS granpipe_run granpipe_setup
+              LABELS unit)
+granpipe_test(run_checkpoint_test SOURCES checkpoint_test.cpp LIBS granpipe_run granpipe_setup
+              LABELS unit)

@@ -1,0 +1,2 @@
+# Simulation (the step loop), the force sum, the wavefront.
+granpipe_layer(engine)

@@ -1,0 +1,2 @@
+# Quantities computed from a state: energies, the density field.
+granpipe_layer(observe)

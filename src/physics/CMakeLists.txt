@@ -1,0 +1,2 @@
+# Header-only: the contact law as pure functions.
+granpipe_layer(physics)

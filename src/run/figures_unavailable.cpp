@@ -1,0 +1,54 @@
+// The drawing functions of the run layer in a granpipe built without figures
+// (GRANPIPE_BUILD_RENDER=OFF, no Cairo or PLplot): built instead of the files that draw
+// (src/run/CMakeLists.txt), each says so with exit status 3, before anything is written.
+#include <nlohmann/json.hpp>
+
+#include "core/error.hpp"
+#include "run/analysis_figures.hpp"
+#include "run/figures.hpp"
+#include "run/twin_figures.hpp"
+
+namespace granpipe {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+[[noreturn]] void no_figures() {
+    throw EnvironmentError(kFiguresNotBuilt);
+}
+
+}  // namespace
+
+bool figures_built() {
+    return false;
+}
+
+void require_figure_tools(const FigureRequest&) {
+    no_figures();
+}
+
+std::vector<fs::path> make_figures(const fs::path&, const FigureRequest&) {
+    no_figures();
+}
+
+std::vector<fs::path> make_analysis_figures(const fs::path&, const json&, const std::string&) {
+    no_figures();
+}
+
+void draw_distance_figure(const json&, const std::string&, const fs::path&) {
+    no_figures();
+}
+
+void draw_time_spectrum_figure(const json&, const json&, const std::string&, const fs::path&) {
+    no_figures();
+}
+
+void draw_twin_figures(const fs::path&, const json&, const std::vector<double>&,
+                       const std::vector<double>&, const EnergySeries&, const EnergySeries&,
+                       const std::vector<double>&, const std::vector<double>&, const std::string&) {
+    no_figures();
+}
+
+}  // namespace granpipe

@@ -1,0 +1,3 @@
+# The particle store, its reordering, its memory.
+granpipe_layer(state)
+target_link_libraries(granpipe_state PRIVATE fmt::fmt)
