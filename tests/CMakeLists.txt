@@ -3,11 +3,14 @@
 # run under ASan+UBSan by `make test` (the CLI tests with that build's granpipe), and
 # "validate" (long; `make validate` only, not CI).
 # Without figures (GRANPIPE_BUILD_RENDER=OFF) or the bench suite (GRANPIPE_BUILD_BENCH=OFF)
-# the folders of their tests are left out, and so are the CLI tests that draw.
+# the folders of their tests are left out, and so are the CLI tests that draw; the tests
+# that run the CLI skip what it cannot do (GRANPIPE_HAS_RENDER, GRANPIPE_HAS_BENCH: 0 or 1).
 function(granpipe_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   set_property(GLOBAL APPEND PROPERTY granpipe_test_targets ${name})
+  target_compile_definitions(${name} PRIVATE GRANPIPE_HAS_RENDER=$<BOOL:${GRANPIPE_BUILD_RENDER}>
+                                             GRANPIPE_HAS_BENCH=$<BOOL:${GRANPIPE_BUILD_BENCH}>)
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main granpipe_flags)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests ${CMAKE_CURRENT_SOURCE_DIR})
   add_test(NAME ${name} COMMAND ${name})

@@ -159,7 +159,7 @@ TEST(CliRun, SigintDuringTheAnalysisEndsItCleanly) {
     EXPECT_EQ(s["status"], "complete");
     EXPECT_EQ(s["steps"], 3000);
     EXPECT_EQ(s["analysis"], "interrupted");
-    EXPECT_EQ(s["figures"], "interrupted");
+    EXPECT_EQ(s["figures"], GRANPIPE_HAS_RENDER ? "interrupted" : "skipped");
     EXPECT_FALSE(fs::exists(dir / "r" / "analysis.json"));
     EXPECT_TRUE(fs::exists(dir / "r" / "final.csv"));
     // The run is complete: a resume without more steps is refused, the analysis redone.

@@ -102,6 +102,7 @@ TEST(AnalyzeCommand, RunWritesAnalysisWithEverySection) {
 }
 
 TEST(AnalyzeCommand, ReanalysisWithOptionsAndFigures) {
+    if (!GRANPIPE_HAS_RENDER) GTEST_SKIP() << "built without figures (GRANPIPE_BUILD_RENDER=OFF)";
     const fs::path d = short_run();
     ASSERT_EQ(granpipe(fmt::format("analyze '{}' --bootstrap 50 --threshold 0.7", d.string())), 0);
     const json j = read_json(d / "analysis.json");

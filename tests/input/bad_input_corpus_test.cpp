@@ -166,6 +166,8 @@ std::unique_ptr<ScratchDir> BadInput::base_;
 
 TEST_P(BadInput, ExitsTwoNamingTheProblemAndWritesNothing) {
     const Case& c = GetParam();
+    if (!GRANPIPE_HAS_BENCH && c.input.rfind("bench", 0) == 0)
+        GTEST_SKIP() << "built without the bench suite (GRANPIPE_BUILD_BENCH=OFF)";
     const std::string where =
         std::string(GRANPIPE_CORPUS_DIR) + "/" + c.kind + ".cases:" + std::to_string(c.line);
     ScratchDir dir("bad-input-" + c.kind + "-" + std::to_string(c.line));
