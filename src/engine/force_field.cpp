@@ -14,15 +14,11 @@
 
 #include "core/parallel_errors.hpp"
 #include "core/parallel_range.hpp"
-#include "physics/pair_geometry.hpp"
+#include "engine/pair_kernel.hpp"
 
 namespace granpipe {
 
 namespace {
-
-DiscState disc(const Particles& p, std::size_t k) {
-    return {p.x[k], p.y[k], p.vx[k], p.vy[k], p.omega[k], p.radius[k]};
-}
 
 // ---------------------------------------------------------------------------------------
 // Reference implementation: one serial loop per kind of contact, scattering into both
@@ -51,86 +47,94 @@ void apply_gravity(Particles& p, const ForceFieldParams& params, bool zero_walls
     zero_forces(p, p.grain_ghost_begin(), p.n_total());
 }
 
-void grain_grain(Particles& p, const PairList& pairs, const ContactLaw& law) {
+/// The grain pairs, each added to both partners in list order.
+template <class Law>
+void grain_grain(Particles& p, const PairList& pairs, const PairKernel<Law>& kernel,
+                 ContactHistory& history) {
     for (std::size_t k = 0; k < pairs.size(); ++k) {
         const std::uint32_t i = pairs.i[k], j = pairs.j[k];
-        const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j];
-        const double rsum = p.radius[i] + p.radius[j];
-        const double dist2 = dx * dx + dy * dy;
-        if (dist2 >= rsum * rsum) continue;
-        const double m_eff = effective_mass(p.mass[i], p.mass[j]);
-        const PairFrame pf =
-            pair_frame(disc(p, i), disc(p, j), dx, dy, dist2, m_eff, law.contact_point_arm);
-        const CartesianForce f = to_cartesian(contact_forces(pf.frame, law), pf.nx, pf.ny);
+        PairPush f;
+        if (!kernel.template push<Partner::Grain>(i, j, kernel.entry(history.grain_pairs, k), f)) {
+            continue;
+        }
         p.fx[i] += f.fx;
         p.fy[i] += f.fy;
         p.fx[j] -= f.fx;
         p.fy[j] -= f.fy;
-        p.torque[i] -= pf.arm_i * f.tangential;
-        p.torque[j] -= pf.arm_j * f.tangential;
+        p.torque[i] += f.torque_i;
+        p.torque[j] += f.torque_j;
     }
 }
 
-/// Force of wall grain w on particle i (zero when apart), and the torque change on i.
-struct WallPush {
-    double fx, fy, dtorque;
-};
-
-template <bool kInfiniteWallMass>
-inline WallPush wall_push(const Particles& p, std::uint32_t i, std::uint32_t w,
-                          const ContactLaw& law) {
-    const double dx = p.x[i] - p.x[w], dy = p.y[i] - p.y[w];
-    const double rsum = p.radius[i] + p.radius[w];
-    const double dist2 = dx * dx + dy * dy;
-    if (dist2 >= rsum * rsum) return {0.0, 0.0, 0.0};
-    const double m_eff = kInfiniteWallMass ? p.mass[i] : effective_mass(p.mass[i], p.mass[w]);
-    const DiscState wall{p.x[w], p.y[w], 0.0, 0.0, 0.0, p.radius[w]};
-    const PairFrame pf = pair_frame(disc(p, i), wall, dx, dy, dist2, m_eff, law.contact_point_arm);
-    const CartesianForce f = to_cartesian(contact_forces(pf.frame, law), pf.nx, pf.ny);
-    return {f.fx, f.fy, pf.arm_i * f.tangential};
-}
-
-template <bool kInfiniteWallMass>
-void grain_wall(Particles& p, const PairList& pairs, const ContactLaw& law) {
+/// The wall pairs, added to their grains (wall grains sum nothing).
+template <Partner kWall, class Law>
+void grain_wall(Particles& p, const PairList& pairs, const PairKernel<Law>& kernel,
+                ContactHistory& history) {
     for (std::size_t k = 0; k < pairs.size(); ++k) {
         const std::uint32_t i = pairs.i[k], w = pairs.j[k];
-        const double dx = p.x[i] - p.x[w], dy = p.y[i] - p.y[w];
-        const double rsum = p.radius[i] + p.radius[w];
-        if (dx * dx + dy * dy >= rsum * rsum) continue;
-        const WallPush f = wall_push<kInfiniteWallMass>(p, i, w, law);
+        PairPush f;
+        if (!kernel.template push<kWall>(i, w, kernel.entry(history.wall_pairs, k), f)) continue;
         p.fx[i] += f.fx;
         p.fy[i] += f.fy;
-        p.torque[i] -= f.dtorque;
+        p.torque[i] += f.torque_i;
     }
 }
 
-/// A flat wall is a disc of infinite radius and mass: the frame has n = (0, +-1) and the
-/// wall's surface does not move. Adds both walls' pushes on grain i to (fx, fy, torque).
-inline void flat_wall_push(const Particles& p, std::size_t i, const ForceFieldParams& params,
-                           double& fx, double& fy, double& torque) {
-    const double r = p.radius[i];
-    for (int side = 0; side < 2; ++side) {
-        const double ny = side == 0 ? 1.0 : -1.0;  // normal from the wall to the grain
-        const double gap = side == 0 ? p.y[i] - params.flat_wall_lo : params.flat_wall_hi - p.y[i];
-        const double overlap = r - gap;
-        if (overlap <= 0.0) continue;
-        // n = (0, ny), t = (-ny, 0); the contact point lies on the wall line.
-        const double arm = params.law.contact_point_arm ? gap : r;
-        const double v_n = p.vy[i] * ny;
-        const double v_t = -p.vx[i] * ny - arm * p.omega[i];
-        const ContactForces cf = contact_forces({overlap, v_n, v_t, p.mass[i]}, params.law);
-        const CartesianForce f = to_cartesian(cf, 0.0, ny);
-        fx += f.fx;
-        fy += f.fy;
-        torque -= arm * f.tangential;
+/// Both flat walls on every grain.
+template <class Law>
+void flat_walls(Particles& p, const ForceFieldParams& params, const PairKernel<Law>& kernel,
+                ContactHistory& history) {
+    for (std::uint32_t i = 0; i < p.n_grains; ++i) {
+        kernel.flat_walls(i, params.flat_wall_lo, params.flat_wall_hi,
+                          kernel.flat_entries(history.flat_walls, i), p.fx[i], p.fy[i],
+                          p.torque[i]);
     }
 }
 
-void flat_walls(Particles& p, const ForceFieldParams& params) {
-    for (std::size_t i = 0; i < p.n_grains; ++i) {
-        flat_wall_push(p, i, params, p.fx[i], p.fy[i], p.torque[i]);
-    }
+/// The time a history advances by in this evaluation: a step, or nothing in a system's
+/// initial evaluation (docs/model.md, H1).
+double history_step_s(const ForceFieldParams& params, const ContactHistory& history) {
+    return history.advancing ? params.law.dt_s : 0.0;
 }
+
+/// Starts keeping history when the law has one (the first evaluation with it).
+void keep_history_if_needed(const Particles& p, const NeighborList& neighbors,
+                            const ForceFieldParams& params) {
+    if (!params.law.has_history()) return;
+    neighbors.contact_history().keep(neighbors.grain_pairs().size(), neighbors.wall_pairs().size(),
+                                     p.n_grains);
+}
+
+/// For the span of one force evaluation: when the history holds (a system's initial
+/// evaluation), it is read without advancing (dt 0) and left as it was, whatever the
+/// kernel found (a pair apart, a spring beyond a changed cap): H1. The copy is taken only
+/// then, outside the step loop.
+class HistoryHold {
+  public:
+    explicit HistoryHold(ContactHistory& h) : h_(h), holds_(h.hold_next) {
+        h_.advancing = !holds_;
+        h_.hold_next = false;
+        if (holds_) {
+            grain_pairs_ = h_.grain_pairs;
+            wall_pairs_ = h_.wall_pairs;
+            flat_walls_ = h_.flat_walls;
+        }
+    }
+    ~HistoryHold() {
+        h_.advancing = true;
+        if (!holds_) return;
+        h_.grain_pairs.swap(grain_pairs_);
+        h_.wall_pairs.swap(wall_pairs_);
+        h_.flat_walls.swap(flat_walls_);
+    }
+    HistoryHold(const HistoryHold&) = delete;
+    HistoryHold& operator=(const HistoryHold&) = delete;
+
+  private:
+    ContactHistory& h_;
+    bool holds_;
+    std::vector<ContactMemory> grain_pairs_, wall_pairs_, flat_walls_;
+};
 
 // ---------------------------------------------------------------------------------------
 // Production path: slab by slab.
@@ -142,23 +146,18 @@ CrossSums& cross_sums() {
 
 /// Everything slab s adds (see the file comment), its cross slots for the next slab
 /// zeroed first.
-template <bool kInfiniteWallMass>
+template <Partner kWall, class Law>
 void slab_contacts(std::size_t s, Particles& p, const NeighborList& neighbors,
-                   const ForceFieldParams& params, CrossSums& cross) {
+                   const ForceFieldParams& params, const PairKernel<Law>& kernel,
+                   CrossSums& cross) {
     const SlabPartition& sp = neighbors.slabs();
     const std::size_t slabs = sp.count();
     const std::uint32_t gb = sp.grain_begin[s], ge = sp.grain_begin[s + 1];
     const auto n_grains = static_cast<std::uint32_t>(p.n_grains);
-    const ContactLaw law = params.law;  // local: stores below cannot alias it
+    ContactHistory& history = neighbors.contact_history();
     double* __restrict fx = p.fx.data();
     double* __restrict fy = p.fy.data();
     double* __restrict torque = p.torque.data();
-    const double* __restrict x = p.x.data();
-    const double* __restrict y = p.y.data();
-    const double* __restrict vx = p.vx.data();
-    const double* __restrict vy = p.vy.data();
-    const double* __restrict omega = p.omega.data();
-    const double* __restrict radius = p.radius.data();
     const double* __restrict mass = p.mass.data();
 
     for (std::uint32_t i = gb; i < ge; ++i) {
@@ -183,46 +182,54 @@ void slab_contacts(std::size_t s, Particles& p, const NeighborList& neighbors,
     const std::uint32_t* __restrict pj = pairs.j.data();
     for (std::uint32_t k = sp.pair_begin[s]; k < sp.pair_begin[s + 1]; ++k) {
         const std::uint32_t i = pi[k], j = pj[k];
-        const double dx = x[i] - x[j], dy = y[i] - y[j];
-        const double rsum = radius[i] + radius[j];
-        const double dist2 = dx * dx + dy * dy;
-        if (dist2 >= rsum * rsum) continue;
-        const double m_eff = effective_mass(mass[i], mass[j]);
-        const PairFrame pf = pair_frame({x[i], y[i], vx[i], vy[i], omega[i], radius[i]},
-                                        {x[j], y[j], vx[j], vy[j], omega[j], radius[j]}, dx, dy,
-                                        dist2, m_eff, law.contact_point_arm);
-        const CartesianForce f = to_cartesian(contact_forces(pf.frame, law), pf.nx, pf.ny);
+        PairPush f;
+        if (!kernel.template push<Partner::Grain>(i, j, kernel.entry(history.grain_pairs, k), f)) {
+            continue;
+        }
         fx[i] += f.fx;
         fy[i] += f.fy;
-        torque[i] -= pf.arm_i * f.tangential;
+        torque[i] += f.torque_i;
         if (j < ge || j >= n_grains) {
             fx[j] -= f.fx;
             fy[j] -= f.fy;
-            torque[j] -= pf.arm_j * f.tangential;
+            torque[j] += f.torque_j;
         } else {
             const auto c = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(j) + shift);
             cross.fx[c] -= f.fx;
             cross.fy[c] -= f.fy;
-            cross.torque[c] -= pf.arm_j * f.tangential;
+            cross.torque[c] += f.torque_j;
         }
     }
 
     const PairList& walls = neighbors.wall_pairs();
     for (std::uint32_t k = sp.wall_pair_begin[s]; k < sp.wall_pair_begin[s + 1]; ++k) {
         const std::uint32_t i = walls.i[k], w = walls.j[k];
-        const double dx = x[i] - x[w], dy = y[i] - y[w];
-        const double rsum = radius[i] + radius[w];
-        if (dx * dx + dy * dy >= rsum * rsum) continue;
-        const WallPush f = wall_push<kInfiniteWallMass>(p, i, w, law);
+        PairPush f;
+        if (!kernel.template push<kWall>(i, w, kernel.entry(history.wall_pairs, k), f)) continue;
         fx[i] += f.fx;
         fy[i] += f.fy;
-        torque[i] -= f.dtorque;
+        torque[i] += f.torque_i;
     }
     if (params.flat_walls) {
         for (std::uint32_t i = gb; i < ge; ++i) {
-            flat_wall_push(p, i, params, fx[i], fy[i], torque[i]);
+            kernel.flat_walls(i, params.flat_wall_lo, params.flat_wall_hi,
+                              kernel.flat_entries(history.flat_walls, i), fx[i], fy[i], torque[i]);
         }
     }
+}
+
+/// slab_contacts for the run's law and wall mass: the one dispatch of a slab's sum.
+void slab_contacts_of_law(std::size_t s, Particles& p, const NeighborList& neighbors,
+                          const ForceFieldParams& params, CrossSums& cross) {
+    const double dt = history_step_s(params, neighbors.contact_history());
+    with_contact_law(params.law, dt, [&](const auto& law) {
+        const PairKernel kernel(law, p);
+        if (params.wall_mass_infinite) {
+            slab_contacts<Partner::WallInfinite>(s, p, neighbors, params, kernel, cross);
+        } else {
+            slab_contacts<Partner::WallDensity>(s, p, neighbors, params, kernel, cross);
+        }
+    });
 }
 
 /// Completes the sums of slab s: its front grains add their cross slots; slab 0 (whose
@@ -303,14 +310,20 @@ void all_slabs(Particles& p, const NeighborList& neighbors, const ForceFieldPara
 
 void compute_forces_reference(Particles& p, const NeighborList& neighbors,
                               const ForceFieldParams& params, bool walls_zeroed) {
+    keep_history_if_needed(p, neighbors, params);
+    ContactHistory& history = neighbors.contact_history();
+    const HistoryHold hold(history);
     apply_gravity(p, params, !walls_zeroed);
-    grain_grain(p, neighbors.grain_pairs(), params.law);
-    if (params.wall_mass_infinite) {
-        grain_wall<true>(p, neighbors.wall_pairs(), params.law);
-    } else {
-        grain_wall<false>(p, neighbors.wall_pairs(), params.law);
-    }
-    if (params.flat_walls) flat_walls(p, params);
+    with_contact_law(params.law, history_step_s(params, history), [&](const auto& law) {
+        const PairKernel kernel(law, p);
+        grain_grain(p, neighbors.grain_pairs(), kernel, history);
+        if (params.wall_mass_infinite) {
+            grain_wall<Partner::WallInfinite>(p, neighbors.wall_pairs(), kernel, history);
+        } else {
+            grain_wall<Partner::WallDensity>(p, neighbors.wall_pairs(), kernel, history);
+        }
+        if (params.flat_walls) flat_walls(p, params, kernel, history);
+    });
     neighbors.fold_ghost_forces(p);
 }
 
@@ -318,12 +331,15 @@ void compute_forces(Particles& p, const NeighborList& neighbors, const ForceFiel
                     bool walls_zeroed, const SlabHooks& hooks) {
     // Wall grains and their images never move and sum nothing: zero, as in the reference.
     if (!walls_zeroed) zero_forces(p, p.n_grains, p.grain_ghost_begin());
+    keep_history_if_needed(p, neighbors, params);  // before the hold copies it
+    const HistoryHold hold(neighbors.contact_history());
     all_slabs(p, neighbors, params, hooks);
 }
 
 SlabForceSum::SlabForceSum(Particles& p, const NeighborList& neighbors,
                            const ForceFieldParams& params)
     : p_(p), neighbors_(neighbors), params_(params), cross_(cross_sums()) {
+    keep_history_if_needed(p, neighbors, params);
     const std::size_t n = neighbors.slabs().cross_size();
     cross_.fx.resize(n);
     cross_.fy.resize(n);
@@ -331,11 +347,7 @@ SlabForceSum::SlabForceSum(Particles& p, const NeighborList& neighbors,
 }
 
 void SlabForceSum::contacts(std::size_t s) const {
-    if (params_.wall_mass_infinite) {
-        slab_contacts<true>(s, p_, neighbors_, params_, cross_);
-    } else {
-        slab_contacts<false>(s, p_, neighbors_, params_, cross_);
-    }
+    slab_contacts_of_law(s, p_, neighbors_, params_, cross_);
 }
 
 void SlabForceSum::complete(std::size_t s) const {

@@ -33,6 +33,7 @@ Simulation::Simulation(Particles particles, const SimulationParams& params)
       neighbors_(params.length_m, params.skin_m, largest_radius(particles_)),
       integrator_(make_integrator(params.integrator, params.dt_s)) {
     neighbors_.set_grains_per_slab(params.grains_per_slab);
+    params_.forces.law.dt_s = params.dt_s;  // a contact's history advances by one step
     reinitialise();
 }
 
@@ -168,6 +169,7 @@ void Simulation::step_block(std::size_t levels, bool closes_call) {
     const bool save = !snapshot_valid_ || blocks_since_snapshot_ >= kBlocksPerSnapshot;
     if (save) {
         snapshot_.reserve_for(p);
+        snapshot_.save_history(neighbors_.contact_history());
         snapshot_step_ = step_;
         snapshot_moves_ = moves_;
         blocks_since_snapshot_ = 0;
@@ -218,6 +220,7 @@ void Simulation::step_block(std::size_t levels, bool closes_call) {
             // since then were exact), and on from there one step at a time.
             const std::int64_t end = step_ + static_cast<std::int64_t>(levels);
             snapshot_.restore(p);
+            snapshot_.restore_history(neighbors_.contact_history());
             neighbors_.refresh_ghosts(p);
             moves_ = snapshot_moves_;
             step_ = snapshot_step_;

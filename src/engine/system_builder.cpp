@@ -77,14 +77,39 @@ std::uint64_t expected_wall_grains(const Config& c) {
     return per_row >= 1e18 ? std::uint64_t{1} << 62 : 2 * static_cast<std::uint64_t>(per_row);
 }
 
+ContactLaw contact_law(const ContactConfig& k, double dt_s) {
+    ContactLaw law;
+    law.k_n = k.k_n;
+    law.gamma_n = k.gamma_n_per_s;
+    law.gamma_s = k.gamma_s_per_s;
+    law.mu = k.mu;
+    law.clamp_normal = k.clamp_normal;
+    law.contact_point_arm = k.contact_point_arm;
+    law.normal_model = k.normal_model;
+    law.k_n_linear = k.k_n_linear;
+    if (k.normal_model == NormalModel::Linear && k.restitution > 0) {
+        const LinearFromRestitution timed =
+            linear_from_restitution(k.restitution, k.contact_time_s);
+        law.k_n_per_mass = timed.k_m;
+        law.gamma_n = timed.gamma_n;
+    }
+    law.tangential_model = k.tangential_model;
+    law.k_t_ratio = k.k_t_ratio;
+    law.rolling_model = k.rolling_model;
+    law.k_roll = k.k_roll;
+    law.gamma_roll = k.gamma_roll_per_s;
+    law.mu_roll = k.mu_roll;
+    law.dt_s = dt_s;
+    return law;
+}
+
 SimulationParams simulation_params(const Config& c) {
     SimulationParams s;
     s.dt_s = c.integration.dt_s;
     s.length_m = c.pipe.length_m;
     s.skin_m = c.integration.skin_rel * c.grains.radius_m;
     s.integrator = c.integration.integrator;
-    s.forces.law = {c.contact.k_n, c.contact.gamma_n_per_s, c.contact.gamma_s_per_s,
-                    c.contact.mu,  c.contact.clamp_normal,  c.contact.contact_point_arm};
+    s.forces.law = contact_law(c.contact, c.integration.dt_s);
     s.forces.gravity_x = c.integration.gravity_m_s2;
     s.forces.gravity_y = 0.0;
     s.forces.wall_mass_infinite = c.pipe.wall_mass == WallMass::Infinite;

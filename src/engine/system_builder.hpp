@@ -25,6 +25,9 @@ std::uint64_t expected_wall_grains(const Config& config);
 
 /// Parameters of the run derived from the Config.
 SimulationParams simulation_params(const Config& config);
+/// The contact law of a scenario's [contact] table (docs/model.md), its histories
+/// advancing by dt_s per step; a restitution and contact time resolved (N2).
+ContactLaw contact_law(const ContactConfig& contact, double dt_s);
 
 /// The initial particles generated from the Config (walls, placed grains, velocities).
 Particles generate_particles(const Config& config);

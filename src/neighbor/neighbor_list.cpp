@@ -27,6 +27,7 @@ double NeighborList::overhang_allowance(std::size_t n_grains) const {
 }
 
 void NeighborList::setup_walls(Particles& p) {
+    history_.hold_next = true;
     wall_grid_valid_ = false;
     wall_overhang_ = overhang_allowance(p.n_grains);
     // Wall images across the seam for the grain ghosts' and the overhanging grains' reach.
@@ -179,10 +180,14 @@ void NeighborList::sort_into_slabs(Particles& p) {
 
 void NeighborList::rebuild(Particles& p) {
     const auto t0 = std::chrono::steady_clock::now();
+    if (history_.kept) save_pair_contacts(p, grain_pairs_, wall_pairs_, history_, carry_.saved);
     wrap_grains(p);
     sort_into_slabs(p);
     make_grain_ghosts(p);
     build_lists(p);
+    if (history_.kept) {
+        restore_pair_contacts(p, grain_pairs_, wall_pairs_, carry_.saved, history_, carry_);
+    }
     save_reference(p);
     ++rebuilds_;
     rebuild_seconds_ +=
@@ -191,6 +196,7 @@ void NeighborList::rebuild(Particles& p) {
 
 void NeighborList::rebuild_from_reference(Particles& p, const std::vector<double>& x_ref,
                                           const std::vector<double>& y_ref) {
+    if (history_.kept) save_pair_contacts(p, grain_pairs_, wall_pairs_, history_, carry_.saved);
     // The lists depend only on the positions at the rebuild; swap them in, build, swap back.
     std::vector<double> x_now(p.x.begin(), p.x.begin() + static_cast<std::ptrdiff_t>(p.n_grains));
     std::vector<double> y_now(p.y.begin(), p.y.begin() + static_cast<std::ptrdiff_t>(p.n_grains));
@@ -206,10 +212,32 @@ void NeighborList::rebuild_from_reference(Particles& p, const std::vector<double
     }
     make_grain_ghosts(p);
     build_lists(p);
+    if (history_.kept) {
+        restore_pair_contacts(p, grain_pairs_, wall_pairs_, carry_.saved, history_, carry_);
+    }
     save_reference(p);
     std::copy(x_now.begin(), x_now.end(), p.x.begin());
     std::copy(y_now.begin(), y_now.end(), p.y.begin());
     refresh_ghosts(p);
+}
+
+SavedContacts NeighborList::saved_contacts(const Particles& p) const {
+    SavedContacts saved;
+    if (!history_.kept) return saved;
+    save_pair_contacts(p, grain_pairs_, wall_pairs_, history_, saved);
+    // By pair: the form does not depend on the order of the grains in the store.
+    std::sort(saved.grain_pairs.begin(), saved.grain_pairs.end(), ContactRecord::by_pair);
+    std::sort(saved.wall_pairs.begin(), saved.wall_pairs.end(), ContactRecord::by_pair);
+    saved.flat_walls = history_.flat_walls;
+    return saved;
+}
+
+void NeighborList::load_contacts(const Particles& p, const SavedContacts& saved) const {
+    // Nothing saved: a law without history keeps none (one with history starts at zero).
+    if (saved.grain_pairs.empty() && saved.wall_pairs.empty() && saved.flat_walls.empty()) return;
+    history_.kept = true;
+    restore_pair_contacts(p, grain_pairs_, wall_pairs_, saved, history_, carry_);
+    if (!saved.flat_walls.empty()) history_.flat_walls = saved.flat_walls;
 }
 
 namespace {

@@ -25,9 +25,11 @@
 #include <vector>
 
 #include "neighbor/cell_grid.hpp"
+#include "neighbor/contact_carry.hpp"
 #include "neighbor/displacement_bounds.hpp"
 #include "neighbor/pair_list.hpp"
 #include "neighbor/slab_partition.hpp"
+#include "state/contact_history.hpp"
 #include "state/grain_order.hpp"
 #include "state/particles.hpp"
 
@@ -40,6 +42,8 @@ class NeighborList {
     NeighborList(double length_m, double skin_m, double max_radius_m);
 
     /// Makes the static ghosts of the wall grains. Call once, before the first rebuild.
+    /// A system starts here: the next force evaluation (its initial forces) reads the
+    /// contact history without advancing it.
     void setup_walls(Particles& p);
 
     /// After the particles moved (the predictor): rebuilds if the lists are stale
@@ -66,6 +70,17 @@ class NeighborList {
     void refresh_ghosts(Particles& p) const;
     /// Adds the forces and torques gathered on grain ghosts to their originals.
     void fold_ghost_forces(Particles& p) const;
+
+    /// The history of the listed contacts (docs/model.md, "Contact history"), aligned with
+    /// the lists and carried by every rebuild once a law keeps it. The force sum, which
+    /// reads the lists const, advances it: it is the contacts' state, not the lists'.
+    ContactHistory& contact_history() const { return history_; }
+    /// The nonzero histories keyed by their pairs' identities, and the flat walls' (a
+    /// checkpoint's form); empty for a law without history.
+    SavedContacts saved_contacts(const Particles& p) const;
+    /// Puts saved histories back onto the current lists (a restart, after
+    /// rebuild_from_reference); the history is kept from then on.
+    void load_contacts(const Particles& p, const SavedContacts& saved) const;
 
     const PairList& grain_pairs() const { return grain_pairs_; }
     const PairList& wall_pairs() const { return wall_pairs_; }
@@ -131,6 +146,8 @@ class NeighborList {
     std::vector<std::array<std::size_t, 2>> chunk_begin_;  // first grain pair, wall pair
     std::int64_t rebuilds_ = 0;
     double rebuild_seconds_ = 0.0;
+    mutable ContactHistory history_;  // contact_history()
+    mutable ContactCarry carry_;      // the scratch of carrying history_ through a rebuild
 };
 
 }  // namespace granpipe

@@ -1,5 +1,6 @@
-// From two discs' state to the contact frame, and from contact forces back to Cartesian
-// forces and torques. Shared by every contact loop (grain-grain, grain-wall).
+// From two bodies' state to the contact frame, and from the law's forces back to
+// Cartesian forces and torques. Shared by every contact (grain-grain, grain-wall grain,
+// grain-flat wall) through the one pair kernel (engine/pair_kernel.hpp).
 #pragma once
 
 #include <cmath>
@@ -39,6 +40,20 @@ inline PairFrame pair_frame(const DiscState& i, const DiscState& j, double dx, d
     return {{overlap, v_n, v_t, m_eff}, nx, ny, arm_i, arm_j};
 }
 
+/// The frame of disc i against a flat wall, a disc of infinite radius and mass whose
+/// surface does not move: n = (0, ny) from the wall to the grain (ny = +1 for the lower
+/// wall, -1 for the upper), `gap` the distance from the centre to the wall line (below
+/// r_i), t = (-ny, 0). The contact point lies on the line, so the contact-point arm is the
+/// gap. The wall side has no arm.
+inline PairFrame flat_wall_frame(const DiscState& i, double ny, double gap, double m_eff,
+                                 bool contact_point_arm) {
+    const double overlap = i.radius - gap;
+    const double arm = contact_point_arm ? gap : i.radius;
+    const double v_n = i.vy * ny;
+    const double v_t = -i.vx * ny - arm * i.omega;
+    return {{overlap, v_n, v_t, m_eff}, 0.0, ny, arm, 0.0};
+}
+
 /// Cartesian force on i (on j: the opposite) and F_S: the torque on a side with lever
 /// arm a is -a F_S.
 struct CartesianForce {
@@ -47,6 +62,28 @@ struct CartesianForce {
 
 inline CartesianForce to_cartesian(const ContactForces& f, double nx, double ny) {
     return {f.normal * nx - f.tangential * ny, f.normal * ny + f.tangential * nx, f.tangential};
+}
+
+/// What one contact adds: the force on i (on j the opposite) and the torques on i and j.
+struct PairPush {
+    double fx, fy, torque_i, torque_j;
+};
+
+/// The law applied to one touching contact (docs/model.md): its forces in the frame,
+/// then on the two sides. r_eff and rolling_speed (v_r = R_eff (w_i - w_j)) are read only
+/// by a law with rolling resistance; spring_m and roll_m are the contact's history, read
+/// and advanced only by a law that keeps one.
+template <class Law>
+inline PairPush contact_push(const Law& law, const PairFrame& pf, double r_eff,
+                             double rolling_speed, double& spring_m, double& roll_m) {
+    const ContactForces f = law.forces(pf.frame, rolling_speed, spring_m, roll_m);
+    const CartesianForce c = to_cartesian(f, pf.nx, pf.ny);
+    PairPush push{c.fx, c.fy, -(pf.arm_i * c.tangential), -(pf.arm_j * c.tangential)};
+    if constexpr (Law::kRolling) {
+        push.torque_i += r_eff * f.rolling;  // (R2)
+        push.torque_j -= r_eff * f.rolling;
+    }
+    return push;
 }
 
 }  // namespace granpipe

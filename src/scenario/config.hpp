@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <string>
 
+#include "physics/contact_law.hpp"
 #include "scenario/config_sources.hpp"
 
 namespace granpipe {
@@ -60,6 +61,16 @@ struct ContactConfig {
     double mu = 0.5;                 ///< Coulomb coefficient
     bool clamp_normal = false;       ///< clamp F_N >= 0 (no attraction at separation)
     bool contact_point_arm = false;  ///< torque arm r_i - xi/2 instead of r_i (conserves L)
+    NormalModel normal_model = NormalModel::Hertz;  ///< "hertz" (N1) or "linear" (N2)
+    double k_n_linear = 0.0;      ///< linear: spring constant (N/m); 0 with e and t_c
+    double restitution = 0.0;     ///< linear: restitution e in (0, 1]; 0: not used
+    double contact_time_s = 0.0;  ///< linear: contact duration t_c (s); 0: not used
+    TangentialModel tangential_model = TangentialModel::ViscousCoulomb;  ///< T1 or T2
+    double k_t_ratio = 0.8;  ///< spring_coulomb: k_t over the normal contact stiffness
+    RollingModel rolling_model = RollingModel::None;  ///< none or R1
+    double k_roll = 0.0;                              ///< rolling spring (N/m)
+    double gamma_roll_per_s = 0.0;                    ///< rolling damping rate (1/s), times m_eff
+    double mu_roll = 0.0;                             ///< rolling friction: F_r <= mu_roll |F_N|
 
     bool operator==(const ContactConfig&) const = default;
 };

@@ -42,6 +42,18 @@ inline constexpr std::array<EnumName<IntegratorKind>, 2> kIntegratorNames{{
     {IntegratorKind::Gear, "gear"},
     {IntegratorKind::VelocityVerlet, "verlet"},
 }};
+inline constexpr std::array<EnumName<NormalModel>, 2> kNormalModelNames{{
+    {NormalModel::Hertz, "hertz"},
+    {NormalModel::Linear, "linear"},
+}};
+inline constexpr std::array<EnumName<TangentialModel>, 2> kTangentialModelNames{{
+    {TangentialModel::ViscousCoulomb, "viscous_coulomb"},
+    {TangentialModel::SpringCoulomb, "spring_coulomb"},
+}};
+inline constexpr std::array<EnumName<RollingModel>, 2> kRollingModelNames{{
+    {RollingModel::None, "none"},
+    {RollingModel::SpringCoulomb, "spring_coulomb"},
+}};
 inline constexpr std::array<std::string_view, 3> kTrajectoryFormats{"vtk", "lammps", "both"};
 inline constexpr std::array<std::string_view, 3> kFigureFormats{"png", "svg", "pdf"};
 
@@ -143,6 +155,26 @@ void visit_fields(C& c, Visitor&& visit) {
     visit(FieldInfo{"contact", "contact_point_arm",
                     "tangential lever arm r - xi/2 (exact angular momentum) instead of r"},
           k.contact_point_arm);
+    visit(FieldInfo{"contact", "normal_model", "\"hertz\" (k_N xi^1.5) or \"linear\" (k xi)"},
+          EnumField{k.normal_model, kNormalModelNames});
+    visit(FieldInfo{"contact", "k_n_linear", "linear: spring constant k (N/m); 0 with e and t_c"},
+          k.k_n_linear);
+    visit(FieldInfo{"contact", "restitution", "linear: restitution e of every contact (0: unset)"},
+          k.restitution);
+    visit(FieldInfo{"contact", "contact_time_s", "linear: duration t_c of every contact (s)"},
+          k.contact_time_s);
+    visit(FieldInfo{"contact", "tangential_model",
+                    "\"viscous_coulomb\" (the paper's) or \"spring_coulomb\" (with history)"},
+          EnumField{k.tangential_model, kTangentialModelNames});
+    visit(FieldInfo{"contact", "k_t_ratio",
+                    "spring_coulomb: k_t over the normal contact stiffness dF_N/dxi"},
+          k.k_t_ratio);
+    visit(FieldInfo{"contact", "rolling_model", "\"none\" or \"spring_coulomb\" (with history)"},
+          EnumField{k.rolling_model, kRollingModelNames});
+    visit(FieldInfo{"contact", "k_roll", "rolling spring k_r (N/m)"}, k.k_roll);
+    visit(FieldInfo{"contact", "gamma_roll_per_s", "rolling damping rate (1/s), times m_eff"},
+          k.gamma_roll_per_s);
+    visit(FieldInfo{"contact", "mu_roll", "rolling friction: F_r <= mu_roll |F_N|"}, k.mu_roll);
 
     auto& i = c.integration;
     visit(FieldInfo{"integration", "integrator", "\"gear\" (predictor-corrector) or \"verlet\""},

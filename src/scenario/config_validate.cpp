@@ -212,12 +212,71 @@ void check_fill(const Checker& check, const Config& c, const AvailableMemory& me
     }
 }
 
+/// The linear law's keys: a spring constant, or a restitution with a contact time
+/// (docs/model.md, N2); none of them with the Hertz law.
+void check_linear_law(const Checker& check, const Config& c) {
+    const auto& k = c.contact;
+    check.require(k.k_n_linear >= 0, "contact.k_n_linear", ">= 0", k.k_n_linear);
+    check.require(k.restitution >= 0 && k.restitution <= 1, "contact.restitution", "in (0, 1]",
+                  k.restitution);
+    check.require(k.contact_time_s >= 0, "contact.contact_time_s", "> 0", k.contact_time_s);
+    const bool spring = k.k_n_linear > 0;
+    const bool timed = k.restitution > 0 || k.contact_time_s > 0;
+    if (k.normal_model != NormalModel::Linear) {
+        if (spring || timed) {
+            check.fail({"contact.k_n_linear", "contact.restitution", "contact.contact_time_s"},
+                       "'contact.k_n_linear', 'contact.restitution' and 'contact.contact_time_s' "
+                       "belong to contact.normal_model = \"linear\" (the Hertz law uses "
+                       "'contact.k_n')");
+        }
+        return;
+    }
+    if (!spring && !timed) {
+        check.fail({"contact.normal_model"},
+                   "contact.normal_model = \"linear\" needs a stiffness: 'contact.k_n_linear' > 0, "
+                   "or 'contact.restitution' with 'contact.contact_time_s'");
+    }
+    if (spring && timed) {
+        check.fail({"contact.k_n_linear", "contact.restitution", "contact.contact_time_s"},
+                   "contact.normal_model = \"linear\" takes 'contact.k_n_linear' or "
+                   "'contact.restitution' with 'contact.contact_time_s', not both");
+    }
+    if (timed) {
+        check.require(k.restitution > 0, "contact.restitution",
+                      "in (0, 1] with 'contact.contact_time_s'", k.restitution);
+        check.require(k.contact_time_s > 0, "contact.contact_time_s",
+                      "> 0 with 'contact.restitution'", k.contact_time_s);
+    }
+}
+
+/// The rolling keys: a spring when rolling resistance is on, none without it.
+void check_rolling(const Checker& check, const Config& c) {
+    const auto& k = c.contact;
+    check.require(k.k_roll >= 0, "contact.k_roll", ">= 0", k.k_roll);
+    check.require(k.gamma_roll_per_s >= 0, "contact.gamma_roll_per_s", ">= 0", k.gamma_roll_per_s);
+    check.require(k.mu_roll >= 0, "contact.mu_roll", ">= 0", k.mu_roll);
+    if (k.rolling_model == RollingModel::None) {
+        if (k.k_roll != 0 || k.gamma_roll_per_s != 0 || k.mu_roll != 0) {
+            check.fail({"contact.k_roll", "contact.gamma_roll_per_s", "contact.mu_roll"},
+                       "'contact.k_roll', 'contact.gamma_roll_per_s' and 'contact.mu_roll' "
+                       "belong to contact.rolling_model = \"spring_coulomb\"");
+        }
+        return;
+    }
+    check.require(k.k_roll > 0, "contact.k_roll",
+                  "> 0 with contact.rolling_model = \"spring_coulomb\"", k.k_roll);
+}
+
 void check_contact(const Checker& check, const Config& c) {
     const auto& k = c.contact;
     check.require(k.k_n > 0, "contact.k_n", "> 0", k.k_n);
     check.require(k.gamma_n_per_s >= 0, "contact.gamma_n_per_s", ">= 0", k.gamma_n_per_s);
     check.require(k.gamma_s_per_s >= 0, "contact.gamma_s_per_s", ">= 0", k.gamma_s_per_s);
     check.require(k.mu >= 0, "contact.mu", ">= 0", k.mu);
+    check_linear_law(check, c);
+    check.require(k.k_t_ratio > 0 && k.k_t_ratio <= 1, "contact.k_t_ratio", "in (0, 1]",
+                  k.k_t_ratio);
+    check_rolling(check, c);
 }
 
 void check_integration(const Checker& check, const Config& c) {
@@ -287,7 +346,15 @@ void validate(const Config& config, FileChecks files, const AvailableMemory& mem
 double typical_contact_time_s(const Config& c) {
     const double m = sphere_mass(smallest_grain_radius(c), c.grains.density_kg_m3);
     const double m_eff = m / 2.0;
-    const double k = c.contact.k_n;
+    const auto& contact = c.contact;
+    if (contact.normal_model == NormalModel::Linear) {
+        if (contact.contact_time_s > 0) return contact.contact_time_s;
+        // (N3) pi / omega_d, or pi / omega_0 for a contact damped beyond critical.
+        const double omega0 = std::sqrt(contact.k_n_linear / m_eff);
+        const double zeta = contact.gamma_n_per_s / (2.0 * omega0);
+        return std::numbers::pi / (omega0 * std::sqrt(zeta < 1.0 ? 1.0 - zeta * zeta : 1.0));
+    }
+    const double k = contact.k_n;
     return 3.218065 * std::pow(m_eff * m_eff / (k * k * kTypicalImpactSpeed_m_s), 0.2);
 }
 
@@ -308,8 +375,20 @@ std::vector<std::string> collect_warnings(const Config& c) {
                             "is not resolved by the time step",
                             key, gamma * dt, kMaxGammaDt));
     };
-    check_gamma("contact.gamma_n_per_s", c.contact.gamma_n_per_s);
-    check_gamma("contact.gamma_s_per_s", c.contact.gamma_s_per_s);
+    const ContactConfig& k = c.contact;
+    const bool timed_linear = k.normal_model == NormalModel::Linear && k.restitution > 0;
+    const double gamma_n = timed_linear
+                               ? linear_from_restitution(k.restitution, k.contact_time_s).gamma_n
+                               : k.gamma_n_per_s;
+    check_gamma("contact.gamma_n_per_s", gamma_n);
+    check_gamma("contact.gamma_s_per_s", k.gamma_s_per_s);
+    check_gamma("contact.gamma_roll_per_s", k.gamma_roll_per_s);
+    if (timed_linear && k.gamma_n_per_s != ContactConfig{}.gamma_n_per_s) {
+        warnings.push_back(fmt::format(
+            "'contact.gamma_n_per_s' = {} is not used: the linear law's damping rate follows "
+            "from 'contact.restitution' and 'contact.contact_time_s' (gamma_N = {:.6g} 1/s)",
+            k.gamma_n_per_s, gamma_n));
+    }
     return warnings;
 }
 

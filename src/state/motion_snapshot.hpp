@@ -1,15 +1,17 @@
 // A copy of the owned grains' motion (Particles::for_each_motion_array), saved range by
-// range and restored whole: what a block of steps run ahead (engine/simulation.cpp) falls
+// range and restored whole, and of the contact history (state/contact_history.hpp),
+// saved and restored whole: what a block of steps run ahead (engine/simulation.cpp) falls
 // back to when it turns out that one of its steps needed a list rebuild. The capacity is
-// kept, so saving allocates only when the number of grains grows.
-// The copies are taken inside the step loop (a slab at a time, on the thread that steps
-// it), restore() only when a block falls back.
+// kept, so saving allocates only when the number of grains or contacts grows.
+// The motion's copies are taken inside the step loop (a slab at a time, on the thread
+// that steps it), restore() only when a block falls back.
 #pragma once
 
 #include <algorithm>
 #include <cstddef>
 #include <vector>
 
+#include "state/contact_history.hpp"
 #include "state/huge_pages.hpp"
 #include "state/particles.hpp"
 
@@ -47,12 +49,32 @@ class MotionSnapshot {
         });
     }
 
+    /// Saves the contact history as it is before the block's first step advances it (a
+    /// law without history has none: nothing is copied).
+    void save_history(const ContactHistory& h) {
+        history_saved_ = h.kept;
+        if (!h.kept) return;
+        history_.grain_pairs = h.grain_pairs;
+        history_.wall_pairs = h.wall_pairs;
+        history_.flat_walls = h.flat_walls;
+    }
+    /// Puts back the saved contact history (the lists are those of the save: a rebuild
+    /// makes the saved motion useless anyway).
+    void restore_history(ContactHistory& h) const {
+        if (!history_saved_) return;
+        h.grain_pairs = history_.grain_pairs;
+        h.wall_pairs = history_.wall_pairs;
+        h.flat_walls = history_.flat_walls;
+    }
+
   private:
     static void stream_copy(const double* from, const double* to, double* out);
     static void stream_fence();
 
     std::size_t grains_ = 0;
     std::vector<double> data_;
+    ContactHistory history_;
+    bool history_saved_ = false;
 };
 
 }  // namespace granpipe

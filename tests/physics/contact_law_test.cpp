@@ -1,6 +1,6 @@
-// The contact law of docs/model.md, sign by sign: the pure functions of physics/ on random
-// frames, and the force loop (engine/force_field) on hand-built pairs whose forces and
-// torques are computed here by hand from docs/model.md's formulas.
+// The paper's contact law of docs/model.md, sign by sign: the pure functions of physics/ on
+// random frames, and the force loop (engine/force_field) on hand-built pairs whose forces
+// and torques are computed here by hand from docs/model.md's formulas.
 #include "physics/contact_law.hpp"
 
 #include <gtest/gtest.h>
@@ -22,6 +22,12 @@ ContactLaw law_default() {
     return ContactLaw{};
 }
 
+/// The paper's law (no history) on one frame.
+ContactForces paper_forces(const ContactFrame& c, const ContactLaw& law) {
+    double spring = 0.0, roll = 0.0;
+    return paper_law(law).forces(c, 0.0, spring, roll);
+}
+
 TEST(ContactLaw, TangentialForceIsCoulombBoundedAndOpposesSlip) {
     Random rng(7);
     const ContactLaw law = law_default();
@@ -32,7 +38,7 @@ TEST(ContactLaw, TangentialForceIsCoulombBoundedAndOpposesSlip) {
                              rng.uniform(1e-7, 1e-5)};
         ContactLaw l = law;
         l.clamp_normal = (n % 2) == 0;
-        const ContactForces f = contact_forces(c, l);
+        const ContactForces f = paper_forces(c, l);
         ASSERT_LE(std::fabs(f.tangential), l.mu * std::fabs(f.normal) * (1 + 1e-15));
         ASSERT_LE(f.tangential * c.slip_speed, 0.0);
         const double viscous_value = l.gamma_s * c.m_eff * std::fabs(c.slip_speed);
@@ -62,7 +68,7 @@ TEST(ContactLaw, CartesianForcesOnRandomFramesObeyTheBound) {
                           rng.uniform(-50, 50),       ri};
         const double dx = i.x - j.x, dy = i.y - j.y;
         const PairFrame pf = pair_frame(i, j, dx, dy, dx * dx + dy * dy, 1e-6, n % 2 == 0);
-        const ContactForces cf = contact_forces(pf.frame, law);
+        const ContactForces cf = paper_forces(pf.frame, law);
         const CartesianForce f = to_cartesian(cf, pf.nx, pf.ny);
         const double fn = f.fx * pf.nx + f.fy * pf.ny, ft = -f.fx * pf.ny + f.fy * pf.nx;
         ASSERT_NEAR(fn, cf.normal, 1e-12 * std::fabs(cf.normal) + 1e-300);

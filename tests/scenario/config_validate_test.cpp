@@ -95,6 +95,44 @@ const std::vector<RangeCase> kRangeCases{
     RangeCase{"[contact]\ngamma_s_per_s = -1\n",
               "scen.toml:2: 'contact.gamma_s_per_s' must be >= 0 (got -1)"},
     RangeCase{"[contact]\nmu = -0.5\n", "scen.toml:2: 'contact.mu' must be >= 0 (got -0.5)"},
+    RangeCase{"[contact]\nnormal_model = \"linear\"\nk_n_linear = -1\n",
+              "scen.toml:3: 'contact.k_n_linear' must be >= 0 (got -1)"},
+    RangeCase{"[contact]\nnormal_model = \"linear\"\nrestitution = 1.5\ncontact_time_s = 1e-4\n",
+              "scen.toml:3: 'contact.restitution' must be in (0, 1] (got 1.5)"},
+    RangeCase{"[contact]\nnormal_model = \"linear\"\nrestitution = 0.5\ncontact_time_s = -1\n",
+              "scen.toml:4: 'contact.contact_time_s' must be > 0 (got -1)"},
+    RangeCase{"[contact]\nnormal_model = \"linear\"\nrestitution = 0.5\n",
+              "scen.toml: 'contact.contact_time_s' must be > 0 with 'contact.restitution' (got 0)"},
+    RangeCase{"[contact]\nnormal_model = \"linear\"\n",
+              "scen.toml:2: contact.normal_model = \"linear\" needs a stiffness: "
+              "'contact.k_n_linear' > 0, or 'contact.restitution' with 'contact.contact_time_s'"},
+    RangeCase{"[contact]\nnormal_model = \"linear\"\nk_n_linear = 1e3\nrestitution = 0.5\n"
+              "contact_time_s = 1e-4\n",
+              "scen.toml:3: contact.normal_model = \"linear\" takes 'contact.k_n_linear' or "
+              "'contact.restitution' with 'contact.contact_time_s', not both"},
+    RangeCase{
+        "[contact]\nk_n_linear = 1e3\n",
+        "scen.toml:2: 'contact.k_n_linear', 'contact.restitution' and 'contact.contact_time_s' "
+        "belong to contact.normal_model = \"linear\" (the Hertz law uses 'contact.k_n')"},
+    RangeCase{"[contact]\ntangential_model = \"spring_coulomb\"\nk_t_ratio = 0\n",
+              "scen.toml:3: 'contact.k_t_ratio' must be in (0, 1] (got 0)"},
+    RangeCase{"[contact]\nk_t_ratio = 1.5\n",
+              "scen.toml:2: 'contact.k_t_ratio' must be in (0, 1] (got 1.5)"},
+    RangeCase{"[contact]\nrolling_model = \"spring_coulomb\"\nk_roll = -1\n",
+              "scen.toml:3: 'contact.k_roll' must be >= 0 (got -1)"},
+    RangeCase{"[contact]\nrolling_model = \"spring_coulomb\"\n",
+              "scen.toml: 'contact.k_roll' must be > 0 with contact.rolling_model = "
+              "\"spring_coulomb\" (got 0)"},
+    RangeCase{"[contact]\nrolling_model = \"spring_coulomb\"\nk_roll = 10\ngamma_roll_per_s = -1\n",
+              "scen.toml:4: 'contact.gamma_roll_per_s' must be >= 0 (got -1)"},
+    RangeCase{"[contact]\nrolling_model = \"spring_coulomb\"\nk_roll = 10\nmu_roll = -0.1\n",
+              "scen.toml:4: 'contact.mu_roll' must be >= 0 (got -0.1)"},
+    RangeCase{"[contact]\nmu_roll = 0.1\n",
+              "scen.toml:2: 'contact.k_roll', 'contact.gamma_roll_per_s' and 'contact.mu_roll' "
+              "belong to contact.rolling_model = \"spring_coulomb\""},
+    RangeCase{"[contact]\ntangential_model = \"sticky\"\n",
+              "scen.toml:2: 'contact.tangential_model' must be one of \"viscous_coulomb\", "
+              "\"spring_coulomb\" (got string \"sticky\")"},
     RangeCase{"[integration]\ndt_s = -1e-5\n",
               "scen.toml:2: 'integration.dt_s' must be in [1e-15, 1] s (got -1e-05)"},
     RangeCase{"[integration]\ndt_s = 1e-300\n",

@@ -36,7 +36,7 @@ TEST(ConfigWriter, WritesEveryKeyWithAComment) {
         const std::string line = text.substr(at + 1, line_end - at - 1);
         EXPECT_NE(line.find("  # "), std::string::npos) << line;
     });
-    EXPECT_EQ(keys, 40u);
+    EXPECT_EQ(keys, 50u);
     EXPECT_NE(text.find("\ndt_s = 1e-05"), std::string::npos) << text;
     EXPECT_NE(text.find("\ncount = 600 "), std::string::npos) << text;
     EXPECT_NE(text.find("\ndensity_kg_m3 = 1.0 "), std::string::npos) << text;
