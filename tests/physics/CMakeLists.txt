@@ -5,7 +5,7 @@
 set(physics_unit_tests free_fall collision rolling contact_law conservation
     integrator_order neighbor_oracle geometry determinism slab_partition
     displacement_bounds step_sweep wavefront share_balancer counting_sort grain_order
-    huge_pages contact_models contact_history)
+    huge_pages contact_models linear_law oblique_impact rolling_resistance contact_history)
 foreach(t ${physics_unit_tests})
   granpipe_test(physics_${t}_test SOURCES ${t}_test.cpp LIBS granpipe_engine fmt::fmt LABELS unit)
 endforeach()
