@@ -1,7 +1,8 @@
 // Stand-alone driver of run_bench_suite (the table of `granpipe bench`), for A/B timing
 // without the CLI. Usage:
 //   granpipe_bench_suite [--quick] [--threads 1,2] [--sizes 6000,60000] [--steps N]
-//                        [--rounds N] [--no-paper] [--warmup N] [--block-steps N]
+//                        [--rounds N] [--no-paper] [--no-history-law] [--warmup N]
+//                        [--block-steps N]
 #include <cstdlib>
 #include <iostream>
 #include <string>
@@ -34,6 +35,8 @@ int main(int argc, char** argv) {
             options.quick = true;
         } else if (arg == "--no-paper") {
             options.paper_row = false;
+        } else if (arg == "--no-history-law") {
+            options.history_law = false;
         } else if (arg == "--threads") {
             options.threads.clear();
             for (long long t : parse_list(value)) options.threads.push_back(static_cast<int>(t));

@@ -1,7 +1,7 @@
 // `granpipe bench [--quick] [--sizes N,...] [--steps N] [--threads T,...] [--rounds N]
-// [--block-steps N]`: the standard speed benchmark (docs/performance.md): steps/s,
-// grain-steps/s, ns per grain-step, peak memory and threads, for the paper's system and
-// longer pipes.
+// [--block-steps N] [--no-paper] [--no-history-law]`: the standard speed benchmark
+// (docs/performance.md): steps/s, grain-steps/s, ns per grain-step, peak memory and threads, for
+// the paper's system and longer pipes.
 #include <iostream>
 #include <memory>
 
@@ -32,6 +32,9 @@ void add_bench_command(CLI::App& app, Action& action) {
                     "engine/simulation.hpp); never changes the results")
         ->check(integer_in(0, 64));
     cmd->add_flag("!--no-paper", opt->paper_row, "skip the paper's 600-grain system");
+    cmd->add_flag("!--no-history-law", opt->history_law,
+                  "skip the \"-h\" rows (each system again with a contact law that keeps "
+                  "history)");
     cmd->callback([&action, opt] {
         action = [opt] {
             run_bench_suite(*opt, std::cout);

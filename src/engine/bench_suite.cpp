@@ -89,18 +89,28 @@ double ns_per_grain_step(const Simulation& sim, const Window& w) {
     return 1e9 / (w.wall * static_cast<double>(sim.particles().n_grains));
 }
 
-/// Runs the rounds. Round r times every thread count once, in the order given on even
-/// rounds and in reverse on odd ones (so that a drift of the host shifts no count
-/// against another), and the reference just before the one-thread window on even rounds,
-/// just after it on odd ones.
-void time_rounds(TimedSystem& system, const std::vector<int>& threads, int rounds, Reference& ref) {
-    // Warm-up: pages faulted in, and two list rebuilds, so that the lists, the reorder
-    // scratch and the saved motion have grown to their working size before any window
-    // (at most 4 windows' worth of steps).
+/// Pages faulted in, and two list rebuilds, so that the lists, the reorder scratch and the
+/// saved motion have grown to their working size before any window (at most 4 windows'
+/// worth of steps).
+void warm_up(TimedSystem& system) {
     system.sim->run(std::max<std::int64_t>(1, system.steps / 5));
     const std::int64_t rebuilt = system.sim->neighbors().rebuilds();
     for (std::int64_t k = 0; k < 40 && system.sim->neighbors().rebuilds() < rebuilt + 2; ++k) {
         system.sim->run(std::max<std::int64_t>(1, system.steps / 10));
+    }
+}
+
+/// Runs the rounds. Round r times every thread count once, in the order given on even
+/// rounds and in reverse on odd ones (so that a drift of the host shifts no count
+/// against another), and the reference just before the one-thread window on even rounds,
+/// just after it on odd ones; the companion (the same system with another law, when
+/// given) likewise next to every window.
+void time_rounds(TimedSystem& system, const std::vector<int>& threads, int rounds, Reference& ref,
+                 TimedSystem* companion = nullptr) {
+    warm_up(system);
+    if (companion) {
+        warm_up(*companion);
+        companion->windows.assign(threads.size(), {});
     }
     system.windows.assign(threads.size(), {});
     system.arithmetic.assign(threads.size(), {});
@@ -112,8 +122,14 @@ void time_rounds(TimedSystem& system, const std::vector<int>& threads, int round
         for (std::size_t j = 0; j < threads.size(); ++j) {
             const std::size_t k = nth(j);
             const bool paired = ref.sim != nullptr && threads[k] == 1;
+            auto next_to = [&](TimedSystem* other) {
+                if (other)
+                    other->windows[k].push_back(time_window(*other->sim, threads[k], other->steps));
+            };
             if (paired && forward) ref.windows.push_back(time_window(*ref.sim, 1, ref.steps));
+            if (!forward) next_to(companion);
             system.windows[k].push_back(time_window(*system.sim, threads[k], system.steps));
+            if (forward) next_to(companion);
             if (paired && !forward) ref.windows.push_back(time_window(*ref.sim, 1, ref.steps));
         }
         // What the host gave each thread count in this round, in the same order.
@@ -122,6 +138,10 @@ void time_rounds(TimedSystem& system, const std::vector<int>& threads, int round
             system.arithmetic[k].push_back(host_arithmetic_rate(threads[k]));
             system.streaming[k].push_back(host_streaming_rate(system.sim->particles(), threads[k]));
         }
+    }
+    if (companion) {
+        companion->arithmetic = system.arithmetic;
+        companion->streaming = system.streaming;
     }
 }
 
@@ -182,13 +202,24 @@ BenchRow make_row(const TimedSystem& system, const std::vector<int>& threads, st
     return row;
 }
 
+/// The paired cost of a companion's windows over the paper's law's (make_row's
+/// cost_vs_paper_law).
+PairedRatio cost_vs(const TimedSystem& companion, const TimedSystem& paper_law, std::size_t k) {
+    std::vector<double> cost, base;
+    for (const Window& w : companion.windows[k])
+        cost.push_back(ns_per_grain_step(*companion.sim, w));
+    for (const Window& w : paper_law.windows[k])
+        base.push_back(ns_per_grain_step(*paper_law.sim, w));
+    return paired_ratio(cost, base);
+}
+
 void print_header(std::ostream& out) {
     out << fmt::format(
-        "{:<6} {:>9} {:>9} {:>3} {:>7} {:>11} {:>12} {:>8} {:>10} {:>9} {:>11} {:>6} {:>11} "
-        "{:>6} {:>11} {:>8} {:>6} {:>7} {:>6} {:>6} {:>6}\n",
+        "{:<7} {:>9} {:>9} {:>3} {:>7} {:>11} {:>12} {:>8} {:>10} {:>9} {:>11} {:>6} {:>11} "
+        "{:>6} {:>11} {:>8} {:>6} {:>7} {:>6} {:>6} {:>6} {:>6} {:>11}\n",
         "system", "grains", "walls", "thr", "steps", "steps/s", "grain-st/s", "ns/g-st", "peak MiB",
         "B/part", "cpu-st/s", "/6e3", "range", "x1thr", "range", "blocked", "rerun", "rebuild",
-        "plain", "h-arit", "h-strm");
+        "plain", "h-arit", "h-strm", "/law", "range");
 }
 
 std::string median_text(const PairedRatio& r) {
@@ -201,13 +232,14 @@ std::string range_text(const PairedRatio& r) {
 
 void print_row(std::ostream& out, const BenchRow& r) {
     out << fmt::format(
-        "{:<6} {:>9} {:>9} {:>3} {:>7} {:>11.0f} {:>12.3e} {:>8.2f} {:>10.1f} {:>9.0f} {:>11.0f} "
-        "{:>6} {:>11} {:>6} {:>11} {:>7.0f}% {:>6} {:>6.1f}% {:>5.1f}% {:>6} {:>6}\n",
+        "{:<7} {:>9} {:>9} {:>3} {:>7} {:>11.0f} {:>12.3e} {:>8.2f} {:>10.1f} {:>9.0f} {:>11.0f} "
+        "{:>6} {:>11} {:>6} {:>11} {:>7.0f}% {:>6} {:>6.1f}% {:>5.1f}% {:>6} {:>6} {:>6} {:>11}\n",
         r.system, r.grains, r.walls, r.threads, r.steps, r.steps_per_s, r.grain_steps_per_s,
         r.ns_per_grain_step, r.peak_rss_bytes / 1048576.0, r.bytes_per_particle, r.cpu_steps_per_s,
         median_text(r.cost_vs_6000), range_text(r.cost_vs_6000), median_text(r.speedup),
         range_text(r.speedup), 100.0 * r.blocked_share, r.rolled_back, 100.0 * r.rebuild_time_share,
-        100.0 * r.plain_time_share, median_text(r.host_arithmetic), median_text(r.host_streaming));
+        100.0 * r.plain_time_share, median_text(r.host_arithmetic), median_text(r.host_streaming),
+        median_text(r.cost_vs_paper_law), range_text(r.cost_vs_paper_law));
     out.flush();
 }
 
@@ -238,6 +270,13 @@ double peak_rss_bytes() {
     rusage usage{};
     getrusage(RUSAGE_SELF, &usage);
     return static_cast<double>(usage.ru_maxrss) * 1024.0;  // Linux: kilobytes
+}
+
+ContactLaw history_law(const ContactLaw& paper) {
+    ContactLaw law = paper;
+    law.tangential_model = TangentialModel::SpringCoulomb;
+    law.k_t_ratio = 0.8;
+    return law;
 }
 
 Simulation make_plug_flow_paper_system(std::int64_t warmup_steps) {
@@ -310,18 +349,37 @@ std::vector<BenchRow> run_bench_suite(const BenchOptions& options, std::ostream&
         return options.quick ? std::max<std::int64_t>(100, 20000000 / grains)
                              : std::max<std::int64_t>(200, 120000000 / grains);
     };
-    auto emit = [&](const TimedSystem& system, const Reference& ref, bool is_reference) {
+    auto emit = [&](const TimedSystem& system, const Reference& ref, bool is_reference,
+                    const TimedSystem* companion) {
         for (std::size_t k = 0; k < threads.size(); ++k) {
             rows.push_back(make_row(system, threads, k, ref, is_reference));
             print_row(out, rows.back());
         }
+        if (!companion) return;
+        const Reference none;
+        for (std::size_t k = 0; k < threads.size(); ++k) {
+            rows.push_back(make_row(*companion, threads, k, none, false));
+            rows.back().cost_vs_paper_law = cost_vs(*companion, system, k);
+            print_row(out, rows.back());
+        }
+    };
+    // The same system with the history law: the paper's law's state, its history fresh.
+    auto companion_of = [&](const Particles& p, std::int64_t tiles) {
+        std::optional<Simulation> sim;
+        if (!options.history_law) return sim;
+        SimulationParams params = paper.params();
+        params.forces.law = history_law(params.forces.law);
+        sim.emplace(tile_along_axis(p, params, tiles, tiles > 1 ? options.block_steps : 0));
+        return sim;
     };
     if (options.paper_row) {
         TimedSystem system{.name = "paper", .sim = &paper, .steps = steps_for(kPaperGrains)};
         // (the run continues)
+        std::optional<Simulation> h = companion_of(paper.particles(), 1);
+        TimedSystem companion{.name = "paper-h", .sim = h ? &*h : nullptr, .steps = system.steps};
         Reference none;
-        time_rounds(system, threads, rounds, none);
-        emit(system, none, false);
+        time_rounds(system, threads, rounds, none, h ? &companion : nullptr);
+        emit(system, none, false, h ? &companion : nullptr);
     }
     // The /6e3 reference: the 6,000-grain pipe on one thread, timed next to each
     // one-thread window of a longer pipe.
@@ -343,8 +401,10 @@ std::vector<BenchRow> run_bench_suite(const BenchOptions& options, std::ostream&
             ref.sim = &*reference;
             ref.steps = steps_for(kReferenceGrains);
         }
-        time_rounds(system, threads, rounds, ref);
-        emit(system, ref, tiles == kReferenceTiles);
+        std::optional<Simulation> h = companion_of(plug_flow, tiles);
+        TimedSystem companion{.name = "tiled-h", .sim = h ? &*h : nullptr, .steps = system.steps};
+        time_rounds(system, threads, rounds, ref, h ? &companion : nullptr);
+        emit(system, ref, tiles == kReferenceTiles, h ? &companion : nullptr);
     }
     omp_set_num_threads(saved_threads);
     return rows;

@@ -30,7 +30,15 @@ struct BenchOptions {
     bool paper_row = true;              ///< also time the paper's 600-grain system itself
     std::int64_t warmup_steps = 40000;  ///< steps of the paper's run before timing (plug flow)
     std::size_t block_steps = 0;  ///< SimulationParams::block_steps of the tiled rows (0: default)
+    /// Also time every system with a contact law that keeps history (history_law()), each
+    /// window next to the paper's law's window of the same system and thread count; its
+    /// rows are named "<system>-h".
+    bool history_law = true;
 };
+
+/// The law of the "-h" rows: the paper's with the Cundall-Strack tangential spring
+/// (Mindlin's stiffness, kappa = 0.8) in place of the viscous friction.
+ContactLaw history_law(const ContactLaw& paper);
 
 /// A ratio measured once per round: its median over the rounds and its range.
 struct PairedRatio {
@@ -40,7 +48,7 @@ struct PairedRatio {
 };
 
 struct BenchRow {
-    const char* system;  ///< "paper" or "tiled"
+    const char* system;  ///< "paper" or "tiled"; "paper-h", "tiled-h": with history_law()
     std::int64_t grains = 0;
     std::int64_t walls = 0;  ///< wall grains
     int threads = 1;
@@ -63,6 +71,10 @@ struct BenchRow {
     /// register-only arithmetic, and streaming reads of this system's store
     /// (engine/host_yardstick.hpp). speedup / host_arithmetic is granpipe's share of it.
     PairedRatio host_arithmetic, host_streaming;
+    /// A "-h" row: ns per grain-step over that of the paper's law on the same system and
+    /// thread count, in the window next to it, round by round (the 1.3x budget of a law
+    /// with history, docs/performance.md); not measured for the paper's law's rows.
+    PairedRatio cost_vs_paper_law;
     double blocked_share = 0;  ///< share of the timed steps run in wavefront blocks
     /// Shares of the timed wall-clock time (all rounds) spent in list rebuilds and in steps
     /// run on their own, outside blocks, rebuilds excluded (SweepStats); the rest is blocks.

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <string>
 #include <vector>
 
 #include "engine/bench_suite.hpp"
@@ -60,6 +61,7 @@ TEST(BenchSuite, RowsCarryRoundsAndRatiosAgainstTheirPairedWindows) {
     o.steps = 20;
     o.warmup_steps = 50;
     o.paper_row = false;
+    o.history_law = false;
     std::ostringstream out;
     const std::vector<BenchRow> rows = run_bench_suite(o, out);
     ASSERT_EQ(rows.size(), 4u) << out.str();
@@ -93,6 +95,32 @@ TEST(BenchSuite, RowsCarryRoundsAndRatiosAgainstTheirPairedWindows) {
     EXPECT_TRUE(std::isnan(rows[1].cost_vs_6000.median)) << "two threads";
     EXPECT_EQ(rows[2].cost_vs_6000.median, 1.0) << "the reference itself";
     EXPECT_NE(out.str().find("2 interleaved rounds"), std::string::npos) << out.str();
+}
+
+TEST(BenchSuite, HistoryLawRowsFollowEachSystemWithTheirCostAgainstThePapersLaw) {
+    BenchOptions o;
+    o.sizes = {1200};
+    o.threads = {1, 2};
+    o.rounds = 2;
+    o.steps = 20;
+    o.warmup_steps = 50;
+    o.paper_row = true;
+    std::ostringstream out;
+    const std::vector<BenchRow> rows = run_bench_suite(o, out);
+    ASSERT_EQ(rows.size(), 8u) << out.str();
+    const char* names[] = {"paper", "paper", "paper-h", "paper-h",
+                           "tiled", "tiled", "tiled-h", "tiled-h"};
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+        EXPECT_STREQ(rows[k].system, names[k]);
+        const bool h = std::string(names[k]).ends_with("-h");
+        EXPECT_EQ(std::isnan(rows[k].cost_vs_paper_law.median), !h) << k;
+        if (h) {
+            EXPECT_GT(rows[k].cost_vs_paper_law.median, 0.0) << k;
+        }
+        EXPECT_EQ(rows[k].rounds, 2);
+    }
+    EXPECT_EQ(rows[6].grains, rows[4].grains);
+    EXPECT_EQ(history_law(ContactLaw{}).tangential_model, TangentialModel::SpringCoulomb);
 }
 
 }  // namespace
