@@ -58,7 +58,10 @@ class Reader {
     }
     template <typename T>
     void array(std::vector<T>& v, std::size_t expected) {
-        const auto n = pod<std::uint64_t>();
+        array(v, pod<std::uint64_t>(), expected);
+    }
+    template <typename T>
+    void array(std::vector<T>& v, std::uint64_t n, std::size_t expected) {
         if (n != expected) {
             throw InputError(fmt::format("{}: corrupt checkpoint (array of {} values, expected {})",
                                          name_, n, expected));
@@ -67,6 +70,15 @@ class Reader {
         v.resize(n);
         std::memcpy(v.data(), buf_.data() + pos_, n * sizeof(T));
         pos_ += n * sizeof(T);
+    }
+    /// An array of any length the payload holds.
+    template <typename T>
+    void counted(std::vector<T>& v) {
+        const auto n = pod<std::uint64_t>();
+        if (n > (buf_.size() - pos_) / sizeof(T)) {
+            throw InputError(fmt::format("{}: corrupt checkpoint (payload ends early)", name_));
+        }
+        array(v, n, n);
     }
     std::string text() {
         const auto n = pod<std::uint64_t>();
@@ -114,6 +126,33 @@ void copy_saved_arrays(const Particles& from, Particles& to) {
     });
 }
 
+/// The saved contacts in a fixed order, used by both directions.
+template <typename Visit>
+void visit_contacts(SavedContacts& c, Visit&& visit) {
+    visit(c.grain_pairs);
+    visit(c.wall_pairs);
+    visit(c.flat_walls);
+}
+
+/// Every saved contact names a grain (and a grain or a wall grain) of the checkpoint, and
+/// the flat walls' entries are two per grain (or none).
+void check_contacts(const Checkpoint& c, const std::string& name) {
+    const std::size_t grains = c.particles.n_grains, walls = c.particles.n_walls;
+    auto corrupt = [&](const char* what) {
+        return InputError(fmt::format("{}: corrupt checkpoint ({})", name, what));
+    };
+    for (const ContactRecord& r : c.contacts.grain_pairs) {
+        if (r.first >= r.second || r.second >= grains)
+            throw corrupt("a grain contact names no pair of its grains");
+    }
+    for (const ContactRecord& r : c.contacts.wall_pairs) {
+        if (r.first >= grains || r.second >= walls)
+            throw corrupt("a wall contact names no grain and wall grain");
+    }
+    const std::size_t flat = c.contacts.flat_walls.size();
+    if (flat != 0 && flat != 2 * grains) throw corrupt("flat-wall contacts are not two per grain");
+}
+
 }  // namespace
 
 Checkpoint capture_checkpoint(const Simulation& sim, std::string config_toml) {
@@ -125,6 +164,7 @@ Checkpoint capture_checkpoint(const Simulation& sim, std::string config_toml) {
     copy_saved_arrays(sim.particles(), c.particles);
     c.x_ref = sim.neighbors().x_ref();
     c.y_ref = sim.neighbors().y_ref();
+    c.contacts = sim.neighbors().saved_contacts(sim.particles());
     return c;
 }
 
@@ -139,6 +179,8 @@ void write_checkpoint(const std::filesystem::path& path, const Checkpoint& ckpt)
     visit_arrays(p, [&](auto& a, std::size_t n) { w.array(a, n); });
     w.array(ckpt.x_ref, ckpt.x_ref.size());
     w.array(ckpt.y_ref, ckpt.y_ref.size());
+    visit_contacts(const_cast<SavedContacts&>(ckpt.contacts),  // read only
+                   [&](const auto& a) { w.array(a, a.size()); });
 
     AtomicFile file(path);
     std::ostream& out = file.stream();
@@ -166,8 +208,11 @@ Checkpoint read_checkpoint(const std::filesystem::path& path) {
     std::memcpy(&version, bytes.data() + sizeof kMagic, sizeof version);
     std::memcpy(&size, bytes.data() + sizeof kMagic + sizeof version, sizeof size);
     if (version != kCheckpointVersion) {
-        throw InputError(fmt::format("{}: checkpoint version {} (this granpipe reads version {})",
-                                     name, version, kCheckpointVersion));
+        throw InputError(fmt::format(
+            "{}: checkpoint version {}, this granpipe reads version {} only (version 2 added "
+            "the contacts' history); resume it with the granpipe that wrote it, or start the "
+            "run again",
+            name, version, kCheckpointVersion));
     }
     if (bytes.size() != head + size + sizeof(std::uint64_t)) {
         throw InputError(fmt::format("{}: truncated or padded checkpoint ({} bytes, expected {})",
@@ -192,7 +237,9 @@ Checkpoint read_checkpoint(const std::filesystem::path& path) {
     visit_arrays(c.particles, [&](auto& a, std::size_t n) { r.array(a, n); });
     r.array(c.x_ref, grains);
     r.array(c.y_ref, grains);
+    visit_contacts(c.contacts, [&](auto& a) { r.counted(a); });
     if (!r.done()) throw InputError(fmt::format("{}: corrupt checkpoint (trailing bytes)", name));
+    check_contacts(c, name);
     return c;
 }
 
@@ -202,6 +249,7 @@ Simulation restore_simulation(const Checkpoint& ckpt, const SimulationParams& pa
     // state back over them.
     copy_saved_arrays(ckpt.particles, sim.mutable_particles());
     sim.restore(ckpt.step, ckpt.x_ref, ckpt.y_ref, ckpt.rebuilds);
+    sim.neighbors().load_contacts(sim.particles(), ckpt.contacts);  // onto the restored lists
     return sim;
 }
 

@@ -1,6 +1,6 @@
 // Checkpoints: the complete state of a run at one step, enough to continue it bit for
 // bit (particle arrays, motion history, neighbour-list reference positions, the
-// resolved scenario). Binary, versioned and self-checking:
+// contacts' history, the resolved scenario). Binary, versioned and self-checking:
 //   magic "GRANPIPE" "CKPT" | u32 version | u64 payload bytes | payload | u64 FNV-1a
 // Numbers are stored in the machine's native little-endian layout (x86_64, arm64);
 // a file from another layout fails the magic/checksum test with a clear message.
@@ -15,7 +15,9 @@
 
 namespace granpipe {
 
-inline constexpr std::uint32_t kCheckpointVersion = 1;
+/// Version 2 adds the contacts' history (docs/model.md, "Contact history"); a version 1
+/// file is refused (it cannot say whether its run had one).
+inline constexpr std::uint32_t kCheckpointVersion = 2;
 
 struct Checkpoint {
     std::int64_t step = 0;
@@ -23,6 +25,7 @@ struct Checkpoint {
     std::string config_toml;  ///< the resolved scenario of the run
     Particles particles;      ///< owned grains and walls (no ghosts)
     std::vector<double> x_ref, y_ref;
+    SavedContacts contacts;  ///< empty for a law without history
 };
 
 /// Captures a simulation's state.
@@ -32,7 +35,8 @@ Checkpoint capture_checkpoint(const Simulation& sim, std::string config_toml);
 void write_checkpoint(const std::filesystem::path& path, const Checkpoint& ckpt);
 
 /// Reads and verifies; throws InputError naming the file and what is wrong (missing,
-/// not a checkpoint, other version, truncated, checksum mismatch).
+/// not a checkpoint, other version, truncated, checksum mismatch, a contact naming no
+/// grain).
 Checkpoint read_checkpoint(const std::filesystem::path& path);
 
 /// A Simulation in exactly the saved state.

@@ -1,6 +1,7 @@
 // Bad input: one clear message naming the problem, exit status 2, no run directory left.
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <fstream>
 
 #include "cli_test_util.hpp"
@@ -82,6 +83,7 @@ TEST(CliErrors, CorruptOrForeignCheckpointIsExitTwo) {
     const fs::path ckpt = dir / "r" / "checkpoint.bin";
     std::string bytes = read_text(ckpt);
     ASSERT_GT(bytes.size(), 1000u);
+    std::ofstream(ckpt.string() + ".good", std::ios::binary) << bytes;
 
     bytes[bytes.size() / 2] ^= 0x5a;  // one flipped byte in the payload
     std::ofstream(ckpt, std::ios::binary) << bytes;
@@ -93,6 +95,17 @@ TEST(CliErrors, CorruptOrForeignCheckpointIsExitTwo) {
     r = run_cli("run --resume r --steps 400 -q", dir.path());
     EXPECT_EQ(r.status, 2);
     EXPECT_NE(r.output.find("truncated"), std::string::npos) << r.output;
+
+    // A checkpoint of the version before the contacts' history: refused by name.
+    std::string old_version = read_text(ckpt.string() + ".good");
+    const std::uint32_t one = 1;
+    old_version.replace(12, sizeof one, reinterpret_cast<const char*>(&one), sizeof one);
+    std::ofstream(ckpt, std::ios::binary) << old_version;
+    r = run_cli("run --resume r --steps 400 -q", dir.path());
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.output.find("checkpoint version 1, this granpipe reads version 2 only"),
+              std::string::npos)
+        << r.output;
 
     std::ofstream(ckpt, std::ios::binary) << "this is not a checkpoint at all, just text";
     r = run_cli("run --resume r --steps 400 -q", dir.path());

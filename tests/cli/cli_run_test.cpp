@@ -102,6 +102,17 @@ TEST(CliRun, ResumedLongPipeEqualsUninterruptedRun) {
          "snapshots/step_0000003000.csv"});
 }
 
+TEST(CliRun, ResumedSpringRunEqualsUninterruptedRun) {
+    // The Cundall-Strack spring and rolling resistance keep a history per contact: the
+    // checkpoint carries it, and the resumed run continues it bit for bit (a history
+    // dropped at the resume changes energies.csv after the first step).
+    expect_resume_equals_uninterrupted(
+        " --set contact.tangential_model=spring_coulomb --set contact.rolling_model=spring_coulomb"
+        " --set contact.k_roll=50 --set contact.mu_roll=0.05 --set grains.transverse_speed_m_s=0.3"
+        " --set output.checkpoint_every=2000 --set output.energies_every=10",
+        6000, 3500, {"energies.csv", "final.csv", "checkpoint.bin"});
+}
+
 TEST(CliRun, SigintLeavesACheckpointFromWhichTheRunCompletes) {
     ScratchDir dir;
     const pid_t child = fork();
