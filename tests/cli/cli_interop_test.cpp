@@ -100,30 +100,9 @@ TEST_F(Interop, ARunFromFinalDataIsTheRunFromFinalCsv) {
     EXPECT_EQ(read_text(dir / "a" / "final.data"), read_text(dir / "b" / "final.data"));
 }
 
-/// `program script` run in `cwd`, with `text` as the script named `name`.
-CliResult run_script(const std::string& program, const std::string& text, const fs::path& cwd,
-                     const std::string& name) {
-    const fs::path script = cwd / name;
-    std::ofstream(script) << text;
-    const fs::path log = cwd / (name + ".out");
-    const std::string cmd = "cd '" + cwd.string() + "' && " + program + " '" + script.string() +
-                            "' > '" + log.string() + "' 2>&1 < /dev/null";
-    const int raw = std::system(cmd.c_str());
-    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw), read_text(log)};
-}
-
 /// Python run with /usr/bin/python3 (the Debian interpreter with python3-vtk9).
 CliResult run_python(const std::string& code, const fs::path& cwd, const std::string& name) {
     return run_script("/usr/bin/python3", code, cwd, name);
-}
-
-/// A LAMMPS input run by `lmp` (which exits with an error if it loses atoms).
-CliResult run_lammps(const std::string& input, const fs::path& cwd, const std::string& name) {
-    return run_script("lmp -log none -in", input, cwd, name);
-}
-
-bool lammps_installed() {
-    return std::system("command -v lmp > /dev/null 2>&1") == 0;
 }
 
 // VTK's own XML reader (the one ParaView uses) on the data sets the .pvd lists at its

@@ -65,4 +65,26 @@ inline CliResult run_cli(const std::string& args, const fs::path& cwd) {
     return r;
 }
 
+/// `program script` run in `cwd`, with `text` as the script named `name`.
+inline CliResult run_script(const std::string& program, const std::string& text,
+                            const fs::path& cwd, const std::string& name) {
+    const fs::path script = cwd / name;
+    std::ofstream(script) << text;
+    const fs::path log = cwd / (name + ".out");
+    const std::string cmd = "cd '" + cwd.string() + "' && " + program + " '" + script.string() +
+                            "' > '" + log.string() + "' 2>&1 < /dev/null";
+    const int raw = std::system(cmd.c_str());
+    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw), read_text(log)};
+}
+
+/// A LAMMPS input run by `lmp` (which exits with an error if it loses atoms).
+inline CliResult run_lammps(const std::string& input, const fs::path& cwd,
+                            const std::string& name) {
+    return run_script("lmp -log none -in", input, cwd, name);
+}
+
+inline bool lammps_installed() {
+    return std::system("command -v lmp > /dev/null 2>&1") == 0;
+}
+
 }  // namespace granpipe::testing
