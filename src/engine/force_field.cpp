@@ -54,7 +54,8 @@ void grain_grain(Particles& p, const PairList& pairs, const PairKernel<Law>& ker
     for (std::size_t k = 0; k < pairs.size(); ++k) {
         const std::uint32_t i = pairs.i[k], j = pairs.j[k];
         PairPush f;
-        if (!kernel.template push<Partner::Grain>(i, j, kernel.entry(history.grain_pairs, k), f)) {
+        if (!kernel.template push<Partner::Grain>(i, j, kernel.entry(history.grain_pairs.data(), k),
+                                                  f)) {
             continue;
         }
         p.fx[i] += f.fx;
@@ -73,7 +74,8 @@ void grain_wall(Particles& p, const PairList& pairs, const PairKernel<Law>& kern
     for (std::size_t k = 0; k < pairs.size(); ++k) {
         const std::uint32_t i = pairs.i[k], w = pairs.j[k];
         PairPush f;
-        if (!kernel.template push<kWall>(i, w, kernel.entry(history.wall_pairs, k), f)) continue;
+        if (!kernel.template push<kWall>(i, w, kernel.entry(history.wall_pairs.data(), k), f))
+            continue;
         p.fx[i] += f.fx;
         p.fy[i] += f.fy;
         p.torque[i] += f.torque_i;
@@ -86,7 +88,7 @@ void flat_walls(Particles& p, const ForceFieldParams& params, const PairKernel<L
                 ContactHistory& history) {
     for (std::uint32_t i = 0; i < p.n_grains; ++i) {
         kernel.flat_walls(i, params.flat_wall_lo, params.flat_wall_hi,
-                          kernel.flat_entries(history.flat_walls, i), p.fx[i], p.fy[i],
+                          kernel.flat_entries(history.flat_walls.data(), i), p.fx[i], p.fy[i],
                           p.torque[i]);
     }
 }
@@ -148,13 +150,17 @@ CrossSums& cross_sums() {
 /// zeroed first.
 template <Partner kWall, class Law>
 void slab_contacts(std::size_t s, Particles& p, const NeighborList& neighbors,
-                   const ForceFieldParams& params, const PairKernel<Law>& kernel,
+                   const ForceFieldParams& params, const PairKernel<Law>& shared_kernel,
                    CrossSums& cross) {
+    const PairKernel<Law> kernel = shared_kernel;  // local: stores below cannot alias it
     const SlabPartition& sp = neighbors.slabs();
     const std::size_t slabs = sp.count();
     const std::uint32_t gb = sp.grain_begin[s], ge = sp.grain_begin[s + 1];
     const auto n_grains = static_cast<std::uint32_t>(p.n_grains);
     ContactHistory& history = neighbors.contact_history();
+    ContactMemory* const grain_memory = history.grain_pairs.data();
+    ContactMemory* const wall_memory = history.wall_pairs.data();
+    ContactMemory* const flat_memory = history.flat_walls.data();
     double* __restrict fx = p.fx.data();
     double* __restrict fy = p.fy.data();
     double* __restrict torque = p.torque.data();
@@ -183,9 +189,7 @@ void slab_contacts(std::size_t s, Particles& p, const NeighborList& neighbors,
     for (std::uint32_t k = sp.pair_begin[s]; k < sp.pair_begin[s + 1]; ++k) {
         const std::uint32_t i = pi[k], j = pj[k];
         PairPush f;
-        if (!kernel.template push<Partner::Grain>(i, j, kernel.entry(history.grain_pairs, k), f)) {
-            continue;
-        }
+        if (!kernel.template push<Partner::Grain>(i, j, kernel.entry(grain_memory, k), f)) continue;
         fx[i] += f.fx;
         fy[i] += f.fy;
         torque[i] += f.torque_i;
@@ -205,7 +209,7 @@ void slab_contacts(std::size_t s, Particles& p, const NeighborList& neighbors,
     for (std::uint32_t k = sp.wall_pair_begin[s]; k < sp.wall_pair_begin[s + 1]; ++k) {
         const std::uint32_t i = walls.i[k], w = walls.j[k];
         PairPush f;
-        if (!kernel.template push<kWall>(i, w, kernel.entry(history.wall_pairs, k), f)) continue;
+        if (!kernel.template push<kWall>(i, w, kernel.entry(wall_memory, k), f)) continue;
         fx[i] += f.fx;
         fy[i] += f.fy;
         torque[i] += f.torque_i;
@@ -213,7 +217,7 @@ void slab_contacts(std::size_t s, Particles& p, const NeighborList& neighbors,
     if (params.flat_walls) {
         for (std::uint32_t i = gb; i < ge; ++i) {
             kernel.flat_walls(i, params.flat_wall_lo, params.flat_wall_hi,
-                              kernel.flat_entries(history.flat_walls, i), fx[i], fy[i], torque[i]);
+                              kernel.flat_entries(flat_memory, i), fx[i], fy[i], torque[i]);
         }
     }
 }

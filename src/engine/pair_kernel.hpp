@@ -94,15 +94,15 @@ class PairKernel {
         }
     }
 
-    /// The entry of pair k of a list's history (null for a law without history, which
-    /// keeps none).
-    static ContactMemory* entry(std::vector<ContactMemory>& history, std::size_t k) {
-        if constexpr (Law::kHistory) return history.data() + k;
+    /// The entry of pair k of a list's history (`history`: its first entry; null for a law
+    /// without history, which keeps none).
+    static ContactMemory* entry(ContactMemory* history, std::size_t k) {
+        if constexpr (Law::kHistory) return history + k;
         return nullptr;
     }
     /// The two flat-wall entries of grain i.
-    ContactMemory* flat_entries(std::vector<ContactMemory>& history, std::uint32_t i) const {
-        if constexpr (Law::kHistory) return history.data() + 2 * std::size_t{id_[i]};
+    ContactMemory* flat_entries(ContactMemory* history, std::uint32_t i) const {
+        if constexpr (Law::kHistory) return history + 2 * std::size_t{id_[i]};
         return nullptr;
     }
 

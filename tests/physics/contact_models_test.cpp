@@ -254,7 +254,7 @@ TEST(PairKernel, FlatWallsKeepOneHistoryPerWallAndGrainId) {
         using Law = std::decay_t<decltype(composed)>;
         const PairKernel<Law> kernel(composed, p);
         double fx = 0.0, fy = 0.0, torque = 0.0;
-        kernel.flat_walls(0, 0.0, 0.05, kernel.flat_entries(history, 0), fx, fy, torque);
+        kernel.flat_walls(0, 0.0, 0.05, kernel.flat_entries(history.data(), 0), fx, fy, torque);
         // Lower wall: n = (0, 1), t = (-1, 0), v_t = -v_x - r w = -0.2.
         EXPECT_DOUBLE_EQ(history[2].spring_m, 5e-7 - 0.2 * 1e-5);
         EXPECT_TRUE(history[3].is_zero()) << "the upper wall is apart";
