@@ -6,7 +6,10 @@
 // only in where they add what it returns.
 //
 // For a law without history the memory arguments are never read (pass null): the
-// kernel is then exactly the paper's law, with no history cost.
+// kernel is then exactly the paper's law, with no history cost. Its pieces are always
+// inlined: with eight compositions instantiated, the compiler would otherwise call the
+// paper's pair push out of line from the slab sum (measured: 14 % more instructions per
+// step on 12,000 grains).
 #pragma once
 
 #include <cstdint>
@@ -39,7 +42,8 @@ class PairKernel {
     /// The push of particle j on grain i into `out` when they touch (returns true); a
     /// pair apart gets nothing and forgets its history (H1). memory: the pair's entry.
     template <Partner kPartner>
-    bool push(std::uint32_t i, std::uint32_t j, ContactMemory* memory, PairPush& out) const {
+    [[gnu::always_inline]] bool push(std::uint32_t i, std::uint32_t j, ContactMemory* memory,
+                                     PairPush& out) const {
         const double dx = x_[i] - x_[j], dy = y_[i] - y_[j];
         const double rsum = radius_[i] + radius_[j];
         const double dist2 = dx * dx + dy * dy;
@@ -73,8 +77,9 @@ class PairKernel {
 
     /// Both flat walls, the lines y = lo and y = hi, on grain i, added to (fx, fy, torque).
     /// memory: the grain's two entries (lower wall, upper wall).
-    void flat_walls(std::uint32_t i, double lo, double hi, ContactMemory* memory, double& fx,
-                    double& fy, double& torque) const {
+    [[gnu::always_inline]] void flat_walls(std::uint32_t i, double lo, double hi,
+                                           ContactMemory* memory, double& fx, double& fy,
+                                           double& torque) const {
         const DiscState a = disc(i);
         for (int side = 0; side < 2; ++side) {
             const double ny = side == 0 ? 1.0 : -1.0;  // normal from the wall to the grain
@@ -107,12 +112,12 @@ class PairKernel {
     }
 
   private:
-    DiscState disc(std::uint32_t k) const {
+    [[gnu::always_inline]] DiscState disc(std::uint32_t k) const {
         return {x_[k], y_[k], vx_[k], vy_[k], omega_[k], radius_[k]};
     }
 
-    PairPush apply(const PairFrame& pf, double r_eff, double rolling_speed,
-                   ContactMemory* memory) const {
+    [[gnu::always_inline]] PairPush apply(const PairFrame& pf, double r_eff, double rolling_speed,
+                                          ContactMemory* memory) const {
         if constexpr (Law::kHistory) {
             return contact_push(law_, pf, r_eff, rolling_speed, memory->spring_m, memory->roll_m);
         } else {

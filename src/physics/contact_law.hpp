@@ -83,8 +83,8 @@ struct ComposedLaw {
     double dt_s;
 
     /// rolling_speed: v_r = R_eff (w_i - w_j) (m/s), read only when kRolling.
-    ContactForces forces(const ContactFrame& c, double rolling_speed, double& spring_m,
-                         double& roll_m) const {
+    [[gnu::always_inline]] ContactForces forces(const ContactFrame& c, double rolling_speed,
+                                                double& spring_m, double& roll_m) const {
         double fn = normal.elastic(c.overlap, c.m_eff) + damping.force(c.m_eff, c.normal_speed);
         if (clamp_normal) fn = std::max(fn, 0.0);
         const double ft = tangential.force(c, fn, normal, spring_m, dt_s);

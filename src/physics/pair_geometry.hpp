@@ -24,8 +24,9 @@ struct PairFrame {
 
 /// Builds the frame for discs i and j whose centre distance squared is dist2 > 0 and
 /// below (r_i + r_j)^2. The tangent is t = (-n_y, n_x).
-inline PairFrame pair_frame(const DiscState& i, const DiscState& j, double dx, double dy,
-                            double dist2, double m_eff, bool contact_point_arm) {
+[[gnu::always_inline]] inline PairFrame pair_frame(const DiscState& i, const DiscState& j,
+                                                   double dx, double dy, double dist2, double m_eff,
+                                                   bool contact_point_arm) {
     const double dist = std::sqrt(dist2);
     const double inv = 1.0 / dist;
     const double nx = dx * inv;
@@ -45,8 +46,8 @@ inline PairFrame pair_frame(const DiscState& i, const DiscState& j, double dx, d
 /// wall, -1 for the upper), `gap` the distance from the centre to the wall line (below
 /// r_i), t = (-ny, 0). The contact point lies on the line, so the contact-point arm is the
 /// gap. The wall side has no arm.
-inline PairFrame flat_wall_frame(const DiscState& i, double ny, double gap, double m_eff,
-                                 bool contact_point_arm) {
+[[gnu::always_inline]] inline PairFrame flat_wall_frame(const DiscState& i, double ny, double gap,
+                                                        double m_eff, bool contact_point_arm) {
     const double overlap = i.radius - gap;
     const double arm = contact_point_arm ? gap : i.radius;
     const double v_n = i.vy * ny;
@@ -74,8 +75,9 @@ struct PairPush {
 /// by a law with rolling resistance; spring_m and roll_m are the contact's history, read
 /// and advanced only by a law that keeps one.
 template <class Law>
-inline PairPush contact_push(const Law& law, const PairFrame& pf, double r_eff,
-                             double rolling_speed, double& spring_m, double& roll_m) {
+[[gnu::always_inline]] inline PairPush contact_push(const Law& law, const PairFrame& pf,
+                                                    double r_eff, double rolling_speed,
+                                                    double& spring_m, double& roll_m) {
     const ContactForces f = law.forces(pf.frame, rolling_speed, spring_m, roll_m);
     const CartesianForce c = to_cartesian(f, pf.nx, pf.ny);
     PairPush push{c.fx, c.fy, -(pf.arm_i * c.tangential), -(pf.arm_j * c.tangential)};
