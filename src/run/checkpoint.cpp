@@ -33,7 +33,7 @@ class Writer {
     template <typename T>
     void array(const std::vector<T>& v, std::size_t n) {
         pod<std::uint64_t>(n);
-        buf_.append(reinterpret_cast<const char*>(v.data()), n * sizeof(T));
+        if (n > 0) buf_.append(reinterpret_cast<const char*>(v.data()), n * sizeof(T));
     }
     void text(const std::string& s) {
         pod<std::uint64_t>(s.size());
@@ -68,6 +68,7 @@ class Reader {
         }
         need(n * sizeof(T));
         v.resize(n);
+        if (n == 0) return;  // an empty vector's data() may be null, which memcpy refuses
         std::memcpy(v.data(), buf_.data() + pos_, n * sizeof(T));
         pos_ += n * sizeof(T);
     }
