@@ -12,6 +12,7 @@ endif()
 option(GRANPIPE_WERROR "Treat warnings as errors" OFF)
 option(GRANPIPE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(GRANPIPE_NATIVE "Optimise for the build machine (-march=native)" OFF)
+option(GRANPIPE_FUZZ "Build the parser fuzz harnesses (clang++, libFuzzer; tests/fuzz)" OFF)
 
 # Flags shared by every target of the project.
 add_library(granpipe_flags INTERFACE)
@@ -22,6 +23,16 @@ endif()
 if(GRANPIPE_SANITIZE)
   target_compile_options(granpipe_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
                                                   -fno-sanitize-recover=undefined)
+  target_link_options(granpipe_flags INTERFACE -fsanitize=address,undefined)
+endif()
+# Fuzzing: every library instrumented for libFuzzer's coverage and checked by ASan + UBSan;
+# the harnesses of tests/fuzz link libFuzzer itself.
+if(GRANPIPE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "GRANPIPE_FUZZ needs clang++ (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  target_compile_options(granpipe_flags INTERFACE -fsanitize=fuzzer-no-link,address,undefined
+                                                  -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(granpipe_flags INTERFACE -fsanitize=address,undefined)
 endif()
 if(GRANPIPE_NATIVE)

@@ -3,6 +3,8 @@
 
 BUILD      ?= build
 ASAN_BUILD ?= build-asan
+FUZZ_BUILD ?= build-fuzz
+FUZZ_SECONDS ?= 60
 JOBS       ?= $(shell nproc)
 STEPS      ?=
 CMAKE_FLAGS ?=
@@ -13,7 +15,7 @@ DEB_PACKAGES := g++ cmake make pkg-config libtomlplusplus-dev libcli11-dev libfm
   nlohmann-json3-dev libcairo2-dev libplplot-dev plplot-driver-cairo libfftw3-dev \
   libgsl-dev libgtest-dev libgmock-dev libbenchmark-dev ffmpeg zlib1g-dev python3-vtk9
 
-.PHONY: all deps build run test asan validate bench bench-lammps reproduce format clean
+.PHONY: all deps build run test asan validate bench bench-lammps fuzz reproduce format clean
 
 all: build
 
@@ -67,6 +69,17 @@ bench-lammps:
 	$(MAKE) build EXTRA_PACKAGES=lammps
 	BUILD=$(BUILD) bench/lammps/compare.sh
 
+# The parsers under libFuzzer with ASan + UBSan (clang; docs/verification.md, "Fuzzing"):
+# each harness of tests/fuzz runs FUZZ_SECONDS (default 60) from the corpus in
+# tests/fuzz/corpus/; findings land in $(FUZZ_BUILD)/findings/. Installs clang if missing.
+FUZZ_HARNESSES := scenario set_override csv_state lammps_data lammps_dump checkpoint
+fuzz:
+	$(MAKE) deps EXTRA_PACKAGES="clang libclang-rt-14-dev"
+	cmake -S . -B $(FUZZ_BUILD) -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Debug \
+	  "-DCMAKE_CXX_FLAGS_DEBUG=-O1 -g" -DGRANPIPE_FUZZ=ON $(CMAKE_FLAGS)
+	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target $(addprefix fuzz_,$(FUZZ_HARNESSES))
+	FUZZ_BUILD=$(FUZZ_BUILD) FUZZ_SECONDS=$(FUZZ_SECONDS) tests/fuzz/run_fuzz.sh
+
 # The measurements of docs/reproduction.md (about 5 minutes on 2 cores) into repro/.
 REPRO ?= repro
 reproduce: build
@@ -82,4 +95,4 @@ format:
 	find src tests bench -name '*.cpp' -o -name '*.hpp' | xargs clang-format -i
 
 clean:
-	rm -rf $(BUILD) $(ASAN_BUILD)
+	rm -rf $(BUILD) $(ASAN_BUILD) $(FUZZ_BUILD)
