@@ -3,12 +3,14 @@
 // scenarios, which are then run as ensembles first (run/ensemble.hpp).
 #include <fmt/format.h>
 
-#include <charconv>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "cli/number_flags.hpp"
 #include "cli/run_directory.hpp"
 #include "cli/scenario_options.hpp"
 #include "core/error.hpp"
@@ -139,41 +141,25 @@ int compare(const CompareOptions& o) {
     return different ? kCompareDifferent : 0;
 }
 
-/// A seed as typed: digits only, at most kLargestEnsembleSeed. Checked on the text, before
-/// CLI11 converts it, so that "-1" or 2^64 are refused as typed and not wrapped or capped.
-CLI::Validator seed_text() {
-    return CLI::Validator(
-        [](std::string& text) -> std::string {
-            std::uint64_t value = 0;
-            const char* end = text.data() + text.size();
-            const auto [stop, error] = std::from_chars(text.data(), end, value);
-            if (text.empty() || error != std::errc() || stop != end || value > kLargestEnsembleSeed)
-                return fmt::format("{}: a seed is an integer in 0 .. {}", text,
-                                   kLargestEnsembleSeed);
-            return {};
-        },
-        "SEED");
-}
-
 void add_shared(CLI::App& cmd, EnsembleOptions& o) {
     cmd.add_option("--seeds", o.seeds, "number of seeds")
         ->capture_default_str()
-        ->check(CLI::Range(1, 100000));
+        ->check(integer_in(1, 100000));
     // One option, two names: an ensemble has no single seed, and `--seed S` (the name
     // every other command uses) means the same first seed.
     cmd.add_option("--first-seed,--seed", o.first_seed,
                    "first seed: the runs use seeds S, S+1, ..., S+N-1 (N = --seeds)")
         ->capture_default_str()
-        ->check(seed_text());
+        ->check(seed_number());
     cmd.add_option("--jobs,-j", o.jobs, "runs in parallel")
         ->capture_default_str()
-        ->check(CLI::Range(1, 1024));
+        ->check(integer_in(1, 1024));
     cmd.add_option("--seed-bootstrap", o.seed_bootstrap, "bootstrap replicates per seed")
         ->capture_default_str()
-        ->check(CLI::Range(1, 1000000));
+        ->check(integer_in(1, 1000000));
     cmd.add_option("--bootstrap", o.bootstrap, "bootstrap replicates of the pooled fit")
         ->capture_default_str()
-        ->check(CLI::Range(1, 1000000));
+        ->check(integer_in(1, 1000000));
     cmd.add_flag("--quiet,-q", o.quiet, "no progress output");
     cmd.add_flag("--no-figures", o.no_figures, "no pooled figures");
 }
@@ -201,12 +187,13 @@ void add_ensemble_commands(CLI::App& app, Action& action) {
     cmp->add_option("--set", copt->ensemble.scenario.overrides,
                     "override for scenarios that are run")
         ->type_name("KEY=VALUE");
-    cmp->add_option("--steps", copt->ensemble.scenario.steps, "steps for scenarios that are run");
+    cmp->add_option("--steps", copt->ensemble.scenario.steps, "steps for scenarios that are run")
+        ->check(step_count());
     cmp->add_option("--out", copt->ensemble.out,
                     "where scenarios are run (default: runs/compare-<UTC time>)");
     cmp->add_option("--significance", copt->significance, "family-wise significance (Bonferroni)")
         ->capture_default_str()
-        ->check(CLI::Range(0.0, 1.0));
+        ->check(real_in(0.0, 1.0, Ends::Open));
     add_shared(*cmp, copt->ensemble);
     cmp->footer(
         "Exit status (as diff's): 0 no observable differs significantly, 1 at least one "

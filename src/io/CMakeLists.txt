@@ -2,8 +2,10 @@
 # trajectories (VTK XML with zlib-compressed data for ParaView, LAMMPS dumps for OVITO).
 add_library(granpipe_io STATIC
   atomic_file.cpp
+  column_map.cpp
   csv_state.cpp
   csv_table.cpp
+  initial_state.cpp
   lammps_data.cpp
   lammps_dump.cpp
   number_text.cpp

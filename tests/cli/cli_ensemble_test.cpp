@@ -46,7 +46,7 @@ TEST(CliEnsemble, HasOneSeedOption) {
 TEST(CliEnsemble, RefusesSeedsOutOfRangeBeforeWriting) {
     ScratchDir dir;
     for (const std::string seed :
-         {"-1", "18446744073709551616", "1e3", "9223372036854775807"}) {  // the last: + 1
+         {"-1", "18446744073709551616", "1e3", "18446744073709551615"}) {  // the last: + 1
         const CliResult r = run_cli("ensemble --out e --seed " + seed + kTinyEnsemble, dir.path());
         EXPECT_EQ(r.status, 2) << seed << ": " << r.output;
         EXPECT_NE(r.output.find(seed), std::string::npos) << seed << ": " << r.output;
