@@ -62,6 +62,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     return fuzz::expect_only_input_errors([&] {
         const Checkpoint ckpt = read_checkpoint(scratch.path);
-        validate(load_config_string(ckpt.config_toml, scratch.path.string()));
+        validate(load_config_string(ckpt.config_toml, scratch.path.string()), FileChecks::Skip,
+                 fuzz::fuzz_memory());
     });
 }

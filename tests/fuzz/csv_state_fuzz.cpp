@@ -1,11 +1,13 @@
-// State CSV text -> parse_state_csv; a table that reads must read back from its own
-// write_state_csv() text to the same bits (final.csv and snapshots are read again).
+// State CSV text -> parse_state_file -> a run's checks and Simulation (state_support.hpp).
+// A table that reads must also read back from its own write_state_csv() text to the same
+// bits (final.csv and snapshots are read again).
 #include <bit>
 #include <cmath>
 #include <sstream>
 
 #include "fuzz_support.hpp"
 #include "io/csv_state.hpp"
+#include "state_support.hpp"
 
 namespace {
 
@@ -26,13 +28,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     using namespace granpipe;
     return fuzz::expect_only_input_errors([&] {
         std::istringstream in{std::string(fuzz::as_text(data, size))};
-        const ParticleTable table = parse_state_csv(in, "fuzz.csv");
+        const ParticleFile file = parse_state_file(in, "fuzz.csv");
         std::stringstream text;
-        write_state_csv(text, table, /*with_angle=*/true);
+        write_state_csv(text, file.particles, /*with_angle=*/true);
         const ParticleTable again = parse_state_csv(text, "fuzz.csv (rewritten)");
-        fuzz::require(again.size() == table.size(), "the rewritten CSV has every row");
-        for (std::size_t i = 0; i < table.size(); ++i)
-            fuzz::require(same_written_fields(again[i], table[i]),
+        fuzz::require(again.size() == file.particles.size(), "the rewritten CSV has every row");
+        for (std::size_t i = 0; i < again.size(); ++i)
+            fuzz::require(same_written_fields(again[i], file.particles[i]),
                           "the rewritten CSV reads back to the same bits");
+        fuzz::run_from_state(file);
     });
 }

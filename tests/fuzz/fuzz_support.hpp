@@ -12,6 +12,7 @@
 #include <string_view>
 
 #include "core/error.hpp"
+#include "engine/memory_budget.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size);
 
@@ -30,6 +31,12 @@ int expect_only_input_errors(Parse&& parse) {
     } catch (const InputError&) {
     }
     return 0;
+}
+
+/// A fixed memory budget (1 GB) for the readers' and validate()'s memory checks, so an
+/// input is judged the same on any machine and within the campaign's -rss_limit_mb.
+inline AvailableMemory fuzz_memory() {
+    return {std::uint64_t{1} << 30, "the fuzz budget"};
 }
 
 /// A property every accepted input must have; a violation aborts (a finding).

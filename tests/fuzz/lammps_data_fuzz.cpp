@@ -1,13 +1,20 @@
-// LAMMPS data file text (atom_style sphere) -> parse_lammps_data.
+// LAMMPS data file text (atom_style sphere) -> parse_lammps_data (every section) and
+// parse_lammps_state -> a run's checks and Simulation (state_support.hpp).
 #include <sstream>
 
 #include "fuzz_support.hpp"
 #include "io/lammps_data.hpp"
+#include "state_support.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     using namespace granpipe;
-    return fuzz::expect_only_input_errors([&] {
-        std::istringstream in{std::string(fuzz::as_text(data, size))};
+    const std::string text(fuzz::as_text(data, size));
+    fuzz::expect_only_input_errors([&] {
+        std::istringstream in(text);
         parse_lammps_data(in, "fuzz.data");
+    });
+    return fuzz::expect_only_input_errors([&] {
+        std::istringstream in(text);
+        fuzz::run_from_state(parse_lammps_state(in, "fuzz.data"));
     });
 }

@@ -15,7 +15,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             apply_override(config, rest.substr(0, end));
             rest = end == std::string_view::npos ? std::string_view{} : rest.substr(end + 1);
         }
-        validate(config);
+        validate(config, FileChecks::Check, fuzz::fuzz_memory());
         collect_warnings(config);
         const Config reloaded = load_config_string(to_toml(config), "--set (rewritten)");
         fuzz::require(reloaded == config, "load_config_string(to_toml(c)) == c");
