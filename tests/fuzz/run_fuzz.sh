@@ -42,7 +42,7 @@ for h in $harnesses; do
     grep -E '^stat::number_of_executed_units|^Done' "$build/fuzz-$h.log" || true
 done
 
-found=$(find "$build/findings" -type f | sort)
+found=$(for h in $harnesses; do find "$build/findings/$h" -type f; done | sort)
 if [ -n "$found" ]; then
     echo "granpipe fuzz: inputs that crashed a parser (logs in $build/fuzz-<harness>.log):"
     echo "$found"
