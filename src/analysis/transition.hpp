@@ -34,6 +34,7 @@ struct Transition {
     double peak_ratio_to_free_fall = 0.0;  ///< e_kin / E_ff at the peak
     bool has_plateau = false;
     std::int64_t plateau_start_step = 0;
+    std::int64_t plateau_end_step = 0;  ///< last sample of the plateau (the record's end)
     SeriesStatistics plateau_e_kin;
     SeriesStatistics plateau_e_rot;         ///< empty (n = 0) if e_rot not given
     SeriesStatistics plateau_rot_over_kin;  ///< e_rot / e_kin on the plateau
@@ -44,6 +45,14 @@ struct Transition {
 Transition detect_transition(std::span<const std::int64_t> step, std::span<const double> time_s,
                              std::span<const double> e_kin, std::span<const double> e_rot,
                              const TransitionParams& params);
+
+/// The first contact of a run that starts without any: before it the grains fall freely
+/// and their transverse velocities stay exactly as drawn, so the transverse kinetic energy
+/// (J) keeps its first value; returns the first step at which it differs from that by
+/// more than `relative_tolerance`, or -1 if it never does. Resolution: the sampling.
+std::int64_t first_contact_step(std::span<const std::int64_t> step,
+                                std::span<const double> e_transverse,
+                                double relative_tolerance = 1e-9);
 
 void to_json(nlohmann::json& j, const Transition& t);
 

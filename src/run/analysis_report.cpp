@@ -5,10 +5,14 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <limits>
 #include <numbers>
+#include <optional>
 
 #include "analysis/autocorrelation.hpp"
+#include "analysis/jam.hpp"
 #include "analysis/log_histogram.hpp"
+#include "analysis/pattern_velocity.hpp"
 #include "analysis/plug_tracking.hpp"
 #include "analysis/plugs.hpp"
 #include "analysis/power_law_analysis.hpp"
@@ -54,10 +58,63 @@ json summary_of(std::span<const double> x) {
                 {"max", *std::max_element(x.begin(), x.end())}};
 }
 
+/// The steps whose samples describe the plug regime: from the kinetic-energy peak (or the
+/// later half of the record) to the last state seen flowing (all of the record unless the
+/// run jammed; -1 if it never flowed).
 struct Regime {
     std::int64_t start_step = 0;
+    std::int64_t end_step = std::numeric_limits<std::int64_t>::max();
     std::string criterion;
 };
+
+bool in_regime(std::int64_t step, const Regime& r) {
+    return step >= r.start_step && step <= r.end_step;
+}
+
+/// The energy record up to and including end_step.
+EnergySeries energies_until(const EnergySeries& e, std::int64_t end_step) {
+    EnergySeries out;
+    for (std::size_t i = 0; i < e.step.size() && e.step[i] <= end_step; ++i) {
+        out.step.push_back(e.step[i]);
+        out.time_s.push_back(e.time_s[i]);
+        out.e_kin.push_back(e.e_kin[i]);
+        out.e_rot.push_back(e.e_rot[i]);
+        out.e_axial.push_back(e.e_axial[i]);
+        out.e_transverse.push_back(e.e_transverse[i]);
+    }
+    return out;
+}
+
+/// Whether the run jammed, from the grains at rest in its snapshots and final state; a
+/// jammed run's regime ends at the last state seen flowing.
+json flow_section(const RestingStates& resting, double rest_speed_m_s, Regime& regime) {
+    if (resting.step.empty())
+        return unavailable("no snapshots and no final.csv: grains at rest cannot be counted");
+    const ga::JamDetection jam = ga::detect_jam(resting.step, resting.fraction);
+    json j = jam;
+    j["available"] = true;
+    j["rest_speed_m_s"] = rest_speed_m_s;
+    if (jam.jammed) {
+        regime.end_step = jam.flowing_until_step;
+        j["criterion"] = jam.flowing_until_step >= 0
+                             ? fmt::format(
+                                   "jammed: from step {} on, at least {:.0f} % of the grains move "
+                                   "slower than {:.3g} m/s; flow statistics use the samples up to "
+                                   "step {}, the last state seen flowing",
+                                   jam.jammed_from_step, 100.0 * jam.jammed_fraction,
+                                   rest_speed_m_s, jam.flowing_until_step)
+                             : fmt::format(
+                                   "jammed: in every state at least {:.0f} % of the grains move "
+                                   "slower than {:.3g} m/s; no flow to measure",
+                                   100.0 * jam.jammed_fraction, rest_speed_m_s);
+    } else {
+        j["criterion"] = fmt::format(
+            "flowing: in the last state fewer than {:.0f} % of the grains move slower than "
+            "{:.3g} m/s",
+            100.0 * jam.jammed_fraction, rest_speed_m_s);
+    }
+    return j;
+}
 
 // ---- 1. transition ----------------------------------------------------------------
 
@@ -72,6 +129,7 @@ json transition_section(const RunData& run, const EnergySeries& e, Regime& regim
         "peak: maximum of e_kin; plateau: t >= t_peak + {} (t_end - t_peak)",
         p.tolerance, p.min_consecutive, p.settle_fraction);
     j["total_grain_mass_kg"] = p.total_mass_kg;
+    j["first_contact_step"] = ga::first_contact_step(e.step, e.e_transverse);
     if (t.departed) {
         regime.start_step = t.peak_step;
         regime.criterion = "density samples at or after the kinetic-energy peak";
@@ -114,49 +172,33 @@ Decorrelation density_decorrelation(const ga::DensityField& f, double level) {
     return d;
 }
 
-/// Velocity of the density pattern: for each pair of successive profiles, the shift (in
-/// bins, within +-nb/4) that maximises their periodic cross-correlation (means removed),
-/// divided by the time between them. Independent of the plug criterion and the tracking.
-json pattern_velocity(const ga::DensityField& f) {
-    const std::size_t n = f.n_samples(), nb = f.n_bins();
-    std::vector<double> v;
-    const long max_shift = static_cast<long>(nb / 4);
-    for (std::size_t s = 0; s + 1 < n; ++s) {
-        const double ma = ga::mean(f.phi[s]), mb = ga::mean(f.phi[s + 1]);
-        double best = -std::numeric_limits<double>::infinity();
-        long best_shift = 0;
-        for (long k = -max_shift; k <= max_shift; ++k) {
-            double c = 0.0;
-            for (std::size_t b = 0; b < nb; ++b) {
-                const std::size_t bb = static_cast<std::size_t>(
-                    (static_cast<long>(b) + k + static_cast<long>(nb)) % static_cast<long>(nb));
-                c += (f.phi[s][b] - ma) * (f.phi[s + 1][bb] - mb);
-            }
-            if (c > best) best = c, best_shift = k;
-        }
-        const double dt = f.time_s[s + 1] - f.time_s[s];
-        if (dt > 0) v.push_back(static_cast<double>(best_shift) * f.bin_width_m / dt);
-    }
-    json j = summary_of(v);
-    if (v.size() >= 2)
-        j["standard_error"] = ga::stddev(v) / std::sqrt(static_cast<double>(v.size()));
-    j["method"] = "shift maximising the cross-correlation of successive density profiles";
-    return j;
-}
-
 // ---- 2. plugs ---------------------------------------------------------------------
 
-ga::PlugParams plug_params(const RunData& run, const AnalysisOptions& o) {
-    ga::PlugParams p;
-    p.threshold = o.plug_threshold;
-    p.pipe_width_m = free_width_m(run.config);
-    p.grain_radius_m = run.config.grains.radius_m;
+/// The densest area fraction the run's channel allows (two touching lanes by default).
+double dense_packing_phi(const RunData& run) {
+    const RadiusMoments r = grain_radius_moments(run);
+    return ga::dense_packing_fraction(free_width_m(run.config), r.mean_m, r.mean_square_m2);
+}
+
+/// The plug criterion: ga::dense_plug_params of the run's channel with `dense_fraction`,
+/// unless a threshold was given.
+ga::PlugParams plug_params(const RunData& run, double bin_width_m, const AnalysisOptions& o,
+                           double dense_fraction) {
+    const RadiusMoments r = grain_radius_moments(run);
+    ga::PlugParams p = ga::dense_plug_params(free_width_m(run.config), r.mean_m, r.mean_square_m2,
+                                             bin_width_m, dense_fraction, o.min_plug_diameters);
+    if (o.plug_threshold > 0.0) p.threshold = o.plug_threshold;
     return p;
 }
 
-json plugs_section(const RunData& run, const ga::DensityField& f, const AnalysisOptions& o) {
+ga::PlugParams plug_params(const RunData& run, double bin_width_m, const AnalysisOptions& o) {
+    return plug_params(run, bin_width_m, o, o.dense_fraction);
+}
+
+json plugs_section(const RunData& run, const DensitySeries& all, const ga::DensityField& f,
+                   const AnalysisOptions& o) {
     if (f.n_samples() < 2) throw InputError("fewer than 2 density samples in the plug regime");
-    const ga::PlugParams pp = plug_params(run, o);
+    const ga::PlugParams pp = plug_params(run, f.bin_width_m, o);
     std::vector<double> counts, lengths, grains, phis;
     for (const auto& phi : f.phi) {
         const auto plugs = ga::find_plugs(phi, f.bin_width_m, pp);
@@ -170,11 +212,21 @@ json plugs_section(const RunData& run, const ga::DensityField& f, const Analysis
     const ga::PlugTracking tr = ga::track_plugs(f, pp);
     json j;
     j["criterion"] = pp;
+    const double phi_max = dense_packing_phi(run);
+    j["criterion"]["dense_packing_phi"] = phi_max;
     j["criterion"]["text"] = fmt::format(
-        "a bin of width {:.4g} m is dense if phi >= {}; runs of dense bins with gaps of at most {} "
-        "bin "
-        "merged; plugs shorter than {} bins dropped",
-        f.bin_width_m, pp.threshold, pp.merge_gap_bins, pp.min_bins);
+        "a bin of width {:.4g} m is dense if phi >= {:.4g} ({}); runs of dense bins with gaps of "
+        "at most {} bin merged; plugs shorter than {} bins ({} grain diameters) dropped",
+        f.bin_width_m, pp.threshold,
+        o.plug_threshold > 0.0 ? std::string("given")
+                               : fmt::format("{} x the dense packing {:.4g} of touching lanes",
+                                             o.dense_fraction, phi_max),
+        pp.merge_gap_bins, pp.min_bins, o.min_plug_diameters);
+    // The first sample (the homogeneous initial state of a fresh run) is no plug regime:
+    // the criterion must find nothing there.
+    j["first_sample"] = json{{"step", all.step.front()},
+                             {"plugs", ga::find_plugs(all.phi.front(), all.bin_width_m, pp).size()},
+                             {"mean_phi", ga::mean(all.phi.front())}};
     j["samples"] = f.n_samples();
     j["count_per_sample"] = summary_of(counts);
     j["length_m"] = summary_of(lengths);
@@ -219,7 +271,7 @@ json plugs_section(const RunData& run, const ga::DensityField& f, const Analysis
                          {"com_m_s", tr.com_velocity_m_s},
                          {"relative_m_s", tr.relative_velocity_m_s},
                          {"plug_over_com", tr.plug_velocity_m_s / tr.com_velocity_m_s},
-                         {"pattern_m_s", pattern_velocity(f)}};
+                         {"pattern_m_s", ga::pattern_velocity(f)}};
     j["events"] = json{{"merges", tr.n_merges},
                        {"splits", tr.n_splits},
                        {"nucleations", tr.n_nucleations},
@@ -229,19 +281,87 @@ json plugs_section(const RunData& run, const ga::DensityField& f, const Analysis
 
 // ---- 3. distances -----------------------------------------------------------------
 
+/// Neighbour distances of the plugs of every `stride`-th density sample.
+struct Distances {
+    std::vector<double> values_m;
+    std::size_t samples_used = 0;
+    double plugs_per_sample = 0.0;  ///< over the samples used
+};
+
+Distances decorrelated_distances(const ga::DensityField& f, std::size_t stride,
+                                 const ga::PlugParams& pp) {
+    Distances d;
+    std::size_t plugs = 0;
+    for (std::size_t s = 0; s < f.n_samples(); s += stride) {
+        const auto found = ga::find_plugs(f.phi[s], f.bin_width_m, pp);
+        const auto ds = ga::plug_distances(found, f.pipe_length_m());
+        d.values_m.insert(d.values_m.end(), ds.begin(), ds.end());
+        plugs += found.size();
+        ++d.samples_used;
+    }
+    d.plugs_per_sample = static_cast<double>(plugs) / static_cast<double>(d.samples_used);
+    return d;
+}
+
+/// The CSN assessment of the distances (claim 6), or why it cannot be made.
+json distance_fit(const std::vector<double>& d, double pipe_length_m, const AnalysisOptions& o,
+                  std::size_t n_bootstrap) {
+    return section([&] {
+        ga::PowerLawAnalysisParams p;
+        p.fit.min_tail = o.min_tail;
+        p.gof.n_bootstrap = n_bootstrap;
+        p.gof.seed = o.bootstrap_seed;
+        p.xmax = pipe_length_m;
+        if (d.size() < o.min_tail) {
+            throw InputError(
+                fmt::format("{} decorrelated distances, fewer than the {} a power-law fit needs "
+                            "(pool seeds: granpipe ensemble)",
+                            d.size(), o.min_tail));
+        }
+        return json(ga::analyze_power_law(d, p));
+    });
+}
+
+/// Claim 6 under other plug criteria: does the verdict depend on the threshold?
+json threshold_scan(const RunData& run, const ga::DensityField& f, std::size_t stride,
+                    const AnalysisOptions& o) {
+    json scan = json::array();
+    const std::size_t scan_bootstrap = std::min(o.scan_bootstrap, o.n_bootstrap);
+    for (double fraction : o.scan_dense_fractions) {
+        AnalysisOptions derived = o;
+        derived.plug_threshold = 0.0;
+        const ga::PlugParams pp = plug_params(run, f.bin_width_m, derived, fraction);
+        const Distances d = decorrelated_distances(f, stride, pp);
+        json row{{"dense_fraction", fraction},
+                 {"threshold", pp.threshold},
+                 {"plugs_per_sample", d.plugs_per_sample},
+                 {"n", d.values_m.size()}};
+        const json fit = distance_fit(d.values_m, f.pipe_length_m(), o, scan_bootstrap);
+        row["available"] = fit.value("available", false);
+        if (row["available"].get<bool>()) {
+            row["verdict"] = fit["verdict"];
+            row["alpha"] = fit["power_law"]["alpha"];
+            row["xmin_m"] = fit["power_law"]["xmin"];
+            row["n_tail"] = fit["power_law"]["n_tail"];
+            row["tail_decades"] = fit["tail_decades"];
+            row["bootstrap_p"] = fit["goodness_of_fit"]["p_value"];
+            row["vs_exponential"] = fit["vs_exponential"]["favoured"];
+            row["vs_lognormal"] = fit["vs_lognormal"]["favoured"];
+        } else {
+            row["reason"] = fit["reason"];
+        }
+        scan.push_back(row);
+    }
+    return json{{"bootstrap", scan_bootstrap}, {"rows", scan}};
+}
+
 json distances_section(const RunData& run, const ga::DensityField& f, const Decorrelation& dec,
                        const AnalysisOptions& o) {
     if (f.n_samples() < 2) throw InputError("fewer than 2 density samples in the plug regime");
-    const ga::PlugParams pp = plug_params(run, o);
+    const ga::PlugParams pp = plug_params(run, f.bin_width_m, o);
     const std::size_t stride = std::max<std::size_t>(1, dec.lag_samples);
-    std::vector<double> d;
-    std::size_t used = 0;
-    for (std::size_t s = 0; s < f.n_samples(); s += stride) {
-        const auto plugs = ga::find_plugs(f.phi[s], f.bin_width_m, pp);
-        const auto ds = ga::plug_distances(plugs, f.pipe_length_m());
-        d.insert(d.end(), ds.begin(), ds.end());
-        ++used;
-    }
+    const Distances dist = decorrelated_distances(f, stride, pp);
+    const std::vector<double>& d = dist.values_m;
     const std::int64_t dstep = f.n_samples() >= 2 ? f.step[1] - f.step[0] : 0;
     json j;
     j["decorrelation"] = json{
@@ -251,26 +371,15 @@ json distances_section(const RunData& run, const ga::DensityField& f, const Deco
         {"lag_samples", stride},
         {"lag_steps", static_cast<std::int64_t>(stride) * dstep},
         {"reached", dec.reached}};
-    j["samples_used"] = used;
+    j["samples_used"] = dist.samples_used;
+    j["threshold"] = pp.threshold;
     j["n"] = d.size();
     j["pipe_length_m"] = f.pipe_length_m();
     j["summary_m"] = summary_of(d);
     if (o.keep_distance_values) j["values_m"] = d;
     if (d.size() >= 2) j["log_histogram"] = ga::log_histogram(d);
-    j["fit"] = section([&] {
-        ga::PowerLawAnalysisParams p;
-        p.fit.min_tail = o.min_tail;
-        p.gof.n_bootstrap = o.n_bootstrap;
-        p.gof.seed = o.bootstrap_seed;
-        p.xmax = f.pipe_length_m();
-        if (d.size() < o.min_tail) {
-            throw InputError(
-                fmt::format("{} decorrelated distances, fewer than the {} a power-law fit needs "
-                            "(pool seeds: granpipe ensemble)",
-                            d.size(), o.min_tail));
-        }
-        return json(ga::analyze_power_law(d, p));
-    });
+    j["fit"] = distance_fit(d, f.pipe_length_m(), o, o.n_bootstrap);
+    j["threshold_scan"] = threshold_scan(run, f, stride, o);
     return j;
 }
 
@@ -294,12 +403,12 @@ json spatial_section(const ga::DensityField& f, const Decorrelation& dec) {
 
 // ---- 5. spectrum in time -----------------------------------------------------------
 
-json time_spectrum_section(const RunData& run, std::int64_t first_step) {
-    const WindowSeries w = read_windows(run);
+json time_spectrum_section(const RunData& run, const WindowSeries& w, const Regime& regime,
+                           double com_velocity_m_s, const AnalysisOptions& o) {
     std::vector<std::vector<double>> counts(w.count.size());
     std::vector<double> t;
     for (std::size_t i = 0; i < w.step.size(); ++i) {
-        if (w.step[i] < first_step) continue;
+        if (!in_regime(w.step[i], regime)) continue;
         t.push_back(w.time_s[i]);
         for (std::size_t k = 0; k < w.count.size(); ++k) counts[k].push_back(w.count[k][i]);
     }
@@ -318,34 +427,51 @@ json time_spectrum_section(const RunData& run, std::int64_t first_step) {
         }
     }
     for (double& v : avg.power) v /= static_cast<double>(counts.size());
-    const ga::SpectralSlope s = ga::fit_spectral_slope_auto(avg);
     json j;
     j["window_length_m"] = w.window_length_m;
     j["windows"] = counts.size();
     j["samples"] = t.size();
     j["dt_s"] = dt;
-    j["first_step"] = first_step;
+    j["first_step"] = regime.start_step;
     j["psd"] = avg;
-    j["slope"] = s;
-    const double z = s.alpha_error > 0 ? (s.alpha - 4.0 / 3.0) / s.alpha_error : 0.0;
-    j["vs_four_thirds"] =
-        json{{"alpha_reference", 4.0 / 3.0},
-             {"z", z},
-             {"consistent_2sigma", std::fabs(z) < 2.0},
-             {"note", "alpha_error is the OLS error of the log-binned fit (optimistic)"}};
+    const ga::SlopeRangeParams lp;
+    j["local_slope"] =
+        ga::local_slopes(avg, avg.frequency_hz.at(1 + lp.skip_low_bins), avg.frequency_hz.back(),
+                         lp.bins_per_decade, lp.window_bins);
+    // Grains of diameter 2<r> passing the window at the flow velocity put a bump into the
+    // spectrum around v / 2<r> (60 Hz in the default run), starting near half of it.
+    const double passage_hz =
+        std::fabs(com_velocity_m_s) / (2.0 * grain_radius_moments(run).mean_m);
+    j["com_velocity_m_s"] = com_velocity_m_s;
+    j["grain_passage_hz"] = passage_hz;
+    ga::StraightRangeParams sp;
+    sp.f_top_hz = passage_hz / o.passage_margin;
+    j["f_top_hz"] = sp.f_top_hz;
+    std::optional<ga::SpectralSlope> slope;
+    j["slope"] = section([&] {
+        if (!std::isfinite(passage_hz) || !(passage_hz > 0.0))
+            throw InputError("no flow velocity, no grain passage frequency to fit below");
+        slope = ga::fit_spectral_slope_straight(avg, sp);
+        json s = *slope;
+        s["criterion"] = fmt::format(
+            "straight part below f_top = grain passage / {} (v / 2<r> = {:.3g} Hz): grown down "
+            "from f_top while each half-decade window's local alpha stays within {} of the fit",
+            o.passage_margin, passage_hz, sp.tolerance);
+        return s;
+    });
+    if (slope) j["vs_four_thirds"] = ga::compare_with_four_thirds(*slope);
     return j;
 }
 
 // ---- 6. velocity profile -----------------------------------------------------------
 
-json profile_section(const RunData& run, std::int64_t first_step) {
-    const ProfileSeries p = read_profile(run);
+json profile_section(const ProfileSeries& p, const Regime& regime) {
     const std::size_t nb = p.vx_m_s.empty() ? 0 : p.vx_m_s.front().size();
     const double h = (p.y_hi_m - p.y_lo_m) / static_cast<double>(std::max<std::size_t>(nb, 1));
     std::vector<double> y, v;
     std::size_t samples = 0;
     for (std::size_t s = 0; s < p.step.size(); ++s) {
-        if (p.step[s] < first_step) continue;
+        if (!in_regime(p.step[s], regime)) continue;
         ++samples;
         for (std::size_t b = 0; b < nb; ++b) {
             if (p.count[s][b] <= 0) continue;
@@ -359,7 +485,7 @@ json profile_section(const RunData& run, std::int64_t first_step) {
     vp.n_bins = nb;
     json j = ga::velocity_profile(y, v, vp);
     j["samples"] = samples;
-    j["first_step"] = first_step;
+    j["first_step"] = regime.start_step;
     j["method"] =
         "per-sample bin means of profile.csv pooled; error bars from their scatter over samples";
     return j;
@@ -374,14 +500,24 @@ json unavailable(const std::string& reason) {
 json analyze_run_directory(const fs::path& dir, const AnalysisOptions& o) {
     const RunData run = open_run(dir);
     const Config& c = run.config;
+    // Every input is read first: a file that is unreadable or malformed is an input error
+    // naming it; a run too short for a section only leaves that section without data.
+    const EnergySeries e = read_energies(run);
+    const DensitySeries d = read_density(run);
+    const WindowSeries windows = read_windows(run);
+    const ProfileSeries profile = read_profile(run);
+    const std::int64_t final_step = e.step.empty() ? 0 : e.step.back();
+    const double rest_speed =
+        ga::rest_speed_m_s(c.integration.gravity_m_s2, grain_radius_moments(run).mean_m);
+    const RestingStates resting = read_resting_fractions(run, final_step, rest_speed);
+
     json out;
     out["granpipe_version"] = GRANPIPE_VERSION;
-    const EnergySeries e = read_energies(run);
     out["run"] =
         json{{"directory", dir.string()},
              {"scenario", c.scenario.name},
              {"seed", c.scenario.seed},
-             {"steps", e.step.empty() ? 0 : e.step.back()},
+             {"steps", final_step},
              {"dt_s", c.integration.dt_s},
              {"grains", c.grains.count},
              {"grain_radius_m", c.grains.radius_m},
@@ -391,44 +527,55 @@ json analyze_run_directory(const fs::path& dir, const AnalysisOptions& o) {
              {"pipe_width_m", c.pipe.width_m},
              {"free_width_m", free_width_m(c)},
              {"total_grain_mass_kg", run.total_grain_mass_kg}};
-    out["options"] = json{{"plug_threshold", o.plug_threshold},
-                          {"n_bootstrap", o.n_bootstrap},
-                          {"bootstrap_seed", o.bootstrap_seed},
-                          {"min_tail", o.min_tail},
-                          {"decorrelation_level", o.decorrelation_level}};
+    out["options"] =
+        json{{"plug_threshold", o.plug_threshold > 0.0 ? o.plug_threshold
+                                                       : o.dense_fraction * dense_packing_phi(run)},
+             {"dense_packing_phi", dense_packing_phi(run)},
+             {"plug_threshold_given", o.plug_threshold > 0.0},
+             {"dense_fraction", o.dense_fraction},
+             {"min_plug_diameters", o.min_plug_diameters},
+             {"scan_dense_fractions", o.scan_dense_fractions},
+             {"scan_bootstrap", o.scan_bootstrap},
+             {"n_bootstrap", o.n_bootstrap},
+             {"bootstrap_seed", o.bootstrap_seed},
+             {"min_tail", o.min_tail},
+             {"decorrelation_level", o.decorrelation_level}};
 
     Regime regime;
-    regime.start_step = e.step.empty() ? 0 : e.step.back() / 2;
+    out["flow"] = flow_section(resting, rest_speed, regime);
+    const EnergySeries flowing = energies_until(e, regime.end_step);
+    regime.start_step = flowing.step.empty() ? 0 : flowing.step.back() / 2;
     regime.criterion = "no transition detected: the later half of the run";
-    out["transition"] = section([&] { return transition_section(run, e, regime); });
-    out["regime"] = json{{"start_step", regime.start_step}, {"criterion", regime.criterion}};
+    out["transition"] = section([&] { return transition_section(run, flowing, regime); });
+    if (regime.end_step < final_step)
+        regime.criterion += fmt::format(", up to step {} (the run jammed)", regime.end_step);
+    out["regime"] = json{{"start_step", regime.start_step},
+                         {"end_step", std::min(regime.end_step, final_step)},
+                         {"criterion", regime.criterion}};
 
-    DensitySeries d;
-    ga::DensityField f;
-    Decorrelation dec;
-    bool have_density = false;
-    std::string density_problem;
-    try {
-        d = read_density(run);
-        f = density_field_from(d, regime.start_step);
-        dec = density_decorrelation(f, o.decorrelation_level);
-        have_density = f.n_samples() >= 2;
-        if (!have_density)
-            density_problem =
-                fmt::format("{} density samples after step {}", f.n_samples(), regime.start_step);
-    } catch (const std::exception& ex) {
-        density_problem = ex.what();
-    }
-    if (have_density) {
-        out["plugs"] = section([&] { return plugs_section(run, f, o); });
-        out["distances"] = section([&] { return distances_section(run, f, dec, o); });
-        out["spatial_spectrum"] = section([&] { return spatial_section(f, dec); });
+    const ga::DensityField f = density_field_from(d, regime.start_step, regime.end_step);
+    const std::string no_flow =
+        regime.end_step < 0 ? out["flow"]["criterion"].get<std::string>() : std::string();
+    auto flow_statistic = [&](auto&& fn) {
+        return no_flow.empty() ? section(fn) : unavailable(no_flow);
+    };
+    if (f.n_samples() >= 2 || !no_flow.empty()) {
+        const Decorrelation dec = density_decorrelation(f, o.decorrelation_level);
+        out["plugs"] = flow_statistic([&] { return plugs_section(run, d, f, o); });
+        out["distances"] = flow_statistic([&] { return distances_section(run, f, dec, o); });
+        out["spatial_spectrum"] = flow_statistic([&] { return spatial_section(f, dec); });
     } else {
-        for (const char* k : {"plugs", "distances", "spatial_spectrum"})
-            out[k] = unavailable(density_problem);
+        const std::string why =
+            fmt::format("{} density samples in the regime (steps {}-{})", f.n_samples(),
+                        regime.start_step, std::min(regime.end_step, final_step));
+        for (const char* k : {"plugs", "distances", "spatial_spectrum"}) out[k] = unavailable(why);
     }
-    out["time_spectrum"] = section([&] { return time_spectrum_section(run, regime.start_step); });
-    out["velocity_profile"] = section([&] { return profile_section(run, regime.start_step); });
+    const double com_velocity = f.n_samples() >= 2
+                                    ? ga::com_velocity(f.time_s, f.x_com_m, f.pipe_length_m())
+                                    : std::numeric_limits<double>::quiet_NaN();
+    out["time_spectrum"] = flow_statistic(
+        [&] { return time_spectrum_section(run, windows, regime, com_velocity, o); });
+    out["velocity_profile"] = flow_statistic([&] { return profile_section(profile, regime); });
     return out;
 }
 
