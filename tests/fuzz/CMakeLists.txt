@@ -11,7 +11,8 @@ set(granpipe_fuzz_libs_lammps_data granpipe_io)
 set(granpipe_fuzz_libs_lammps_dump granpipe_io)
 # The checkpoint reader alone, not the whole run layer (figures, analysis) it lives in.
 set(granpipe_fuzz_libs_checkpoint granpipe_io granpipe_scenario)
-set(granpipe_fuzz_sources_checkpoint ${PROJECT_SOURCE_DIR}/src/run/checkpoint.cpp)
+set(granpipe_fuzz_sources_checkpoint ${PROJECT_SOURCE_DIR}/src/run/checkpoint.cpp
+    ${PROJECT_SOURCE_DIR}/src/run/test_signal.cpp)
 
 foreach(harness ${granpipe_fuzz_harnesses})
   if(GRANPIPE_FUZZ)
