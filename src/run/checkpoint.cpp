@@ -69,6 +69,7 @@ class Reader {
             throw InputError(fmt::format("{}: corrupt checkpoint (array of {} values, expected {})",
                                          name_, n, expected));
         }
+        if (n > remaining() / sizeof(T)) need(remaining() + 1);  // n * sizeof(T) would wrap
         need(n * sizeof(T));
         v.resize(n);
         std::memcpy(v.data(), buf_.data() + pos_, n * sizeof(T));
@@ -82,10 +83,21 @@ class Reader {
         return s;
     }
     bool done() const { return pos_ == buf_.size(); }
+    std::size_t remaining() const { return buf_.size() - pos_; }
+    /// Counts of particles that the rest of the payload can hold (a double each at least),
+    /// checked before anything the size of the counts is allocated.
+    void check_counts(std::uint64_t grains, std::uint64_t walls) const {
+        const std::size_t most = remaining() / sizeof(double);
+        if (grains > most || walls > most - grains) {
+            throw InputError(
+                fmt::format("{}: corrupt checkpoint ({} grains and {} wall grains in {} bytes)",
+                            name_, grains, walls, remaining()));
+        }
+    }
 
   private:
     void need(std::size_t n) const {
-        if (pos_ + n > buf_.size()) {
+        if (n > buf_.size() - pos_) {
             throw InputError(fmt::format("{}: corrupt checkpoint (payload ends early)", name_));
         }
     }
@@ -270,6 +282,7 @@ Checkpoint read_checkpoint(const std::filesystem::path& path) {
     c.config_toml = r.text();
     const auto grains = r.pod<std::uint64_t>();
     const auto walls = r.pod<std::uint64_t>();
+    r.check_counts(grains, walls);
     c.particles.resize(grains, walls);
     visit_arrays(c.particles, [&](auto& a, std::size_t n) { r.array(a, n); });
     r.array(c.x_ref, grains);
