@@ -132,8 +132,8 @@ void check_pipe(const Checker& check, const Config& c) {
                               kMaxLengthInRadii * R),
                   p.length_m);
     check.require(
-        p.width_m <= kMaxLengthInRadii * R, "pipe.width_m",
-        fmt::format("<= {:g} grains.radius_m = {:g} m", kMaxLengthInRadii, kMaxLengthInRadii * R),
+        p.width_m <= kMaxWidthInRadii * R, "pipe.width_m",
+        fmt::format("<= {:g} grains.radius_m = {:g} m", kMaxWidthInRadii, kMaxWidthInRadii * R),
         p.width_m);
     check.require(4.0 * largest_grain_radius(c) < p.length_m, "pipe.length_m",
                   fmt::format("> 4 times the largest grain radius = {} m (a grain must not "

@@ -29,8 +29,12 @@ inline constexpr double kMaxGammaDt = 0.1;
 inline constexpr std::int64_t kMaxSteps = 1'000'000'000'000'000;
 /// Most characters of scenario.name (it names the run directory).
 inline constexpr std::size_t kMaxNameLength = 100;
-/// Longest pipe (and widest), in grain radii: positions along it keep about 1e-7 R.
+/// Longest pipe, in grain radii: positions along it keep about 1e-7 R.
 inline constexpr double kMaxLengthInRadii = 1e9;
+/// Widest pipe, in grain radii: 10,000 lanes of grains across. The initial packing keeps
+/// a cursor per lane and checks each new grain against the last few rows of every lane,
+/// so its cost grows as grains x lanes; a narrow-pipe simulator needs far fewer lanes.
+inline constexpr double kMaxWidthInRadii = 2e4;
 /// Bounds of integration.dt_s (s): dt^5 stays a normal double in the Gear predictor.
 inline constexpr double kMinTimeStep_s = 1e-15;
 inline constexpr double kMaxTimeStep_s = 1.0;
