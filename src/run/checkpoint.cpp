@@ -72,7 +72,7 @@ class Reader {
         if (n > remaining() / sizeof(T)) need(remaining() + 1);  // n * sizeof(T) would wrap
         need(n * sizeof(T));
         v.resize(n);
-        std::memcpy(v.data(), buf_.data() + pos_, n * sizeof(T));
+        if (n > 0) std::memcpy(v.data(), buf_.data() + pos_, n * sizeof(T));  // data() may be null
         pos_ += n * sizeof(T);
     }
     std::string text() {
