@@ -5,10 +5,12 @@
 //
 // Tolerance: |value - stored| <= kAbs[quantity] + kRel * |stored|, with kRel = 1e-9 and
 // absolute floors of 1e-12 m (positions), 1e-10 m/s (velocities), 1e-8 rad/s (spins),
-// 1e-18 J (energies). The optimised engine reproduces the stored values bit for bit
-// (it keeps the summation order of the reference loops); the tolerance only leaves room
-// for a compiler or platform that rounds differently (e.g. another sqrt or libm), while
-// any change of the physics fails it by orders of magnitude.
+// 1e-18 J (energies). The optimised engine reproduces the stored values to round-off
+// (at most 8.9e-16 m in a position for the default run, 1.3e-13 m for the contact-rich
+// one: the slab sums add some contacts in another order than the engine of 39fef06);
+// the tolerance leaves room for that and for a compiler or platform that rounds
+// differently, while any change of the physics fails it by orders of magnitude. That a
+// refactoring keeps the default run's bits is checked by comparing its output files.
 //
 // Regenerate (only after a deliberate physics change, and say so in the commit):
 //   GRANPIPE_REGENERATE_GOLDEN=1 ./test_perf_golden
