@@ -1,7 +1,7 @@
 // Transparent huge pages for the large arrays. A store of millions of grains spans
 // gigabytes: with 4 KiB pages, the page walks of the slabs a wavefront block keeps in
-// flight contend for the caches, and two threads lose to it (docs/performance.md, sixth
-// round). Where the kernel's transparent huge pages are set to "madvise" (Debian's and
+// flight contend for the caches, and two threads lose to it (docs/performance.md,
+// "Memory"). Where the kernel's transparent huge pages are set to "madvise" (Debian's and
 // Ubuntu's default), only memory asked for gets 2 MiB pages; this asks. A request the
 // kernel cannot grant changes nothing but speed.
 #pragma once
