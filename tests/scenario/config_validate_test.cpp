@@ -80,7 +80,7 @@ const std::vector<RangeCase> kRangeCases{
               "scen.toml:2: 'pipe.length_m' must be > 4 times the largest grain radius = "
               "0.04 m (a grain must not touch its own periodic image) (got 0.03)"},
     RangeCase{"[pipe]\nwidth_m = 1e8\n",
-              "scen.toml:2: 'pipe.width_m' must be <= 1e+09 grains.radius_m = 1e+07 m (got "
+              "scen.toml:2: 'pipe.width_m' must be <= 20000 grains.radius_m = 200 m (got "
               "100000000)"},
     RangeCase{"[pipe]\nwall_radius_m = 0\n",
               "scen.toml:2: 'pipe.wall_radius_m' must be > 0 (got 0)"},
