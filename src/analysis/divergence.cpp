@@ -51,7 +51,7 @@ Divergence fit_divergence(std::span<const double> time_s, std::span<const double
     return r;
 }
 
-std::vector<double> field_correlation(const DensityField& a, const DensityField& b) {
+std::vector<double> field_correlation(const DensitySeries& a, const DensitySeries& b) {
     if (a.n_samples() != b.n_samples())
         throw InputError("field_correlation: different sample counts");
     std::vector<double> r(a.n_samples());
@@ -63,7 +63,7 @@ std::vector<double> field_correlation(const DensityField& a, const DensityField&
     return r;
 }
 
-std::vector<double> field_distance(const DensityField& a, const DensityField& b) {
+std::vector<double> field_distance(const DensitySeries& a, const DensitySeries& b) {
     if (a.n_samples() != b.n_samples()) throw InputError("field_distance: different sample counts");
     std::vector<double> r(a.n_samples());
     for (std::size_t k = 0; k < r.size(); ++k) {

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "analysis/density_field.hpp"
 #include "analysis/linear_fit.hpp"
+#include "observe/density_series.hpp"
 
 namespace granpipe::analysis {
 
@@ -47,11 +47,11 @@ Divergence fit_divergence(std::span<const double> time_s, std::span<const double
 
 /// Pearson correlation of two density fields, per sample (fields with the same sample and
 /// bin counts). NaN where either profile is constant.
-std::vector<double> field_correlation(const DensityField& a, const DensityField& b);
+std::vector<double> field_correlation(const DensitySeries& a, const DensitySeries& b);
 
 /// Root-mean-square difference of two density fields per sample (a separation d(t) for
 /// fit_divergence).
-std::vector<double> field_distance(const DensityField& a, const DensityField& b);
+std::vector<double> field_distance(const DensitySeries& a, const DensitySeries& b);
 
 void to_json(nlohmann::json& j, const Divergence& d);
 

@@ -99,7 +99,7 @@ std::vector<std::size_t> ridge_lags(std::size_t lag, std::size_t points) {
 
 }  // namespace
 
-PatternVelocity pattern_velocity(const DensityField& f, const PatternVelocityParams& params) {
+PatternVelocity pattern_velocity(const DensitySeries& f, const PatternVelocityParams& params) {
     const std::size_t n = f.n_samples(), nb = f.n_bins();
     if (n < 2 || nb < 3 || f.time_s.size() != n)
         throw InputError("pattern_velocity: need at least 2 timed density profiles of >= 3 bins");

@@ -21,7 +21,7 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
-#include "analysis/density_field.hpp"
+#include "observe/density_series.hpp"
 
 namespace granpipe::analysis {
 
@@ -59,7 +59,7 @@ struct PatternVelocity {
 
 /// Measures the pattern velocity of a density field with at least 2 samples and 3 bins
 /// (throws granpipe::InputError otherwise). Positive velocities point along +x.
-PatternVelocity pattern_velocity(const DensityField& field,
+PatternVelocity pattern_velocity(const DensitySeries& field,
                                  const PatternVelocityParams& params = {});
 
 void to_json(nlohmann::json& j, const PatternVelocity& v);

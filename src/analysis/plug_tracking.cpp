@@ -176,7 +176,7 @@ PlugTracking track_plugs(std::span<const PlugSample> samples, double pipe_length
     return out;
 }
 
-PlugTracking track_plugs(const DensityField& field, const PlugParams& plug_params,
+PlugTracking track_plugs(const DensitySeries& field, const PlugParams& plug_params,
                          const TrackingParams& params) {
     std::vector<PlugSample> samples(field.n_samples());
     for (std::size_t k = 0; k < samples.size(); ++k) {

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "analysis/density_field.hpp"
 #include "analysis/plugs.hpp"
+#include "observe/density_series.hpp"
 
 namespace granpipe::analysis {
 
@@ -80,7 +80,7 @@ PlugTracking track_plugs(std::span<const PlugSample> samples, double pipe_length
                          std::span<const double> x_com_m = {}, const TrackingParams& params = {});
 
 /// Convenience: find_plugs on every sample of a density field, then track_plugs.
-PlugTracking track_plugs(const DensityField& field, const PlugParams& plug_params = {},
+PlugTracking track_plugs(const DensitySeries& field, const PlugParams& plug_params = {},
                          const TrackingParams& params = {});
 
 /// Centre-of-mass velocity from (time, x_com) with x_com unwrapped across the seam (m/s).

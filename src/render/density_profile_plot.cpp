@@ -12,7 +12,7 @@
 
 namespace granpipe::render {
 
-void render_density_profile(const DensityField& field, std::size_t row,
+void render_density_profile(const DensitySeries& field, std::size_t row,
                             const std::filesystem::path& path, const DensityProfileOptions& o) {
     validate(field);
     if (row >= field.phi.size()) {

@@ -1,11 +1,11 @@
-// The area fraction along the pipe for one sample of a DensityField, phi(x), with
+// The area fraction along the pipe for one sample of a DensitySeries, phi(x), with
 // its mean dashed: one row of the space-time diagram as a curve.
 #pragma once
 
 #include <cstddef>
 #include <filesystem>
 
-#include "render/density_field.hpp"
+#include "render/moving_frame.hpp"
 
 namespace granpipe::render {
 
@@ -17,7 +17,7 @@ struct DensityProfileOptions {
 };
 
 /// Plots row `row` of `field`; throws std::out_of_range for a row past the end.
-void render_density_profile(const DensityField& field, std::size_t row,
+void render_density_profile(const DensitySeries& field, std::size_t row,
                             const std::filesystem::path& path,
                             const DensityProfileOptions& options = {});
 

@@ -15,7 +15,7 @@ namespace granpipe::render {
 namespace {
 
 /// Seconds per step from the samples' times (0 when they are not given).
-double seconds_per_step(const DensityField& f) {
+double seconds_per_step(const DensitySeries& f) {
     if (f.time_s.size() != f.step.size() || f.step.size() < 2) return 0.0;
     const double steps = static_cast<double>(f.step.back() - f.step.front());
     return steps > 0.0 ? (f.time_s.back() - f.time_s.front()) / steps : 0.0;
@@ -80,7 +80,7 @@ struct FrameAxis {
     std::string label;
 };
 
-void render_diagram(const DensityField& field, const FrameAxis& axis, const std::string& title,
+void render_diagram(const DensitySeries& field, const FrameAxis& axis, const std::string& title,
                     const std::filesystem::path& path, const SpaceTimeOptions& o) {
     const std::size_t bins = field.phi.front().size();
     const std::size_t rows = field.phi.size();
@@ -177,7 +177,7 @@ std::string x_label(const SpaceTimeOptions& o, const char* quantity) {
 
 }  // namespace
 
-GreyScale grey_scale_of(const DensityField& field, const SpaceTimeOptions& o) {
+GreyScale grey_scale_of(const DensitySeries& field, const SpaceTimeOptions& o) {
     validate(field);
     GreyScale g;
     if (std::isnan(o.phi_white) || std::isnan(o.phi_black)) {
@@ -202,7 +202,7 @@ GreyScale grey_scale_of(const DensityField& field, const SpaceTimeOptions& o) {
     return g;
 }
 
-void render_spacetime_lab(const DensityField& field, const std::filesystem::path& path,
+void render_spacetime_lab(const DensitySeries& field, const std::filesystem::path& path,
                           const SpaceTimeOptions& options) {
     validate(field);
     const std::string title =
@@ -210,9 +210,9 @@ void render_spacetime_lab(const DensityField& field, const std::filesystem::path
     render_diagram(field, {0.0, x_label(options, "x")}, title, path, options);
 }
 
-void render_spacetime_comoving(const DensityField& field, const std::filesystem::path& path,
+void render_spacetime_comoving(const DensitySeries& field, const std::filesystem::path& path,
                                const SpaceTimeOptions& options) {
-    const DensityField comoving = to_comoving_frame(field);
+    const DensitySeries comoving = to_comoving_frame(field);
     const std::string title =
         options.title.empty() ? "Density along the pipe, frame co-moving with the centre of mass"
                               : options.title;
@@ -221,9 +221,9 @@ void render_spacetime_comoving(const DensityField& field, const std::filesystem:
                    title, path, options);
 }
 
-void render_spacetime_moving(const DensityField& field, double speed_m_s,
+void render_spacetime_moving(const DensitySeries& field, double speed_m_s,
                              const std::filesystem::path& path, const SpaceTimeOptions& options) {
-    const DensityField moving = to_moving_frame(field, constant_speed_frame(field, speed_m_s));
+    const DensitySeries moving = to_moving_frame(field, constant_speed_frame(field, speed_m_s));
     const std::string title =
         options.title.empty()
             ? fmt::format("Density along the pipe, frame moving at {:.3g} m/s", speed_m_s)

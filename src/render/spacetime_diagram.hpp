@@ -10,7 +10,7 @@
 #include <limits>
 #include <string>
 
-#include "render/density_field.hpp"
+#include "render/moving_frame.hpp"
 
 namespace granpipe::render {
 
@@ -41,21 +41,21 @@ inline constexpr double kGreyBlackPercentile = 99.5;
 /// The scale a diagram of `field` uses: the options' bounds where given, else the
 /// kGreyWhitePercentile-th and kGreyBlackPercentile-th percentiles of all finite cells
 /// (at least 0.01 apart). Lab and moving frames of one field share it.
-GreyScale grey_scale_of(const DensityField& field, const SpaceTimeOptions& options = {});
+GreyScale grey_scale_of(const DensitySeries& field, const SpaceTimeOptions& options = {});
 
 /// Lab frame: x from 0 to L.
-void render_spacetime_lab(const DensityField& field, const std::filesystem::path& path,
+void render_spacetime_lab(const DensitySeries& field, const std::filesystem::path& path,
                           const SpaceTimeOptions& options = {});
 
 /// Co-moving frame: each row shifted by its x_com (see to_comoving_frame); x - x_com
 /// from -L/2 to L/2. Requires field.x_com_m.
-void render_spacetime_comoving(const DensityField& field, const std::filesystem::path& path,
+void render_spacetime_comoving(const DensitySeries& field, const std::filesystem::path& path,
                                const SpaceTimeOptions& options = {});
 
 /// Frame moving at a constant speed (e.g. the measured speed of the dense bands): each
 /// row shifted by v t (see constant_speed_frame); x - v t from -L/2 to L/2. Requires
 /// field.time_s.
-void render_spacetime_moving(const DensityField& field, double speed_m_s,
+void render_spacetime_moving(const DensitySeries& field, double speed_m_s,
                              const std::filesystem::path& path,
                              const SpaceTimeOptions& options = {});
 

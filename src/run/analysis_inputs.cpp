@@ -91,9 +91,9 @@ RestingStates read_resting_fractions(const RunData& run, std::int64_t final_step
     return r;
 }
 
-analysis::DensityField density_field_from(const DensitySeries& d, std::int64_t first_step,
-                                          std::int64_t last_step) {
-    analysis::DensityField f;
+DensitySeries density_field_from(const DensitySeries& d, std::int64_t first_step,
+                                 std::int64_t last_step) {
+    DensitySeries f;
     f.bin_width_m = d.bin_width_m;
     for (std::size_t i = 0; i < d.step.size(); ++i) {
         if (d.step[i] < first_step || d.step[i] > last_step) continue;

@@ -145,7 +145,7 @@ struct Decorrelation {
     std::vector<double> rho;  ///< bin-averaged autocorrelation of phi
 };
 
-Decorrelation density_decorrelation(const ga::DensityField& f, double level) {
+Decorrelation density_decorrelation(const DensitySeries& f, double level) {
     Decorrelation d;
     const std::size_t n = f.n_samples(), nb = f.n_bins();
     if (n < 4) return d;
@@ -195,7 +195,7 @@ ga::PlugParams plug_params(const RunData& run, double bin_width_m, const Analysi
     return plug_params(run, bin_width_m, o, o.dense_fraction);
 }
 
-json plugs_section(const RunData& run, const DensitySeries& all, const ga::DensityField& f,
+json plugs_section(const RunData& run, const DensitySeries& all, const DensitySeries& f,
                    const AnalysisOptions& o) {
     if (f.n_samples() < 2) throw InputError("fewer than 2 density samples in the plug regime");
     const ga::PlugParams pp = plug_params(run, f.bin_width_m, o);
@@ -288,7 +288,7 @@ struct Distances {
     double plugs_per_sample = 0.0;  ///< over the samples used
 };
 
-Distances decorrelated_distances(const ga::DensityField& f, std::size_t stride,
+Distances decorrelated_distances(const DensitySeries& f, std::size_t stride,
                                  const ga::PlugParams& pp) {
     Distances d;
     std::size_t plugs = 0;
@@ -323,7 +323,7 @@ json distance_fit(const std::vector<double>& d, double pipe_length_m, const Anal
 }
 
 /// Claim 6 under other plug criteria: does the verdict depend on the threshold?
-json threshold_scan(const RunData& run, const ga::DensityField& f, std::size_t stride,
+json threshold_scan(const RunData& run, const DensitySeries& f, std::size_t stride,
                     const AnalysisOptions& o) {
     json scan = json::array();
     const std::size_t scan_bootstrap = std::min(o.scan_bootstrap, o.n_bootstrap);
@@ -355,7 +355,7 @@ json threshold_scan(const RunData& run, const ga::DensityField& f, std::size_t s
     return json{{"bootstrap", scan_bootstrap}, {"rows", scan}};
 }
 
-json distances_section(const RunData& run, const ga::DensityField& f, const Decorrelation& dec,
+json distances_section(const RunData& run, const DensitySeries& f, const Decorrelation& dec,
                        const AnalysisOptions& o) {
     if (f.n_samples() < 2) throw InputError("fewer than 2 density samples in the plug regime");
     const ga::PlugParams pp = plug_params(run, f.bin_width_m, o);
@@ -385,7 +385,7 @@ json distances_section(const RunData& run, const ga::DensityField& f, const Deco
 
 // ---- 4. spatial spectrum -----------------------------------------------------------
 
-json spatial_section(const ga::DensityField& f, const Decorrelation& dec) {
+json spatial_section(const DensitySeries& f, const Decorrelation& dec) {
     ga::SpatialPeakParams p;
     const double m = static_cast<double>(f.n_samples()) /
                      static_cast<double>(std::max<std::size_t>(1, dec.lag_samples));
@@ -553,7 +553,7 @@ json analyze_run_directory(const fs::path& dir, const AnalysisOptions& o) {
                          {"end_step", std::min(regime.end_step, final_step)},
                          {"criterion", regime.criterion}};
 
-    const ga::DensityField f = density_field_from(d, regime.start_step, regime.end_step);
+    const DensitySeries f = density_field_from(d, regime.start_step, regime.end_step);
     const std::string no_flow =
         regime.end_step < 0 ? out["flow"]["criterion"].get<std::string>() : std::string();
     auto flow_statistic = [&](auto&& fn) {

@@ -36,7 +36,7 @@ TEST(Divergence, KnownExponentialRateRecovered) {
 }
 
 TEST(Divergence, FieldCorrelationAndDistance) {
-    ga::DensityField a, b;
+    granpipe::DensitySeries a, b;
     a.bin_width_m = b.bin_width_m = 0.01;
     granpipe::Random rng(42);
     for (int k = 0; k < 3; ++k) {

@@ -65,13 +65,13 @@ void advance(std::vector<Band>& bands, granpipe::Random& rng, double height_step
     }
 }
 
-ga::DensityField empty_field() {
-    ga::DensityField f;
+granpipe::DensitySeries empty_field() {
+    granpipe::DensitySeries f;
     f.bin_width_m = kW;
     return f;
 }
 
-void push(ga::DensityField& f, std::vector<double> phi, std::size_t s) {
+void push(granpipe::DensitySeries& f, std::vector<double> phi, std::size_t s) {
     f.step.push_back(static_cast<std::int64_t>(1000 * s));
     f.time_s.push_back(kDt * static_cast<double>(s));
     f.x_com_m.push_back(0.0);
@@ -80,10 +80,11 @@ void push(ga::DensityField& f, std::vector<double> phi, std::size_t s) {
 
 /// Irregular dense bands (0.25-0.9 m apart, 6-20 cm wide) travelling at v_m_s and slowly
 /// changing, plus white noise of amplitude `noise`.
-ga::DensityField travelling(double v_m_s, std::size_t samples, double noise, std::uint64_t seed) {
+granpipe::DensitySeries travelling(double v_m_s, std::size_t samples, double noise,
+                                   std::uint64_t seed) {
     granpipe::Random rng(seed);
     auto bands = random_bands(rng, 0.25, 0.9, 0.06, 0.2, 0.1, v_m_s);
-    ga::DensityField f = empty_field();
+    granpipe::DensitySeries f = empty_field();
     for (std::size_t s = 0; s < samples; ++s) {
         std::vector<double> phi(kNb, 0.6);
         add_bands(phi, bands);
@@ -143,7 +144,7 @@ TEST(PatternVelocity, BandsAreToldFromTheGrainTexture) {
     granpipe::Random rng(5);
     auto bands = random_bands(rng, 0.3, 0.8, 0.08, 0.15, 0.08, 1.9);
     auto grains = random_bands(rng, 0.025, 0.06, 0.008, 0.015, 0.1, 1.1);
-    ga::DensityField f = empty_field();
+    granpipe::DensitySeries f = empty_field();
     for (std::size_t s = 0; s < 250; ++s) {
         std::vector<double> phi(kNb, 0.6);
         add_bands(phi, bands);
@@ -170,7 +171,7 @@ TEST(PatternVelocity, RegularTrainIsNotMatchedToTheNextBand) {
     granpipe::Random rng(17);
     std::vector<Band> bands;
     for (int k = 0; k < 7; ++k) bands.push_back({k * kL / 7.0, 0.1, 0.1, 0.4});
-    ga::DensityField f = empty_field();
+    granpipe::DensitySeries f = empty_field();
     for (std::size_t s = 0; s < 200; ++s) {
         std::vector<double> phi(kNb, 0.6);
         add_bands(phi, bands);
@@ -185,7 +186,7 @@ TEST(PatternVelocity, RegularTrainIsNotMatchedToTheNextBand) {
 }
 
 TEST(PatternVelocity, RefusesTooLittleData) {
-    ga::DensityField f;
+    granpipe::DensitySeries f;
     f.bin_width_m = kW;
     f.phi = {std::vector<double>(kNb, 0.6)};
     f.time_s = {0.0};

@@ -11,8 +11,8 @@
 namespace granpipe::render {
 namespace {
 
-DensityField small_field() {
-    DensityField f;
+DensitySeries small_field() {
+    DensitySeries f;
     f.bin_width_m = 0.1;
     f.step = {0, 1000};
     f.phi = {std::vector<double>(10, 0.3), std::vector<double>(10, 0.6)};

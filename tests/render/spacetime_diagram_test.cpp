@@ -18,8 +18,8 @@ constexpr int kRows = 40;
 
 // Background 0.2; bin `streak_bin(r)` of row r at 0.85. Layout known to the test:
 // L = 1 m, w = 0.01 m, rows at steps 0, 1000, ...
-DensityField field_with_streak(int (*streak_bin)(int), double (*x_com)(int)) {
-    DensityField f;
+DensitySeries field_with_streak(int (*streak_bin)(int), double (*x_com)(int)) {
+    DensitySeries f;
     f.bin_width_m = 0.01;
     for (int r = 0; r < kRows; ++r) {
         std::vector<double> row(kBins, 0.2);
@@ -70,7 +70,7 @@ Frame frame_of(const PngProbe& png, const SpaceTimeOptions& o, bool time_axis = 
 
 TEST(SpaceTimeDiagram, DenseStreakIsDarkAndInPlace) {
     const auto dir = test::scratch_dir("spacetime");
-    const DensityField f = field_with_streak([](int) { return 30; }, [](int) { return 0.5; });
+    const DensitySeries f = field_with_streak([](int) { return 30; }, [](int) { return 0.5; });
     SpaceTimeOptions o;
     o.png_pixels_per_point = 1.0;
     render_spacetime_lab(f, dir / "lab.png", o);
@@ -89,7 +89,7 @@ TEST(SpaceTimeDiagram, DenseStreakIsDarkAndInPlace) {
 TEST(SpaceTimeDiagram, CoMovingFrameStraightensAStreakMovingWithTheCentreOfMass) {
     const auto dir = test::scratch_dir("comoving");
     // The streak moves two bins per row; so does x_com (0.02 m per row).
-    const DensityField f =
+    const DensitySeries f =
         field_with_streak([](int r) { return 10 + 2 * r; }, [](int r) { return 0.5 + 0.02 * r; });
     SpaceTimeOptions o;
     o.png_pixels_per_point = 1.0;
@@ -118,8 +118,8 @@ TEST(SpaceTimeDiagram, CoMovingFrameStraightensAStreakMovingWithTheCentreOfMass)
 // Rows of flowing grains at 0.60 .. 0.70 (the pipe's range between plugs) and a plug of
 // five bins at 0.73, the close packing of two lanes, moving `bins_per_row` per row;
 // x_com moves one bin per row. Rows 0.01 s apart.
-DensityField plug_in_flow(int bins_per_row) {
-    DensityField f;
+DensitySeries plug_in_flow(int bins_per_row) {
+    DensitySeries f;
     f.bin_width_m = 0.01;
     for (int r = 0; r < kRows; ++r) {
         std::vector<double> row(kBins);
@@ -135,7 +135,7 @@ DensityField plug_in_flow(int bins_per_row) {
 }
 
 TEST(SpaceTimeDiagram, GreyScaleSpansTheRunsValuesSoPlugsStandOut) {
-    const DensityField f = plug_in_flow(0);
+    const DensitySeries f = plug_in_flow(0);
     const GreyScale g = grey_scale_of(f);
     EXPECT_NEAR(g.phi_white, 0.60, 1e-12);  // 5th percentile
     EXPECT_NEAR(g.phi_black, 0.73, 1e-12);  // 99.5th percentile: the plug
@@ -160,7 +160,7 @@ TEST(SpaceTimeDiagram, GreyScaleBoundsCanBeFixedAndAUniformFieldStillHasARange) 
     const GreyScale fixed = grey_scale_of(plug_in_flow(0), o);
     EXPECT_EQ(fixed.phi_white, 0.0);
     EXPECT_EQ(fixed.phi_black, 0.9);
-    DensityField lattice;
+    DensitySeries lattice;
     lattice.bin_width_m = 0.1;
     lattice.step = {0, 1};
     lattice.phi = {{0.65, 0.65}, {0.65, 0.65}};
@@ -171,7 +171,7 @@ TEST(SpaceTimeDiagram, GreyScaleBoundsCanBeFixedAndAUniformFieldStillHasARange) 
 
 TEST(SpaceTimeDiagram, FrameMovingWithTheBandsStraightensBandsFasterThanTheCentreOfMass) {
     // The plug moves 2 bins per row (2 m/s), the centre of mass 1 bin per row (1 m/s).
-    const DensityField f = plug_in_flow(2);
+    const DensitySeries f = plug_in_flow(2);
     const auto dir = test::scratch_dir("spacetime-bands");
     SpaceTimeOptions o;
     o.png_pixels_per_point = 1.0;
@@ -195,14 +195,14 @@ TEST(SpaceTimeDiagram, FrameMovingWithTheBandsStraightensBandsFasterThanTheCentr
 }
 
 TEST(SpaceTimeDiagram, ToMovingFrameShiftsEachRowByItsFramePosition) {
-    DensityField f;
+    DensitySeries f;
     f.bin_width_m = 0.25;
     f.step = {0, 1};
     f.time_s = {0.0, 0.5};
     f.phi = {{0.1, 0.2, 0.3, 0.4}, {0.1, 0.2, 0.3, 0.4}};
     const std::vector<double> x = constant_speed_frame(f, 0.5);  // 0 and 0.25 m
     EXPECT_EQ(x, (std::vector<double>{0.0, 0.25}));
-    const DensityField m = to_moving_frame(f, x);
+    const DensitySeries m = to_moving_frame(f, x);
     // Row 0: xi = -0.5 .. 0.5 reads x = -0.5 .. 0.5 (wrapped); row 1 one bin further.
     EXPECT_EQ(m.phi[0], (std::vector<double>{0.3, 0.4, 0.1, 0.2}));
     EXPECT_EQ(m.phi[1], (std::vector<double>{0.4, 0.1, 0.2, 0.3}));
@@ -212,19 +212,19 @@ TEST(SpaceTimeDiagram, ToMovingFrameShiftsEachRowByItsFramePosition) {
 }
 
 TEST(SpaceTimeDiagram, ToComovingFrameShiftsByWholeBinsAndKeepsValues) {
-    DensityField f;
+    DensitySeries f;
     f.bin_width_m = 0.25;
     f.step = {0};
     f.phi = {{0.1, 0.2, 0.3, 0.4}};
     f.x_com_m = {0.75};  // xi = -0.5 .. 0.5 reads x = 0.25 .. 1.25
-    const DensityField c = to_comoving_frame(f);
+    const DensitySeries c = to_comoving_frame(f);
     EXPECT_EQ(c.phi[0], (std::vector<double>{0.2, 0.3, 0.4, 0.1}));
     f.x_com_m = {0.75 + 3.0};  // unwrapped x_com, same picture
     EXPECT_EQ(to_comoving_frame(f).phi[0], c.phi[0]);
 }
 
 TEST(SpaceTimeDiagram, RejectsRaggedRowsAndMissingCentreOfMass) {
-    DensityField f;
+    DensitySeries f;
     f.bin_width_m = 0.5;
     f.step = {0, 1};
     f.phi = {{0.1, 0.2}, {0.1}};

@@ -1,4 +1,4 @@
-#include "render/density_field.hpp"
+#include "render/moving_frame.hpp"
 
 #include <fmt/format.h>
 
@@ -7,7 +7,7 @@
 
 namespace granpipe::render {
 
-void validate(const DensityField& field) {
+void validate(const DensitySeries& field) {
     if (!(field.pipe_length_m() > 0.0) || !(field.bin_width_m > 0.0)) {
         throw std::invalid_argument("density field: pipe length and bin width must be positive");
     }
@@ -34,13 +34,13 @@ void validate(const DensityField& field) {
     }
 }
 
-DensityField to_moving_frame(const DensityField& field, std::span<const double> x_frame_m) {
+DensitySeries to_moving_frame(const DensitySeries& field, std::span<const double> x_frame_m) {
     validate(field);
     if (x_frame_m.size() != field.phi.size()) {
         throw std::invalid_argument(fmt::format("moving frame: {} positions for {} rows",
                                                 x_frame_m.size(), field.phi.size()));
     }
-    DensityField out = field;
+    DensitySeries out = field;
     out.x_com_m.clear();
     const auto bins = static_cast<long long>(field.phi.front().size());
     for (std::size_t r = 0; r < field.phi.size(); ++r) {
@@ -60,14 +60,14 @@ DensityField to_moving_frame(const DensityField& field, std::span<const double> 
     return out;
 }
 
-DensityField to_comoving_frame(const DensityField& field) {
+DensitySeries to_comoving_frame(const DensitySeries& field) {
     validate(field);
     if (field.x_com_m.empty())
         throw std::invalid_argument("co-moving frame: the field has no x_com_m");
     return to_moving_frame(field, field.x_com_m);
 }
 
-std::vector<double> constant_speed_frame(const DensityField& field, double speed_m_s) {
+std::vector<double> constant_speed_frame(const DensitySeries& field, double speed_m_s) {
     validate(field);
     if (field.time_s.empty())
         throw std::invalid_argument("moving frame: the field has no sample times");
