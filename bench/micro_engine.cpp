@@ -20,7 +20,7 @@ Simulation& plug_flow(std::int64_t tiles) {
     auto& slot = tiled[tiles];
     if (!slot) {
         slot = std::make_unique<Simulation>(tile_along_axis(paper, tiles));
-        slot->run(200);  // settle the tiled state's motion history
+        slot->advance(200);  // settle the tiled state's motion history
     }
     return *slot;
 }

@@ -50,19 +50,22 @@ struct Window {
 Window time_window(Simulation& sim, int threads, std::int64_t steps) {
     omp_set_num_threads(threads);
     const SweepStats before = sim.sweep_stats();
+    StepProbe probe;  // the time split of this window
+    sim.attach_probe(&probe);
     const auto t0 = std::chrono::steady_clock::now();
     const double c0 = process_cpu_s();
-    sim.run(steps);
+    sim.advance(steps);
     const double c1 = process_cpu_s();
     const auto t1 = std::chrono::steady_clock::now();
+    sim.attach_probe(nullptr);
     const SweepStats& after = sim.sweep_stats();
     Window w;
     w.wall = static_cast<double>(steps) / std::chrono::duration<double>(t1 - t0).count();
     w.cpu = static_cast<double>(steps) / std::max(c1 - c0, 1e-9);
     w.blocked = after.blocked_steps - before.blocked_steps;
     w.rolled_back = after.rolled_back - before.rolled_back;
-    w.rebuild_s = after.rebuild_s - before.rebuild_s;
-    w.plain_s = after.single_s - before.single_s;
+    w.rebuild_s = probe.rebuild_s;
+    w.plain_s = probe.single_s;
     return w;
 }
 
@@ -97,10 +100,10 @@ void time_rounds(TimedSystem& system, const std::vector<int>& threads, int round
     // Warm-up: pages faulted in, and two list rebuilds, so that the lists, the reorder
     // scratch and the saved motion have grown to their working size before any window
     // (at most 4 windows' worth of steps).
-    system.sim->run(std::max<std::int64_t>(1, system.steps / 5));
+    system.sim->advance(std::max<std::int64_t>(1, system.steps / 5));
     const std::int64_t rebuilt = system.sim->neighbors().rebuilds();
     for (std::int64_t k = 0; k < 40 && system.sim->neighbors().rebuilds() < rebuilt + 2; ++k) {
-        system.sim->run(std::max<std::int64_t>(1, system.steps / 10));
+        system.sim->advance(std::max<std::int64_t>(1, system.steps / 10));
     }
     system.windows.assign(threads.size(), {});
     system.arithmetic.assign(threads.size(), {});
@@ -242,7 +245,7 @@ double peak_rss_bytes() {
 
 Simulation make_plug_flow_paper_system(std::int64_t warmup_steps) {
     Simulation sim = make_simulation(Config{});
-    sim.run(warmup_steps);
+    sim.advance(warmup_steps);
     return sim;
 }
 
@@ -280,7 +283,7 @@ Simulation tile_along_axis(const Particles& b, const SimulationParams& base_para
     }
     SimulationParams params = base_params;
     params.length_m = length * static_cast<double>(tiles);
-    if (block_steps > 0) params.block_steps = block_steps;
+    if (block_steps > 0) params.wavefront.block_steps = block_steps;
     return Simulation(std::move(p), params);
 }
 
@@ -299,7 +302,7 @@ std::vector<BenchRow> run_bench_suite(const BenchOptions& options, std::ostream&
         "h-arit, h-strm: the host's own speedup in the same rounds (register-only "
         "arithmetic; reading this system's store)\n",
         options.warmup_steps, saved_threads,
-        options.block_steps > 0 ? options.block_steps : SimulationParams{}.block_steps, rounds);
+        options.block_steps > 0 ? options.block_steps : WavefrontParams{}.block_steps, rounds);
     print_header(out);
     Simulation paper = make_plug_flow_paper_system(options.warmup_steps);
     // The tiled rows start from the state after warmup_steps, whatever the paper rows run
@@ -338,7 +341,7 @@ std::vector<BenchRow> run_bench_suite(const BenchOptions& options, std::ostream&
                 reference.emplace(tile_along_axis(plug_flow, paper.params(), kReferenceTiles,
                                                   options.block_steps));
                 omp_set_num_threads(1);
-                reference->run(std::max<std::int64_t>(1, steps_for(kReferenceGrains) / 5));
+                reference->advance(std::max<std::int64_t>(1, steps_for(kReferenceGrains) / 5));
             }
             ref.sim = &*reference;
             ref.steps = steps_for(kReferenceGrains);

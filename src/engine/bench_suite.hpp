@@ -29,7 +29,7 @@ struct BenchOptions {
     bool quick = false;                 ///< sizes up to 6e4 only, fewer steps
     bool paper_row = true;              ///< also time the paper's 600-grain system itself
     std::int64_t warmup_steps = 40000;  ///< steps of the paper's run before timing (plug flow)
-    std::size_t block_steps = 0;  ///< SimulationParams::block_steps of the tiled rows (0: default)
+    std::size_t block_steps = 0;  ///< WavefrontParams::block_steps of the tiled rows (0: default)
 };
 
 /// A ratio measured once per round: its median over the rounds and its range.
@@ -65,7 +65,7 @@ struct BenchRow {
     PairedRatio host_arithmetic, host_streaming;
     double blocked_share = 0;  ///< share of the timed steps run in wavefront blocks
     /// Shares of the timed wall-clock time (all rounds) spent in list rebuilds and in steps
-    /// run on their own, outside blocks, rebuilds excluded (SweepStats); the rest is blocks.
+    /// run on their own, outside blocks, rebuilds excluded (StepProbe); the rest is blocks.
     double rebuild_time_share = 0;
     double plain_time_share = 0;
     std::int64_t rolled_back = 0;  ///< blocks rerun step by step during the timing
@@ -84,7 +84,7 @@ Simulation make_plug_flow_paper_system(std::int64_t warmup_steps);
 /// `tiles` copies of the grains and wall grains of `base` (a system with `params`) side
 /// by side along the axis, in a pipe `tiles` times as long (same width, density and flow
 /// state). The motion history restarts from the forces of the tiled state.
-/// block_steps > 0 replaces SimulationParams::block_steps.
+/// block_steps > 0 replaces WavefrontParams::block_steps.
 Simulation tile_along_axis(const Particles& base, const SimulationParams& params,
                            std::int64_t tiles, std::size_t block_steps = 0);
 /// The same for the state of a simulation.

@@ -37,17 +37,15 @@ void zero_forces(Particles& p, std::size_t b, std::size_t e) {
 }
 
 /// Starts every owned grain at its weight and every grain ghost at zero. Wall grains and
-/// their images are zeroed too, but only when asked: no contact loop writes them (a wall
-/// pair adds to its grain only), so they stay zero from one step to the next, and at large
-/// sizes (two wall grains per grain) zeroing them every step cost more than the gravity.
-void apply_gravity(Particles& p, const ForceFieldParams& params, bool zero_walls) {
+/// their images are left alone: no contact loop writes them (a wall pair adds to its grain
+/// only), so they stay zero (compute_forces in force_field.hpp).
+void apply_gravity(Particles& p, const ForceFieldParams& params) {
     const double gx = params.gravity_x, gy = params.gravity_y;
     for (std::size_t i = 0; i < p.n_grains; ++i) {
         p.fx[i] = p.mass[i] * gx;
         p.fy[i] = p.mass[i] * gy;
         p.torque[i] = 0.0;
     }
-    if (zero_walls) zero_forces(p, p.n_grains, p.grain_ghost_begin());
     zero_forces(p, p.grain_ghost_begin(), p.n_total());
 }
 
@@ -244,41 +242,27 @@ void slab_complete(std::size_t s, Particles& p, const NeighborList& neighbors,
     }
 }
 
-// Slab s's sums are final once slab s - 1 (its cross slots) and s itself are done, and
-// its positions are read by no later slab (slab s - 1 reads s's front grains, the last
-// slab reads ghost copies, not slab 0). So each thread sums its slabs in order and hands
-// each one to `done` right after, except its first slab, which waits for the thread
-// below (a barrier); slab 0 waits for the last slab (the ghosts). A slab is first read by
-// its own contacts or those of the slab below, so `before` comes one slab ahead of the
-// contacts, and for each thread's first slab ahead of a barrier (the thread below reads
-// its front grains).
-void all_slabs(Particles& p, const NeighborList& neighbors, const ForceFieldParams& params,
-               const SlabHooks& hooks) {
+// Slab s's sums are final once slab s - 1 (its cross slots) and s itself are done. So
+// each thread sums its slabs in order and completes each one right after, except its
+// first slab, which waits for the thread below (a barrier); slab 0 waits for the last
+// slab (the ghosts).
+void all_slabs(Particles& p, const NeighborList& neighbors, const ForceFieldParams& params) {
     const SlabPartition& sp = neighbors.slabs();
     const std::size_t slabs = sp.count();
     const SlabForceSum sum(p, neighbors, params);
-    auto before = [&](std::size_t s) {
-        if (hooks.before) hooks.before(s, sp.grain_begin[s], sp.grain_begin[s + 1]);
-    };
-    auto finish = [&](std::size_t s) {
-        sum.complete(s);
-        if (hooks.done) hooks.done(s, sp.grain_begin[s], sp.grain_begin[s + 1]);
-    };
     auto own_slabs = [&](std::size_t sb, std::size_t se) {
         for (std::size_t s = sb; s < se; ++s) {
-            if (s + 1 < se) before(s + 1);
             sum.contacts(s);
-            if (s > sb) finish(s);
+            if (s > sb) sum.complete(s);
         }
     };
     if (slabs == 1 || p.n_grains < kParallelMinElements || omp_get_max_threads() == 1) {
-        before(0);
         own_slabs(0, slabs);
-        finish(0);
+        sum.complete(0);
         return;
     }
     // Each stretch between barriers is guarded on its own, so that every thread meets
-    // every barrier whatever another one threw.
+    // the barrier whatever another one threw.
     ParallelErrors errors;
 #pragma omp parallel
     {
@@ -286,14 +270,10 @@ void all_slabs(Particles& p, const NeighborList& neighbors, const ForceFieldPara
         const auto t = static_cast<std::size_t>(omp_get_thread_num());
         const std::size_t sb = first_slab_of_share(sp, t, threads);
         const std::size_t se = first_slab_of_share(sp, t + 1, threads);
-        errors.run([&] {
-            if (sb < se) before(sb);
-        });
-#pragma omp barrier
         errors.run([&] { own_slabs(sb, se); });
 #pragma omp barrier
         errors.run([&] {
-            if (sb < se) finish(sb);
+            if (sb < se) sum.complete(sb);
         });
     }
     errors.rethrow_first();
@@ -302,8 +282,8 @@ void all_slabs(Particles& p, const NeighborList& neighbors, const ForceFieldPara
 }  // namespace
 
 void compute_forces_reference(Particles& p, const NeighborList& neighbors,
-                              const ForceFieldParams& params, bool walls_zeroed) {
-    apply_gravity(p, params, !walls_zeroed);
+                              const ForceFieldParams& params) {
+    apply_gravity(p, params);
     grain_grain(p, neighbors.grain_pairs(), params.law);
     if (params.wall_mass_infinite) {
         grain_wall<true>(p, neighbors.wall_pairs(), params.law);
@@ -314,11 +294,8 @@ void compute_forces_reference(Particles& p, const NeighborList& neighbors,
     neighbors.fold_ghost_forces(p);
 }
 
-void compute_forces(Particles& p, const NeighborList& neighbors, const ForceFieldParams& params,
-                    bool walls_zeroed, const SlabHooks& hooks) {
-    // Wall grains and their images never move and sum nothing: zero, as in the reference.
-    if (!walls_zeroed) zero_forces(p, p.n_grains, p.grain_ghost_begin());
-    all_slabs(p, neighbors, params, hooks);
+void compute_forces(Particles& p, const NeighborList& neighbors, const ForceFieldParams& params) {
+    all_slabs(p, neighbors, params);
 }
 
 SlabForceSum::SlabForceSum(Particles& p, const NeighborList& neighbors,

@@ -5,7 +5,6 @@
 #include <cstddef>
 #include <vector>
 
-#include "core/function_ref.hpp"
 #include "neighbor/neighbor_list.hpp"
 #include "physics/contact_law.hpp"
 #include "state/particles.hpp"
@@ -22,28 +21,14 @@ struct ForceFieldParams {
     double flat_wall_hi = 0.05;      ///< m
 };
 
-/// Zeroes and fills fx, fy, torque of every owned grain (ghost forces are folded in) and
-/// zeroes those of wall grains and their images. walls_zeroed = true: the caller knows the
-/// wall entries are still zero from the last call (nothing writes them), and they are
-/// left alone (they are two thirds of the particles of a rough pipe).
+/// Fills fx, fy, torque of every owned grain (ghost forces are folded in) and of the grain
+/// ghosts. Wall grains and their images take no force: their entries are never written
+/// (NeighborList::setup_walls sets them to zero; they are two thirds of the particles of a
+/// rough pipe, and zeroing them every step cost more than the gravity).
 /// Summed slab by slab (neighbor/slab_partition.hpp), in parallel (OpenMP) for large
 /// systems; the result is bit-identical for any thread count, and to
 /// compute_forces_reference when the system is a single slab.
-/// The hooks let a step finish grains slab by slab while they are in cache
-/// (engine/simulation.cpp). Each, when given, is called once per slab s with its owned
-/// grains [begin, end), on the thread that sums the slab:
-///   before: ahead of everything in the call that reads the slab's positions or
-///     velocities; it may move the slab's grains. Slab 0's call precedes every slab's
-///     contacts, so it may also refresh the grain ghosts (only the last slab reads them).
-///   done: as soon as the slab's forces are final and nothing else of the call will read
-///     its grains; it may change their positions and velocities.
-using SlabHook = FunctionRef<void(std::size_t slab, std::size_t begin, std::size_t end)>;
-struct SlabHooks {
-    SlabHook before;
-    SlabHook done;
-};
-void compute_forces(Particles& p, const NeighborList& neighbors, const ForceFieldParams& params,
-                    bool walls_zeroed = false, const SlabHooks& hooks = {});
+void compute_forces(Particles& p, const NeighborList& neighbors, const ForceFieldParams& params);
 
 /// The contributions of a slab's pairs to the front grains of the next slab (one set per
 /// calling thread, shared by its OpenMP team; capacity reused from call to call).
@@ -52,7 +37,7 @@ struct CrossSums {
 };
 
 /// compute_forces in its two parts per slab, for a sweep that orders them itself
-/// (engine/wavefront.hpp; compute_forces uses it too):
+/// (engine/slab_sweep.hpp; compute_forces uses it too):
 ///   contacts(s): starts slab s's grains at their weight and adds all of slab s's pairs
 ///     (its own grains directly, the next slab's front grains into cross slots, the
 ///     ghosts for the last slab; it zeroes those slots first). It reads the positions
@@ -81,6 +66,6 @@ class SlabForceSum {
 /// oracle of compute_forces in tests and microbenchmarks. Equal to compute_forces to the
 /// last bit for one slab, to round-off for several (another order of the same sums).
 void compute_forces_reference(Particles& p, const NeighborList& neighbors,
-                              const ForceFieldParams& params, bool walls_zeroed = false);
+                              const ForceFieldParams& params);
 
 }  // namespace granpipe

@@ -1,6 +1,7 @@
 #include "integrate/gear.hpp"
 
 #include <cmath>
+#include <type_traits>
 
 #include "state/vector_clones.hpp"
 
@@ -46,8 +47,7 @@ namespace {
 // (state/vector_clones.hpp): the same bits as the SSE2 baseline, fewer instructions.
 // Each formula is written once, below, and the loops combine them (-ffp-contract=off):
 // the fused corrector-predictor gives the bits of the corrector followed by the
-// predictor, and the position the corrector forecasts for the staleness test is the one
-// the predictor then computes.
+// predictor, and the forecast position is the one the predictor then computes.
 
 // The factors are passed by value: the loops hold them in registers (a pointer could
 // alias the arrays they store to).
@@ -97,14 +97,16 @@ inline Spin corrected(const Corrector& c, double acceleration, const Spin& s) {
             flush_negligible(s.angle3 + c.c3 * err)};
 }
 
-/// One coordinate's arrays (x, v, a, x3, x4, x5), and one angle's.
-struct MotionArrays {
-    double* __restrict x;
-    double* __restrict v;
-    double* __restrict a;
-    double* __restrict d3;
-    double* __restrict d4;
-    double* __restrict d5;
+/// One coordinate's arrays (x, v, a, x3, x4, x5), writable (Value = double) or read only
+/// (const double), and one angle's.
+template <typename Value>
+struct MotionArraysOf {
+    Value* __restrict x;
+    Value* __restrict v;
+    Value* __restrict a;
+    Value* __restrict d3;
+    Value* __restrict d4;
+    Value* __restrict d5;
     Motion load(std::size_t i) const { return {x[i], v[i], a[i], d3[i], d4[i], d5[i]}; }
     void store(std::size_t i, const Motion& m) const {
         x[i] = m.x;
@@ -137,24 +139,19 @@ GRANPIPE_VECTOR_CLONES void predict_loop(std::size_t b, std::size_t e, const Tay
 }
 
 // Corrector of [b, e), in place; force * inverse mass (or torque * inverse inertia) is the
-// acceleration. For a coordinate, next[i - b] receives the position the next predictor
-// will give.
-GRANPIPE_VECTOR_CLONES
-void correct_motion(std::size_t b, std::size_t e, const Taylor t, const Corrector c,
-                    const double* __restrict f, const double* __restrict inv_mass,
-                    const MotionArrays m, double* __restrict next) {
-    for (std::size_t i = b; i < e; ++i) {
-        const Motion mc = corrected(c, f[i] * inv_mass[i], m.load(i));
-        m.store(i, mc);
-        next[i - b] = taylor_position(t, mc);
-    }
+// acceleration.
+template <typename Arrays>
+GRANPIPE_VECTOR_CLONES void correct_loop(std::size_t b, std::size_t e, const Corrector c,
+                                         const double* __restrict f,
+                                         const double* __restrict inv_mass, const Arrays m) {
+    for (std::size_t i = b; i < e; ++i) m.store(i, corrected(c, f[i] * inv_mass[i], m.load(i)));
 }
 
+// The positions the predictor would give [b, e), into next[i - b].
 GRANPIPE_VECTOR_CLONES
-void correct_spin(std::size_t b, std::size_t e, const Corrector c, const double* __restrict torque,
-                  const double* __restrict inv_inertia, const SpinArrays s) {
-    for (std::size_t i = b; i < e; ++i)
-        s.store(i, corrected(c, torque[i] * inv_inertia[i], s.load(i)));
+void forecast_loop(std::size_t b, std::size_t e, const Taylor t,
+                   const MotionArraysOf<const double> m, double* __restrict next) {
+    for (std::size_t i = b; i < e; ++i) next[i - b] = taylor_position(t, m.load(i));
 }
 
 // The corrector and then the predictor, in one pass.
@@ -171,11 +168,18 @@ GRANPIPE_VECTOR_CLONES void correct_predict_loop(std::size_t b, std::size_t e, c
 }  // namespace
 
 namespace {
-MotionArrays x_arrays(Particles& p) {
-    return {p.x.data(), p.vx.data(), p.ax.data(), p.x3.data(), p.x4.data(), p.x5.data()};
+/// The arrays of a store (writable) or of a const store (read only).
+template <typename Store>
+auto x_arrays(Store& p) {
+    using Value = std::remove_reference_t<decltype(p.x[0])>;
+    return MotionArraysOf<Value>{p.x.data(),  p.vx.data(), p.ax.data(),
+                                 p.x3.data(), p.x4.data(), p.x5.data()};
 }
-MotionArrays y_arrays(Particles& p) {
-    return {p.y.data(), p.vy.data(), p.ay.data(), p.y3.data(), p.y4.data(), p.y5.data()};
+template <typename Store>
+auto y_arrays(Store& p) {
+    using Value = std::remove_reference_t<decltype(p.y[0])>;
+    return MotionArraysOf<Value>{p.y.data(),  p.vy.data(), p.ay.data(),
+                                 p.y3.data(), p.y4.data(), p.y5.data()};
 }
 SpinArrays spin_arrays(Particles& p) {
     return {p.angle.data(), p.omega.data(), p.alpha.data(), p.angle3.data()};
@@ -188,11 +192,16 @@ void GearIntegrator::predict_range(Particles& p, std::size_t b, std::size_t e) c
     predict_loop(b, e, taylor_, spin_arrays(p));
 }
 
-void GearIntegrator::correct_range(Particles& p, std::size_t b, std::size_t e, double* next_x,
-                                   double* next_y) const {
-    correct_motion(b, e, taylor_, position_, p.fx.data(), p.inv_mass.data(), x_arrays(p), next_x);
-    correct_motion(b, e, taylor_, position_, p.fy.data(), p.inv_mass.data(), y_arrays(p), next_y);
-    correct_spin(b, e, rotation_, p.torque.data(), p.inv_inertia.data(), spin_arrays(p));
+void GearIntegrator::correct_range(Particles& p, std::size_t b, std::size_t e) const {
+    correct_loop(b, e, position_, p.fx.data(), p.inv_mass.data(), x_arrays(p));
+    correct_loop(b, e, position_, p.fy.data(), p.inv_mass.data(), y_arrays(p));
+    correct_loop(b, e, rotation_, p.torque.data(), p.inv_inertia.data(), spin_arrays(p));
+}
+
+void GearIntegrator::forecast_range(const Particles& p, std::size_t b, std::size_t e,
+                                    double* next_x, double* next_y) const {
+    forecast_loop(b, e, taylor_, x_arrays(p), next_x);
+    forecast_loop(b, e, taylor_, y_arrays(p), next_y);
 }
 
 void GearIntegrator::correct_and_predict_range(Particles& p, std::size_t b, std::size_t e) const {

@@ -1,7 +1,5 @@
 #include "integrate/integrator.hpp"
 
-#include <vector>
-
 #include "core/parallel_range.hpp"
 
 namespace granpipe {
@@ -11,12 +9,12 @@ void Integrator::predict(Particles& p) const {
 }
 
 void Integrator::correct(Particles& p) const {
-    parallel_range(p.n_grains, [&](std::size_t b, std::size_t e) {
-        thread_local std::vector<double> next_x, next_y;  // capacity kept between calls
-        next_x.resize(e - b);
-        next_y.resize(e - b);
-        correct_range(p, b, e, next_x.data(), next_y.data());
-    });
+    parallel_range(p.n_grains, [&](std::size_t b, std::size_t e) { correct_range(p, b, e); });
+}
+
+void Integrator::correct_and_predict(Particles& p) const {
+    parallel_range(p.n_grains,
+                   [&](std::size_t b, std::size_t e) { correct_and_predict_range(p, b, e); });
 }
 
 }  // namespace granpipe

@@ -1,11 +1,13 @@
 // The two halves of a time step around the force evaluation. Both integrators of
 // docs/model.md ("Integration") fit this shape: predict, compute forces, correct.
 //
-// Each half also comes for a range of grains, so that the step can run them slab by slab
-// around the force sum (engine/simulation.cpp): a slab is predicted just before its
-// forces are summed and corrected just after, while it is in cache, with its history
-// updated in place; inside a run of steps the corrector of one step and the predictor of
-// the next are one pass. The whole-store forms are the same arithmetic over [0, n_grains).
+// Each half works on a range of owned grains [b, e) on the calling thread (the whole-store
+// forms below split the grains among the threads). Two more forms let a stepper save
+// passes over memory without changing a bit: correct_and_predict_range is this step's
+// corrector and the next step's predictor in one pass, and forecast_range gives the
+// positions the predictor would give, storing nothing. Which stepper uses which, and why
+// the bits stay those of predict-forces-correct: engine/plain_stepper.hpp and
+// engine/slab_sweep.hpp.
 #pragma once
 
 #include <cstddef>
@@ -17,26 +19,25 @@ namespace granpipe {
 class Integrator {
   public:
     virtual ~Integrator() = default;
-    /// Moves the owned grains [b, e) to the time t + dt at which forces will be evaluated,
-    /// on the calling thread.
+    /// Moves the grains [b, e) to the time t + dt at which forces will be evaluated.
     virtual void predict_range(Particles& p, std::size_t b, std::size_t e) const = 0;
-    /// Uses the forces in p.fx, p.fy, p.torque to finish the step of the grains [b, e), on
-    /// the calling thread, and writes the positions predict_range would give them next
-    /// to next_x[i - b], next_y[i - b] (bit for bit: the lists' staleness test reads them
-    /// before the next step predicts).
-    virtual void correct_range(Particles& p, std::size_t b, std::size_t e, double* next_x,
-                               double* next_y) const = 0;
+    /// Uses the forces in p.fx, p.fy, p.torque to finish the step of the grains [b, e).
+    virtual void correct_range(Particles& p, std::size_t b, std::size_t e) const = 0;
     /// correct_range and then predict_range of the grains [b, e), in one pass: the bits of
-    /// the two, the corrected state of this step never stored.
+    /// the two, the corrected state never stored.
     virtual void correct_and_predict_range(Particles& p, std::size_t b, std::size_t e) const = 0;
+    /// The positions predict_range would give the grains [b, e), bit for bit, into
+    /// next_x[i - b], next_y[i - b]; the store is not changed.
+    virtual void forecast_range(const Particles& p, std::size_t b, std::size_t e, double* next_x,
+                                double* next_y) const = 0;
     /// Prepares the motion history from the initial forces (called once at the start).
     virtual void initialise(Particles& p) const = 0;
     virtual const char* name() const = 0;
 
-    /// predict_range over every owned grain (in parallel for large systems).
+    /// The range forms over every owned grain (in parallel for large systems).
     void predict(Particles& p) const;
-    /// correct_range over every owned grain, the next positions dropped.
     void correct(Particles& p) const;
+    void correct_and_predict(Particles& p) const;
 };
 
 }  // namespace granpipe

@@ -34,11 +34,15 @@ void VelocityVerletIntegrator::predict_range(Particles& p, std::size_t b, std::s
     for (std::size_t i = b; i < e; ++i) kick_and_drift(p, i, half, dt_);
 }
 
-void VelocityVerletIntegrator::correct_range(Particles& p, std::size_t b, std::size_t e,
-                                             double* next_x, double* next_y) const {
+void VelocityVerletIntegrator::correct_range(Particles& p, std::size_t b, std::size_t e) const {
+    const double half = 0.5 * dt_;
+    for (std::size_t i = b; i < e; ++i) accelerate_and_kick(p, i, half);
+}
+
+void VelocityVerletIntegrator::forecast_range(const Particles& p, std::size_t b, std::size_t e,
+                                              double* next_x, double* next_y) const {
     const double half = 0.5 * dt_;
     for (std::size_t i = b; i < e; ++i) {
-        accelerate_and_kick(p, i, half);
         // kick_and_drift's arithmetic, without the stores.
         next_x[i - b] = p.x[i] + dt_ * (p.vx[i] + half * p.ax[i]);
         next_y[i - b] = p.y[i] + dt_ * (p.vy[i] + half * p.ay[i]);

@@ -11,9 +11,10 @@ class VelocityVerletIntegrator final : public Integrator {
   public:
     explicit VelocityVerletIntegrator(double dt_s) : dt_(dt_s) {}
     void predict_range(Particles& p, std::size_t b, std::size_t e) const override;
-    void correct_range(Particles& p, std::size_t b, std::size_t e, double* next_x,
-                       double* next_y) const override;
+    void correct_range(Particles& p, std::size_t b, std::size_t e) const override;
     void correct_and_predict_range(Particles& p, std::size_t b, std::size_t e) const override;
+    void forecast_range(const Particles& p, std::size_t b, std::size_t e, double* next_x,
+                        double* next_y) const override;
     void initialise(Particles& p) const override;
     const char* name() const override { return "verlet"; }
 

@@ -35,6 +35,9 @@ void NeighborList::setup_walls(Particles& p) {
         if (p.x[w] < reach_ + wall_overhang_) near_seam.push_back(static_cast<std::uint32_t>(w));
     }
     p.resize_ghosts(near_seam.size(), 0);
+    for (std::vector<double>* f : {&p.fx, &p.fy, &p.torque}) {
+        std::fill(f->begin() + static_cast<std::ptrdiff_t>(p.n_grains), f->end(), 0.0);
+    }
     for (std::size_t k = 0; k < near_seam.size(); ++k) {
         const std::size_t g = p.ghost_begin() + k, o = near_seam[k];
         p.x[g] = p.x[o] + length_;
@@ -69,20 +72,24 @@ DisplacementBounds NeighborList::displacement_since_rebuild(const double* x, con
     return displacement_bounds(x, y, x_ref_.data() + b, y_ref_.data() + b, e - b);
 }
 
-bool NeighborList::needs_rebuild(const Particles& p) const {
-    if (x_ref_.size() != p.n_grains) return true;
-    std::vector<DisplacementBounds> part(static_cast<std::size_t>(omp_get_max_threads()));
+DisplacementBounds NeighborList::displacement_since_rebuild(const Particles& p) {
+    if (x_ref_.size() != p.n_grains) return {};
+    // One slot per chunk of parallel_range (at most one chunk per thread).
+    const auto threads = static_cast<std::size_t>(omp_get_max_threads());
+    if (thread_moves_.size() < threads) thread_moves_.resize(threads);
     std::atomic<std::size_t> used{0};
     parallel_range(p.n_grains, [&](std::size_t b, std::size_t e) {
-        part[used.fetch_add(1)] = displacement_since_rebuild(p.x.data() + b, p.y.data() + b, b, e);
+        thread_moves_[used.fetch_add(1)] =
+            displacement_since_rebuild(p.x.data() + b, p.y.data() + b, b, e);
     });
     DisplacementBounds all;
-    for (const DisplacementBounds& d : part) all.merge(d);  // exact in any order
-    return all.stale(skin_);
+    for (std::size_t k = 0; k < used.load(); ++k)
+        all.merge(thread_moves_[k]);  // exact in any order
+    return all;
 }
 
-bool NeighborList::update(Particles& p, const DisplacementBounds* known) {
-    if (known ? stale(p, *known) : needs_rebuild(p)) {
+bool NeighborList::update(Particles& p) {
+    if (stale(p, displacement_since_rebuild(p))) {
         rebuild(p);
         return true;
     }
@@ -178,15 +185,18 @@ void NeighborList::sort_into_slabs(Particles& p) {
 }
 
 void NeighborList::rebuild(Particles& p) {
-    const auto t0 = std::chrono::steady_clock::now();
+    const auto t0 = rebuild_seconds_ ? std::chrono::steady_clock::now()
+                                     : std::chrono::steady_clock::time_point{};
     wrap_grains(p);
     sort_into_slabs(p);
     make_grain_ghosts(p);
     build_lists(p);
     save_reference(p);
     ++rebuilds_;
-    rebuild_seconds_ +=
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (rebuild_seconds_) {
+        *rebuild_seconds_ +=
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
 }
 
 void NeighborList::rebuild_from_reference(Particles& p, const std::vector<double>& x_ref,

@@ -39,14 +39,15 @@ class NeighborList {
     /// any particle, which sets the ghost reach and the cell size.
     NeighborList(double length_m, double skin_m, double max_radius_m);
 
-    /// Makes the static ghosts of the wall grains. Call once, before the first rebuild.
+    /// Makes the static ghosts of the wall grains, and sets the force entries of the wall
+    /// grains and their images to zero (no force sum writes them). Call before the first
+    /// rebuild, and again whenever the walls or the store were changed from outside.
     void setup_walls(Particles& p);
 
     /// After the particles moved (the predictor): rebuilds if the lists are stale
     /// (neighbor/displacement_bounds.hpp), else refreshes the ghosts. Returns true when it
-    /// rebuilt. known, when given, holds the bounds of every grain's displacement at these
-    /// positions (the caller computed them while it wrote the positions), saving the scan.
-    bool update(Particles& p, const DisplacementBounds* known = nullptr);
+    /// rebuilt.
+    bool update(Particles& p);
     /// True when the lists may miss a contact once the grains have moved by displacements
     /// within `moved` since the last rebuild (or the grains changed in number).
     bool stale(const Particles& p, const DisplacementBounds& moved) const {
@@ -56,6 +57,10 @@ class NeighborList {
     /// b + k being at (x[k], y[k]).
     DisplacementBounds displacement_since_rebuild(const double* x, const double* y, std::size_t b,
                                                   std::size_t e) const;
+    /// The same for every owned grain at its position in the store (in parallel for large
+    /// systems; allocates only when the thread count grows). Empty when the grains changed
+    /// in number since the last rebuild (stale() then says so).
+    DisplacementBounds displacement_since_rebuild(const Particles& p);
     /// Unconditional rebuild at the current positions.
     void rebuild(Particles& p);
     /// Rebuild from saved reference positions (a restart): the same lists, pair order and
@@ -73,7 +78,7 @@ class NeighborList {
     const SlabPartition& slabs() const { return slabs_; }
     /// The reordering of the owned grains done by the last rebuild: the grain now at k was
     /// at last_order()[k]. Empty when the last rebuild kept the order. A caller keeping
-    /// per-grain arrays outside the store applies it too (engine/simulation.cpp).
+    /// per-grain arrays outside the store applies it too.
     std::span<const std::uint32_t> last_order() const { return order_; }
     /// Grains per slab aimed at (default kGrainsPerSlab); takes effect at the next rebuild.
     /// It sets the sum order of the forces, so it belongs to the system, never to the
@@ -82,16 +87,16 @@ class NeighborList {
     const std::vector<double>& x_ref() const { return x_ref_; }
     const std::vector<double>& y_ref() const { return y_ref_; }
     std::int64_t rebuilds() const { return rebuilds_; }
-    /// Wall-clock seconds spent in rebuild() so far (the bench's time split).
-    double rebuild_seconds() const { return rebuild_seconds_; }
     void set_rebuilds(std::int64_t n) { rebuilds_ = n; }
+    /// Adds the wall-clock seconds of every rebuild to *seconds from now on (the bench's
+    /// time split, engine/step_probe.hpp); nullptr: no clock is read.
+    void time_rebuilds(double* seconds) { rebuild_seconds_ = seconds; }
     double reach() const { return reach_; }
     /// How far past x = L a grain may stay unwrapped, in the last slab (0 for one slab).
     double seam_overhang() const { return wall_overhang_; }
     double skin() const { return skin_; }
 
   private:
-    bool needs_rebuild(const Particles& p) const;
     void wrap_grains(Particles& p) const;
     void make_grain_ghosts(Particles& p);
     /// How far past x = L a grain may stay in the last slab (0 for one slab).
@@ -129,8 +134,9 @@ class NeighborList {
     static constexpr std::size_t kGrainsPerChunk = 8192;
     std::vector<Chunk> chunks_;
     std::vector<std::array<std::size_t, 2>> chunk_begin_;  // first grain pair, wall pair
+    std::vector<DisplacementBounds> thread_moves_;  // per thread, of displacement_since_rebuild
     std::int64_t rebuilds_ = 0;
-    double rebuild_seconds_ = 0.0;
+    double* rebuild_seconds_ = nullptr;  // time_rebuilds
 };
 
 }  // namespace granpipe

@@ -200,8 +200,8 @@ Simulation restore_simulation(const Checkpoint& ckpt, const SimulationParams& pa
     Simulation sim(ckpt.particles, params);
     // The constructor primed lists and motion history for a fresh start; put the saved
     // state back over them.
-    copy_saved_arrays(ckpt.particles, sim.mutable_particles());
-    sim.restore(ckpt.step, ckpt.x_ref, ckpt.y_ref, ckpt.rebuilds);
+    sim.restore([&](Particles& p) { copy_saved_arrays(ckpt.particles, p); }, ckpt.step, ckpt.x_ref,
+                ckpt.y_ref, ckpt.rebuilds);
     return sim;
 }
 

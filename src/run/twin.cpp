@@ -166,15 +166,13 @@ json run_twin(const TwinRequest& rq) {
     fs::create_directories(db);
     Simulation a = make_simulation(std::move(built)), b = make_simulation(build_run_system(c));
     const double R = c.grains.radius_m, L = c.pipe.length_m, g = c.integration.gravity_m_s2;
-    {
-        Particles& p = b.mutable_particles();
-        const auto at = grain_index_by_id(p);
-        p.x[at[rq.grain]] += rq.epsilon * R;
-    }
     // Both restart their motion history from their own forces, so the twins differ only
     // by the displacement.
     a.reinitialise();
-    b.reinitialise();
+    b.reinitialise([&](Particles& p) {
+        const auto at = grain_index_by_id(p);
+        p.x[at[rq.grain]] += rq.epsilon * R;
+    });
     const std::string toml = to_toml(c);
     write_file_atomically(da / run_files::kConfig, toml);
     write_file_atomically(db / run_files::kConfig, toml);

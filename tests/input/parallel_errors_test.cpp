@@ -130,14 +130,16 @@ TEST_F(ParallelErrorsTest, AListThatCannotGrowIsABadAllocOnTheCaller) {
 
 TEST_F(ParallelErrorsTest, AStepWhoseBuffersCannotGrowIsABadAllocOnTheCaller) {
     const Config c = two_thread_pipe();
-    Simulation sim = make_simulation(c);
-    // The corrector's per-thread forecast buffers are first sized inside the step's
-    // slab region.
+    SimulationParams params = simulation_params(c);
+    params.stepper = StepperChoice::Wavefront;
+    Simulation sim(generate_particles(c), params);
+    // The wavefront stepper's per-thread forecast buffers are first sized inside the
+    // step's slab region.
     bool threw = false;
     {
         const FailingParallelAllocations fail;
         try {
-            sim.run(1);
+            sim.advance(1);
         } catch (const std::bad_alloc&) {
             threw = true;
         }

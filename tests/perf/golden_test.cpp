@@ -49,7 +49,7 @@ Record run(const Config& config) {
     Simulation sim = make_simulation(config);
     Record r;
     for (int s = kEvery; s <= kSteps; s += kEvery) {
-        sim.run(kEvery);
+        sim.advance(kEvery);
         const Energies e = compute_energies(sim.particles());
         r.energies.push_back({double(s), e.kinetic, e.rotational, e.axial, e.transverse});
     }

@@ -34,13 +34,13 @@ namespace {
 /// Steps `steps` times after `warmup` steps; returns the allocations made by steps that did
 /// not rebuild, and counts those steps in *plain.
 long allocations_outside_rebuilds(Simulation& sim, int warmup, int steps, int* plain) {
-    sim.run(warmup);
+    sim.advance(warmup);
     long total = 0;
     *plain = 0;
     for (int s = 0; s < steps; ++s) {
         const std::int64_t rebuilds = sim.neighbors().rebuilds();
         const long before = g_allocations.load();
-        sim.step();
+        sim.advance(1);
         const long made = g_allocations.load() - before;
         if (sim.neighbors().rebuilds() == rebuilds) {
             total += made;
@@ -83,14 +83,14 @@ TEST(NoAllocation, WavefrontBlocksAllocateNothing) {
     for (const int threads : {1, 2}) {
         omp_set_num_threads(threads);
         Simulation sim = make_simulation(c);
-        for (int k = 0; k < 10; ++k) sim.run(40);
+        for (int k = 0; k < 10; ++k) sim.advance(40);
         std::int64_t counted_blocks = 0;
         int counted_calls = 0;
         for (int k = 0; k < 40; ++k) {
             const std::int64_t rebuilds = sim.neighbors().rebuilds();
             const std::int64_t blocks = sim.sweep_stats().blocks;
             const long before = g_allocations.load();
-            sim.run(40);  // blocks of up to 16 steps: at least two per call
+            sim.advance(40);  // blocks of up to 16 steps: at least two per call
             const long made = g_allocations.load() - before;
             if (sim.neighbors().rebuilds() != rebuilds) continue;
             EXPECT_EQ(made, 0) << threads << " thread(s), call " << k;

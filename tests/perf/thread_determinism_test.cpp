@@ -24,7 +24,7 @@ Config wide_config() {
 std::uint64_t run_with_threads(int threads, std::int64_t* rebuilds) {
     omp_set_num_threads(threads);
     Simulation sim = make_simulation(wide_config());
-    sim.run(1000);
+    sim.advance(1000);
     *rebuilds = sim.neighbors().rebuilds();
     return test::state_hash(sim.particles());
 }

@@ -86,7 +86,7 @@ Measured collide(Partner partner, double v, double gamma, bool clamp, Integrator
     state(xi_prev, u_prev);
     double t_start = -1.0, t_end = -1.0;
     for (int n = 1; n < 10 * steps_per_tc && t_end < 0.0; ++n) {
-        sim.step();
+        sim.advance(1);
         double xi, u;
         state(xi, u);
         const double t = sim.time_s();
@@ -94,7 +94,7 @@ Measured collide(Partner partner, double v, double gamma, bool clamp, Integrator
         if (t_start >= 0.0 && xi <= 0.0 && xi_prev > 0.0) t_end = t - dt * xi / (xi - xi_prev);
         xi_prev = xi;
     }
-    sim.run(50);  // let the Gear history settle after the contact
+    sim.advance(50);  // let the Gear history settle after the contact
     double xi, u;
     state(xi, u);
     return {t_end - t_start, -u / v};

@@ -96,7 +96,7 @@ Drift run(IntegratorKind kind, bool friction, bool damping, bool contact_point_a
     Drift d;
     std::set<ContactKey> touching;
     for (int n = 0; n < steps; ++n) {
-        sim.step();
+        sim.advance(1);
         const Particles& p = sim.particles();
         const Invariants now = invariants(p, params.forces.law.k_n);
         d.momentum =

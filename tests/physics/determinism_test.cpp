@@ -32,8 +32,8 @@ TEST(Determinism, SameConfigGivesBitIdenticalRuns) {
         Simulation a = make_simulation(c);
         Simulation b = make_simulation(c);
         ASSERT_TRUE(identical(a.particles(), b.particles()));
-        a.run(kSteps);
-        b.run(kSteps);
+        a.advance(kSteps);
+        b.advance(kSteps);
         EXPECT_TRUE(identical(a.particles(), b.particles()));
         EXPECT_EQ(a.neighbors().rebuilds(), b.neighbors().rebuilds());
     }
@@ -44,8 +44,8 @@ TEST(Determinism, DifferentSeedGivesDifferentRun) {
     Simulation a = make_simulation(c);
     c.scenario.seed = 2;
     Simulation b = make_simulation(c);
-    a.run(kSteps);
-    b.run(kSteps);
+    a.advance(kSteps);
+    b.advance(kSteps);
     EXPECT_FALSE(same_bits(a.particles().x, b.particles().x));
     EXPECT_FALSE(same_bits(a.particles().vy, b.particles().vy));
 }

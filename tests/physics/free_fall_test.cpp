@@ -20,7 +20,7 @@ void check_free_fall(IntegratorKind kind) {
     params.forces.gravity_x = g;
     Simulation sim(make_particles({{.x = x0, .y = y0, .vx = v0x, .vy = v0y}}), params);
     const int steps = 10000;
-    sim.run(steps);
+    sim.advance(steps);
     const Particles& p = sim.particles();
     const long double t = static_cast<long double>(steps) * dt;
     const long double x_exact = x0 + v0x * t + 0.5L * g * t * t;

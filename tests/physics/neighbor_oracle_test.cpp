@@ -162,7 +162,7 @@ TEST(NeighborOracle, ListsMatchBruteForceAlongARun) {
         Simulation sim(dense_pipe(9, radii, 0.01 * kR, 100), pipe_params(9.81 * 20));
         Comparison total;
         for (int n = 0; n < 3000; ++n) {
-            sim.step();
+            sim.advance(1);
             if (n % 2 != 0) continue;
             bool ok = true;
             const Comparison c = compare(sim, "run", &ok);
@@ -204,7 +204,7 @@ TEST(NeighborOracle, ListsMatchBruteForceWithGrainsPastTheSeam) {
     int batch_wraps = 0;
     std::int64_t rebuilds = lists.rebuilds();
     for (int n = 0; n < 4000; ++n) {
-        sim.step();
+        sim.advance(1);
         if (lists.rebuilds() != rebuilds) {
             rebuilds = lists.rebuilds();
             double beyond = 0.0;

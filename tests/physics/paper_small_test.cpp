@@ -22,7 +22,7 @@ TEST(PaperInSmall, FreeFallThenBraking) {
     std::vector<long> step;
     double worst_free_fall = 0.0;
     for (long n = 100; n <= 60000; n += 100) {
-        sim.run(100);
+        sim.advance(100);
         const Energies e = compute_energies(sim.particles());
         kin.push_back(e.kinetic);
         rot.push_back(e.rotational);

@@ -37,7 +37,7 @@ Rolled roll(double inertia_factor, IntegratorKind kind, bool contact_point_arm, 
                                     .inertia_factor = inertia_factor}}),
                    params);
     // Coulomb sliding lasts 2 v0 / (7 mu g) ~ 6 ms (sphere); run 30 ms.
-    sim.run(30000);
+    sim.advance(30000);
     const Particles& p = sim.particles();
     return {p.vx[0], p.omega[0], r};
 }

@@ -101,7 +101,7 @@ TEST(SlabPartition, RangesHoldTheirGrainsAlongARun) {
     Simulation sim = make(c, 200, true);  // 30 slabs
     bool reordered = !sim.neighbors().last_order().empty();
     for (int step = 0; step < 3000; ++step) {
-        sim.step();
+        sim.advance(1);
         reordered = reordered || !sim.neighbors().last_order().empty();
         const SlabPartition& sp = sim.neighbors().slabs();
         ASSERT_EQ(sp.count(), 30u);
@@ -146,7 +146,7 @@ TEST(SlabPartition, ForcesEqualThePlainLoop) {
     c.grains.transverse_speed_m_s = 1.0;  // a dense, colliding state sooner
     for (const std::size_t per_slab : {std::size_t{20}, std::size_t{1} << 30}) {
         Simulation sim = make(c, per_slab, true);
-        sim.run(1500);
+        sim.advance(1500);
         const bool several = sim.neighbors().slabs().count() > 1;
         if (several) {
             ASSERT_GE(touching_cross_pairs(sim), 5) << "the test needs contacts across slabs";
@@ -190,9 +190,9 @@ TEST(SlabPartition, SlabCountDoesNotChangeThePhysics) {
     Simulation many(p, params);
     int reorders = 0;
     for (int step = 0; step < 1000; ++step) {
-        one.step();
+        one.advance(1);
         const std::int64_t rebuilds = many.neighbors().rebuilds();
-        many.step();
+        many.advance(1);
         reorders +=
             rebuilds != many.neighbors().rebuilds() && !many.neighbors().last_order().empty();
     }
@@ -226,7 +226,7 @@ TEST(SlabPartition, SlabCountDoesNotChangeThePhysics) {
 TEST(SlabPartition, TableListsGrainsByIdentity) {
     const Config c = long_pipe();
     Simulation sim = make(c, 200, true);
-    sim.run(100);
+    sim.advance(100);
     const ParticleTable initial = particles_to_table(sim.particles(), c.pipe.length_m);
     // The table still lists grain k as the k-th generated grain (Gaussian radii tell them
     // apart).

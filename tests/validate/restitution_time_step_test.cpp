@@ -35,7 +35,7 @@ double restitution(bool wall, double v, double dt, double phase) {
     Simulation sim(std::move(p), params);
     // The approach (20 steps), the contact (t_c), then 100 steps for the Gear history.
     const double m_in = wall ? sphere_mass(kR) : 0.5 * sphere_mass(kR);
-    sim.run(static_cast<std::int64_t>(std::ceil(2.0 * hertz_duration(m_in, kK, v) / dt)) + 120);
+    sim.advance(static_cast<std::int64_t>(std::ceil(2.0 * hertz_duration(m_in, kK, v) / dt)) + 120);
     const Particles& q = sim.particles();
     const std::size_t a = index_of(q, 0);
     const double vb = wall ? 0.0 : q.vx[index_of(q, 1)];
