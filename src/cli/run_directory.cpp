@@ -155,8 +155,18 @@ std::string describe_run_directory(const fs::path& dir) {
 void require_run_files(const fs::path& dir, std::string_view use,
                        std::initializer_list<const char*> needed) {
     std::vector<std::string> absent;
-    for (const char* name : needed)
-        if (!is_file(dir / name)) absent.push_back(name);
+    for (const char* name : needed) {
+        if (is_file(dir / name)) continue;
+        // Something else under the name (a directory, a socket): the machine's state, not
+        // the user's command, is wrong.
+        std::error_code ec;
+        if (fs::exists(dir / name, ec)) {
+            throw EnvironmentError(fmt::format(
+                "{} {}: {} is {}, not a file", use, dir.string(), name,
+                fs::is_directory(dir / name, ec) ? "a directory" : "not a regular file"));
+        }
+        absent.push_back(name);
+    }
     if (absent.empty()) return;
     throw InputError(fmt::format("{} {}: needs {}, which {} not there. {}", use, dir.string(),
                                  joined(absent), absent.size() == 1 ? "is" : "are",

@@ -1,6 +1,6 @@
 // The plain step, the method of the paper:
 //   integrator.predict(p)                 the Taylor series of the motion history
-//   neighbors.update(p)                   rebuild the lists if they are stale, else
+//   update_neighbors(parts)               rebuild the lists if they are stale, else
 //                                         refresh the ghosts
 //   compute_forces(p, neighbors, forces)  gravity and contacts at the predicted state
 //   integrator.correct(p)                 the corrector from the new accelerations
@@ -24,7 +24,7 @@ class PlainStepper {
   public:
     /// Runs up to `steps` (>= 1) steps and returns how many ran: stop, when given, is asked
     /// before each step but a call's only one, and once it answers true that step is the
-    /// call's last.
+    /// call's last. A step whose positions ran away (RunawayWatch) is the call's last too.
     std::int64_t advance(const StepParts& parts, std::int64_t steps,
                          const FunctionRef<bool()>& stop);
 };

@@ -49,7 +49,7 @@ Simulation::Simulation(Particles particles, const SimulationParams& params)
 }
 
 StepParts Simulation::parts() {
-    return {particles_, neighbors_, *integrator_, params_.forces, step_};
+    return {particles_, neighbors_, *integrator_, params_.forces, runaway_, step_};
 }
 
 void Simulation::advance(std::int64_t steps, const FunctionRef<bool()>& stop) {
@@ -71,9 +71,16 @@ void Simulation::attach_probe(StepProbe* probe) {
     neighbors_.time_rebuilds(probe ? &probe->rebuild_s : nullptr);
 }
 
+void Simulation::edit(const FunctionRef<void(Particles&)>& change) {
+    change(particles_);
+    wavefront_.forget();
+    runaway_.seen = false;
+}
+
 void Simulation::reinitialise(const FunctionRef<void(Particles&)>& edit) {
     if (edit) edit(particles_);
     wavefront_.forget();
+    runaway_.seen = false;
     neighbors_.setup_walls(particles_);  // walls may have been edited too
     neighbors_.rebuild(particles_);
     particles_.prefer_huge_pages();  // the store now holds its ghosts too
@@ -86,6 +93,7 @@ void Simulation::restore(const FunctionRef<void(Particles&)>& put_back, std::int
                          std::int64_t rebuilds) {
     put_back(particles_);
     wavefront_.forget();
+    runaway_.seen = false;
     step_ = step;
     neighbors_.setup_walls(particles_);
     neighbors_.rebuild_from_reference(particles_, x_ref, y_ref);

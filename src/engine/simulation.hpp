@@ -53,7 +53,16 @@ class Simulation {
     /// when given, is asked before each step run on its own and before each wavefront
     /// block (at most block_steps steps); once it answers true, the next step is the
     /// call's last (a stop signal ends a long call within a block).
+    /// The call also ends early, the same way, once ran_away().
     void advance(std::int64_t steps, const FunctionRef<bool()>& stop = {});
+
+    /// Watches for a grain running away (a blow-up): ran_away() is true once a step's
+    /// positions are more than `displacement_m` from where they were at the last list
+    /// rebuild (0: off). That step rebuilds no lists and ends the call of advance().
+    void watch_runaway(double displacement_m) {
+        runaway_.limit_d2 = displacement_m * displacement_m;
+    }
+    bool ran_away() const { return runaway_.seen; }
 
     std::int64_t step_count() const { return step_; }
     double time_s() const { return static_cast<double>(step_) * params_.dt_s; }
@@ -72,6 +81,10 @@ class Simulation {
     void restore(const FunctionRef<void(Particles&)>& put_back, std::int64_t step,
                  const std::vector<double>& x_ref, const std::vector<double>& y_ref,
                  std::int64_t rebuilds);
+    /// Lets `change` write to the store between steps (tests: a kick, a grain moved); the
+    /// motion goes on from there with the lists kept (the next step finds whether they
+    /// are stale). Walls and the grain count stay as they are (reinitialise for those).
+    void edit(const FunctionRef<void(Particles&)>& change);
     /// Lets `edit` change the store (positions, velocities, walls; tests, twin runs),
     /// then rebuilds the lists and re-evaluates the forces; the motion history restarts
     /// from the new forces.
@@ -85,6 +98,7 @@ class Simulation {
     NeighborList neighbors_;
     std::unique_ptr<Integrator> integrator_;
     std::int64_t step_ = 0;
+    RunawayWatch runaway_;
     PlainStepper plain_;
     WavefrontStepper wavefront_;
     StepProbe* probe_ = nullptr;

@@ -109,11 +109,14 @@ std::int64_t WavefrontStepper::advance(const StepParts& parts, std::int64_t step
                                        const FunctionRef<bool()>& stop) {
     std::int64_t k = 0;
     while (k < steps) {
-        const bool last = k + 1 >= steps || (stop && stop());
+        const bool stops = k + 1 >= steps || (stop && stop());
         // A block needs the bounds of its first positions from the step before (not from a
         // scan after a change from outside: the forecast has not seen this state yet).
         const bool known = moves_known_;
-        const bool rebuild = lists_stale(parts);
+        const bool stale = lists_stale(parts);
+        const bool ran_away = parts.runaway.sees(moves_);
+        const bool last = stops || ran_away;
+        const bool rebuild = stale && !ran_away;
         std::size_t levels = known && !last ? block_levels(parts, steps - k, rebuild) : 1;
         if (rebuild) {
             rebuild_lists(parts);
@@ -259,7 +262,8 @@ void WavefrontStepper::roll_back(const StepParts& parts, std::int64_t end, bool 
 }
 
 void WavefrontStepper::single_step(const StepParts& parts, bool closes_call) {
-    if (lists_stale(parts)) rebuild_lists(parts);
+    const bool stale = lists_stale(parts);
+    if (!parts.runaway.sees(moves_) && stale) rebuild_lists(parts);
     sweep(parts, 1, closes_call);
 }
 

@@ -78,7 +78,8 @@ class WavefrontStepper {
 
     /// Runs up to `steps` (>= 1) steps and returns how many ran: stop, when given, is
     /// asked before each single step and each block but a call's only step, and once it
-    /// answers true the next step is the call's last.
+    /// answers true the next step is the call's last. A step whose positions ran away
+    /// (RunawayWatch) is the call's last too, and rebuilds no lists.
     std::int64_t advance(const StepParts& parts, std::int64_t steps,
                          const FunctionRef<bool()>& stop);
     /// The store was changed from outside, or another stepper ran: nothing known about

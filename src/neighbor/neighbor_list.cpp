@@ -88,15 +88,6 @@ DisplacementBounds NeighborList::displacement_since_rebuild(const Particles& p) 
     return all;
 }
 
-bool NeighborList::update(Particles& p) {
-    if (stale(p, displacement_since_rebuild(p))) {
-        rebuild(p);
-        return true;
-    }
-    refresh_ghosts(p);
-    return false;
-}
-
 void NeighborList::wrap_grains(Particles& p) const {
     // Grains past x = L stay in the last slab while they overhang by less than the
     // allowance; once one is past it, all of them are wrapped at once.

@@ -44,10 +44,6 @@ class NeighborList {
     /// rebuild, and again whenever the walls or the store were changed from outside.
     void setup_walls(Particles& p);
 
-    /// After the particles moved (the predictor): rebuilds if the lists are stale
-    /// (neighbor/displacement_bounds.hpp), else refreshes the ghosts. Returns true when it
-    /// rebuilt.
-    bool update(Particles& p);
     /// True when the lists may miss a contact once the grains have moved by displacements
     /// within `moved` since the last rebuild (or the grains changed in number).
     bool stale(const Particles& p, const DisplacementBounds& moved) const {
