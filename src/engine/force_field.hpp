@@ -37,7 +37,7 @@ struct CrossSums {
 };
 
 /// compute_forces in its two parts per slab, for a sweep that orders them itself
-/// (engine/slab_sweep.hpp; compute_forces uses it too):
+/// (engine/wavefront_stepper.hpp; compute_forces uses it too):
 ///   contacts(s): starts slab s's grains at their weight and adds all of slab s's pairs
 ///     (its own grains directly, the next slab's front grains into cross slots, the
 ///     ghosts for the last slab; it zeroes those slots first). It reads the positions

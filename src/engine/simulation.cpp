@@ -1,10 +1,7 @@
 #include "engine/simulation.hpp"
 
-#include <omp.h>
-
 #include <algorithm>
 
-#include "core/parallel_range.hpp"
 #include "integrate/gear.hpp"
 #include "integrate/velocity_verlet.hpp"
 
@@ -24,17 +21,13 @@ std::unique_ptr<Integrator> make_integrator(IntegratorKind kind, double dt) {
     return std::make_unique<GearIntegrator>(dt);
 }
 
-/// The rule that picks the stepper. The wavefront stepper pays where a block of
-/// kMinBlockSteps steps fits every thread's share of the slab ring, that is at least
-/// kSlabsPerShare (7) slabs of about 1,000 grains per thread: there the store (some
-/// 130 kB per slab) outgrows the caches, and streaming it once per block instead of once
-/// per step is what the wavefront saves. Below that the store stays in cache, and the
-/// plain step has nothing to save.
-bool use_wavefront(const Particles& p, const NeighborList& lists) {
-    const int threads = omp_get_max_threads();
-    const std::size_t shares =
-        p.n_grains >= kParallelMinElements && threads > 1 ? static_cast<std::size_t>(threads) : 1;
-    return lists.slabs().count() >= WavefrontStepper::kSlabsPerShare * shares;
+/// The rule that picks the stepper. A system of one slab (fewer than 2 kGrainsPerSlab
+/// grains, the paper's among them) stays in cache: there the plain step has nothing to
+/// save. From two slabs on, the wavefront stepper finishes each slab while it is in cache
+/// (its single steps: one pass over the store a step, one parallel region), and from
+/// 2 kMinBlockSteps - 1 slabs per thread it runs blocks, streaming the store once per block.
+bool use_wavefront(const NeighborList& lists) {
+    return lists.slabs().count() > 1;
 }
 }  // namespace
 
@@ -55,7 +48,7 @@ StepParts Simulation::parts() {
 void Simulation::advance(std::int64_t steps, const FunctionRef<bool()>& stop) {
     if (steps <= 0) return;
     const bool wavefront = params_.stepper == StepperChoice::ByRule
-                               ? use_wavefront(particles_, neighbors_)
+                               ? use_wavefront(neighbors_)
                                : params_.stepper == StepperChoice::Wavefront;
     if (wavefront) {
         wavefront_.advance(parts(), steps, stop);

@@ -194,12 +194,7 @@ void WavefrontStepper::sweep(const StepParts& parts, std::size_t levels, bool cl
     const std::span<const std::size_t> shares = cut_shares(parts);
     const bool block = levels > 1;
     const bool save = block && (!snapshot_valid_ || blocks_since_snapshot_ >= kBlocksPerSnapshot);
-    if (save) {
-        snapshot_.reserve_for(parts.particles);
-        snapshot_step_ = parts.step;
-        snapshot_moves_ = moves_;
-        blocks_since_snapshot_ = 0;
-    }
+    if (save) save_motion(parts);
     level_moves_.assign(levels * slabs, DisplacementBounds{});
     const SlabForceSum sum(parts.particles, parts.neighbors, parts.forces);
     const SweepTasks tasks{
@@ -215,6 +210,18 @@ void WavefrontStepper::sweep(const StepParts& parts, std::size_t levels, bool cl
         roll_back(parts, parts.step + static_cast<std::int64_t>(levels), closes_call);
         return;
     }
+    keep_sweep(parts, levels, closes_call);
+}
+
+void WavefrontStepper::save_motion(const StepParts& parts) {
+    snapshot_.reserve_for(parts.particles);  // the slabs save into it as the block runs
+    snapshot_step_ = parts.step;
+    snapshot_moves_ = moves_;
+    blocks_since_snapshot_ = 0;
+}
+
+void WavefrontStepper::keep_sweep(const StepParts& parts, std::size_t levels, bool closes_call) {
+    const std::size_t slabs = parts.neighbors.slabs().count();
     for (std::size_t level = 0; level < levels; ++level) {
         forecast_.observe(level_moves_[level * slabs], parts.neighbors.rebuilds());
     }
@@ -222,7 +229,7 @@ void WavefrontStepper::sweep(const StepParts& parts, std::size_t levels, bool cl
     moves_known_ = true;
     predicted_ = !closes_call;
     parts.step += static_cast<std::int64_t>(levels);
-    if (block) {
+    if (levels > 1) {
         snapshot_valid_ = true;
         ++blocks_since_snapshot_;
         ++stats_.blocks;

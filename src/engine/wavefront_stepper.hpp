@@ -71,10 +71,10 @@ class WavefrontStepper {
   public:
     explicit WavefrontStepper(const WavefrontParams& params) : params_(params) {}
 
-    /// Fewest slabs per thread for which blocks pay (a block of kMinBlockSteps steps needs
-    /// shares of 2 kMinBlockSteps - 1 slabs; smaller systems stay in cache anyway).
+    /// The shortest block worth running: one needs shares of 2 kMinBlockSteps - 1 slabs per
+    /// thread (engine/wavefront.hpp); smaller systems stay in cache anyway, and step slab by
+    /// slab, one step per sweep.
     static constexpr std::int64_t kMinBlockSteps = 4;
-    static constexpr std::size_t kSlabsPerShare = 2 * kMinBlockSteps - 1;
 
     /// Runs up to `steps` (>= 1) steps and returns how many ran: stop, when given, is
     /// asked before each single step and each block but a call's only step, and once it
@@ -107,6 +107,11 @@ class WavefrontStepper {
     /// prediction; closes_call: its last step corrects only. A block that needed a rebuild
     /// is rerun step by step from the saved motion.
     void sweep(const StepParts& parts, std::size_t levels, bool closes_call);
+    /// Before a block that saves the motion: readies snapshot_, into which each slab saves
+    /// its motion at the block's first level.
+    void save_motion(const StepParts& parts);
+    /// A sweep ran through: its bounds, steps and counts kept.
+    void keep_sweep(const StepParts& parts, std::size_t levels, bool closes_call);
     /// Merges each level's bounds over the slabs; true when a step of the block after the
     /// first needed a rebuild.
     bool merge_level_moves(const StepParts& parts, std::size_t levels);

@@ -7,7 +7,7 @@
 // corrector and the next step's predictor in one pass, and forecast_range gives the
 // positions the predictor would give, storing nothing. Which stepper uses which, and why
 // the bits stay those of predict-forces-correct: engine/plain_stepper.hpp and
-// engine/slab_sweep.hpp.
+// engine/wavefront_stepper.hpp.
 #pragma once
 
 #include <cstddef>

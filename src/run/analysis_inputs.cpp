@@ -91,8 +91,8 @@ RestingStates read_resting_fractions(const RunData& run, std::int64_t final_step
     return r;
 }
 
-DensitySeries density_field_from(const DensitySeries& d, std::int64_t first_step,
-                                 std::int64_t last_step) {
+DensitySeries density_series_between(const DensitySeries& d, std::int64_t first_step,
+                                     std::int64_t last_step) {
     DensitySeries f;
     f.bin_width_m = d.bin_width_m;
     for (std::size_t i = 0; i < d.step.size(); ++i) {

@@ -44,7 +44,8 @@ RestingStates read_resting_fractions(const RunData& run, std::int64_t final_step
                                      double rest_speed_m_s);
 
 /// The density series restricted to samples with first_step <= step <= last_step.
-DensitySeries density_field_from(const DensitySeries& d, std::int64_t first_step,
-                                 std::int64_t last_step = std::numeric_limits<std::int64_t>::max());
+DensitySeries density_series_between(
+    const DensitySeries& d, std::int64_t first_step,
+    std::int64_t last_step = std::numeric_limits<std::int64_t>::max());
 
 }  // namespace granpipe

@@ -553,7 +553,7 @@ json analyze_run_directory(const fs::path& dir, const AnalysisOptions& o) {
                          {"end_step", std::min(regime.end_step, final_step)},
                          {"criterion", regime.criterion}};
 
-    const DensitySeries f = density_field_from(d, regime.start_step, regime.end_step);
+    const DensitySeries f = density_series_between(d, regime.start_step, regime.end_step);
     const std::string no_flow =
         regime.end_step < 0 ? out["flow"]["criterion"].get<std::string>() : std::string();
     auto flow_statistic = [&](auto&& fn) {

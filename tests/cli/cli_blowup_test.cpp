@@ -64,7 +64,9 @@ TEST(CliBlowUp, TransverseSpeedAbsurd) {
 }
 
 TEST(CliBlowUp, GravityAbsurd) {
-    expect_blow_up({"integration.gravity_m_s2=1e200", {"step 2:", "grain"}, 0, false});
+    // The first step's positions run away: that step is the call's last, and the check
+    // right after it names it.
+    expect_blow_up({"integration.gravity_m_s2=1e200", {"step 1:", "grain"}, 0, false});
 }
 
 TEST(CliBlowUp, DampingUnresolved) {

@@ -97,11 +97,15 @@ int first_difference(Particles a, Particles b) {
     return -1;
 }
 
-/// The system stepped by the plain stepper.
-SimulationParams plain(SimulationParams params) {
-    params.stepper = StepperChoice::Plain;
+/// The system stepped by `stepper`.
+SimulationParams stepped_by(SimulationParams params, StepperChoice stepper) {
+    params.stepper = stepper;
     return params;
 }
+SimulationParams plain(const SimulationParams& params) {
+    return stepped_by(params, StepperChoice::Plain);
+}
+constexpr StepperChoice kBothSteppers[] = {StepperChoice::Wavefront, StepperChoice::Plain};
 
 /// Runs kSteps in calls of the lengths `stretches` (cycled).
 Simulation run_in_stretches(const SweepSystem& s, const std::vector<std::int64_t>& stretches,
@@ -316,12 +320,29 @@ TEST(StepSweepEdits, AGrainCountChangedBetweenCallsStartsAfresh) {
     omp_set_num_threads(saved);
 }
 
+TEST(StepSweepRunaway, EndsTheCallWithoutARebuild) {
+    // A grain kicked to 1 m per step (the pipe is 5 cm wide): the first step whose
+    // positions ran away is the call's last, and rebuilds no lists over them (their stale
+    // lists would be rebuilt otherwise), whichever stepper runs.
+    const SweepSystem s = make_setup(IntegratorKind::Gear, 140);
+    for (const StepperChoice stepper : kBothSteppers) {
+        Simulation sim(s.initial, stepped_by(s.params, stepper));
+        sim.watch_runaway(0.1);
+        sim.advance(50);
+        ASSERT_FALSE(sim.ran_away());
+        const std::int64_t rebuilds = sim.neighbors().rebuilds();
+        sim.edit([](Particles& p) { p.vy[0] = 1e5; });
+        sim.advance(1000);
+        EXPECT_TRUE(sim.ran_away());
+        EXPECT_EQ(sim.step_count(), 51);
+        EXPECT_EQ(sim.neighbors().rebuilds(), rebuilds);
+    }
+}
+
 TEST(StepSweepProbe, SplitsTheTimeOnlyWhileAttached) {
     const SweepSystem s = make_setup(IntegratorKind::Gear, 140);
-    for (const StepperChoice stepper : {StepperChoice::Wavefront, StepperChoice::Plain}) {
-        SimulationParams params = s.params;
-        params.stepper = stepper;
-        Simulation sim(s.initial, params);
+    for (const StepperChoice stepper : kBothSteppers) {
+        Simulation sim(s.initial, stepped_by(s.params, stepper));
         StepProbe probe;
         sim.attach_probe(&probe);
         sim.advance(kSteps);
