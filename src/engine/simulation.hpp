@@ -1,9 +1,9 @@
 // The step loop. A Simulation owns the particle store, the neighbour lists, the integrator
 // and the force field, and advances them with one of two steppers built from those pieces:
 //   - the plain step (engine/plain_stepper.hpp): predict, update the neighbour lists,
-//     compute the forces, correct; for small systems, whose store stays in cache;
+//     compute the forces, correct; for systems of one slab, whose store stays in cache;
 //   - the wavefront stepper (engine/wavefront_stepper.hpp): the same bits, slab by slab
-//     and several steps at a time, for systems whose store outgrows the caches.
+//     and, in large systems, several steps at a time; for systems of two slabs or more.
 // One rule picks the stepper at each call of advance (simulation.cpp, use_wavefront);
 // either gives the same bits, so the choice is speed only.
 // Observation, output and scheduling live outside (run/run_driver.cpp).
@@ -53,7 +53,7 @@ class Simulation {
     /// when given, is asked before each step run on its own and before each wavefront
     /// block (at most block_steps steps); once it answers true, the next step is the
     /// call's last (a stop signal ends a long call within a block).
-    /// The call also ends early, the same way, once ran_away().
+    /// A step whose positions ran away (watch_runaway) is the call's last too.
     void advance(std::int64_t steps, const FunctionRef<bool()>& stop = {});
 
     /// Watches for a grain running away (a blow-up): ran_away() is true once a step's
