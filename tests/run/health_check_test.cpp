@@ -63,28 +63,30 @@ TEST_F(HealthCheckTest, AFlowingPipeStaysHealthy) {
 
 TEST_F(HealthCheckTest, ANonFiniteValueNamesGrainAndQuantity) {
     sim_.advance(10);
-    Particles& p = sim_.mutable_particles();
-    p.vy[index_of(p, 42)] = std::nan("");
-    p.omega[index_of(p, 57)] = INFINITY;
+    sim_.edit([](Particles& p) {
+        p.vy[index_of(p, 42)] = std::nan("");
+        p.omega[index_of(p, 57)] = INFINITY;
+    });
     expect_contains(blow_up(health_, sim_), {"step 10", "grain 42", "vy = nan m/s"});
 }
 
 TEST_F(HealthCheckTest, AGrainOutsideThePipe) {
-    Particles& p = sim_.mutable_particles();
-    p.y[index_of(p, 7)] = -0.02;
+    sim_.edit([](Particles& p) { p.y[index_of(p, 7)] = -0.02; });
     expect_contains(blow_up(health_, sim_),
                     {"step 0", "grain 7", "y = -0.02 m", "outside the pipe"});
-    p.y[index_of(p, 7)] = 0.02;
-    p.x[index_of(p, 9)] = 1e300;
+    sim_.edit([](Particles& p) {
+        p.y[index_of(p, 7)] = 0.02;
+        p.x[index_of(p, 9)] = 1e300;
+    });
     expect_contains(blow_up(health_, sim_), {"grain 9", "x = 1e+300 m", "outside the pipe"});
 }
 
 TEST_F(HealthCheckTest, CoincidentGrainsOverlapByTwoRadii) {
-    Particles& p = sim_.mutable_particles();
-    const std::size_t a = index_of(p, 3), b = index_of(p, 4);
-    p.x[b] = p.x[a];
-    p.y[b] = p.y[a];
-    sim_.reinitialise();  // lists at the new positions
+    sim_.reinitialise([](Particles& p) {  // lists at the new positions
+        const std::size_t a = index_of(p, 3), b = index_of(p, 4);
+        p.x[b] = p.x[a];
+        p.y[b] = p.y[a];
+    });
     expect_contains(blow_up(health_, sim_),
                     {"grain 3", "grain 4", "overlap", "2 times the smaller radius"});
 }
@@ -95,20 +97,22 @@ TEST(HealthCheck, AGrainPressedIntoAFlatWall) {
     Simulation sim = make_simulation(c);
     const HealthCheck health(c, HealthCheck(c, {}).reference_of(sim));
     EXPECT_EQ(blow_up(health, sim), "");
-    Particles& p = sim.mutable_particles();
-    const std::size_t k = index_of(p, 5);
-    p.y[k] = 0.3 * p.radius[k];  // 0.7 r into the lower wall
+    sim.edit([](Particles& p) {
+        const std::size_t k = index_of(p, 5);
+        p.y[k] = 0.3 * p.radius[k];  // 0.7 r into the lower wall
+    });
     expect_contains(blow_up(health, sim), {"grain 5", "overlap with the flat wall", "0.7 times"});
 }
 
 TEST_F(HealthCheckTest, EnergyFromNowhere) {
     // Every grain ten times faster than gravity and the start could have made it.
     sim_.advance(100);
-    Particles& p = sim_.mutable_particles();
-    for (std::size_t k = 0; k < p.n_grains; ++k) {
-        p.vx[k] *= 10.0;
-        p.vy[k] *= 10.0;
-    }
+    sim_.edit([](Particles& p) {
+        for (std::size_t k = 0; k < p.n_grains; ++k) {
+            p.vx[k] *= 10.0;
+            p.vy[k] *= 10.0;
+        }
+    });
     expect_contains(blow_up(health_, sim_),
                     {"step 100", "grain", "exceeds what the start and gravity"});
 }
@@ -128,8 +132,9 @@ TEST_F(HealthCheckTest, ARunawayGrainEndsTheCallEarly) {
     sim_.watch_runaway(health_.runaway_displacement_m());
     sim_.advance(5);
     EXPECT_FALSE(sim_.ran_away());
-    Particles& p = sim_.mutable_particles();
-    p.vy[index_of(p, 11)] = 1e5;  // 1 m per step, twenty times the pipe's width
+    sim_.edit([](Particles& p) {
+        p.vy[index_of(p, 11)] = 1e5;  // 1 m per step, twenty times the pipe's width
+    });
     sim_.advance(1000);
     EXPECT_TRUE(sim_.ran_away());
     EXPECT_LT(sim_.step_count(), 5 + 5);
