@@ -28,7 +28,7 @@ struct ContactHistory {
     std::vector<ContactMemory> flat_walls;
     bool kept = false;  ///< a law keeps history: sized and carried through rebuilds
     /// The next force evaluation reads the history without advancing it (H1: the initial
-    /// forces of a system); that evaluation clears it.
+    /// forces of a system, Simulation::reinitialise); that evaluation clears it.
     bool hold_next = false;
     /// False while an evaluation that holds runs (set by the force sum).
     bool advancing = true;

@@ -98,12 +98,13 @@ TEST(CliErrors, CorruptOrForeignCheckpointIsExitTwo) {
 
     // A checkpoint of the version before the contacts' history: refused by name.
     std::string old_version = read_text(ckpt.string() + ".good");
-    const std::uint32_t one = 1;
-    old_version.replace(12, sizeof one, reinterpret_cast<const char*>(&one), sizeof one);
+    const std::uint32_t two = 2;
+    old_version.replace(12, sizeof two, reinterpret_cast<const char*>(&two), sizeof two);
     std::ofstream(ckpt, std::ios::binary) << old_version;
     r = run_cli("run --resume r --steps 400 -q", dir.path());
     EXPECT_EQ(r.status, 2);
-    EXPECT_NE(r.output.find("checkpoint version 1, this granpipe reads version 2 only"),
+    EXPECT_NE(r.output.find("checkpoint version 2, this granpipe reads version 3 (written by an "
+                            "older granpipe, before runs had ids or the contacts' history"),
               std::string::npos)
         << r.output;
 

@@ -41,7 +41,7 @@ TEST(ContactHistory, ThePapersLawKeepsNone) {
     Config c = busy_pipe();
     c.contact = ContactConfig{};
     Simulation sim = make_simulation(c);
-    sim.run(300);
+    sim.advance(300);
     const ContactHistory& h = sim.neighbors().contact_history();
     EXPECT_FALSE(h.kept);
     EXPECT_EQ(h.grain_pairs.capacity(), 0U);
@@ -192,7 +192,7 @@ TEST(ContactHistory, ARebuildEveryStepChangesNothingButRoundOff) {
         Config k = c;
         k.integration.skin_rel = skin_rel;
         Simulation sim = make_simulation(k);
-        sim.run(3000);
+        sim.advance(3000);
         return sim;
     };
     const Simulation often = run(0.002), rarely = run(0.2);
@@ -220,12 +220,12 @@ TEST(ContactHistory, ReinitialisingKeepsItWithoutAdvancing) {
     Config c = busy_pipe();
     c.grains.count = 300;
     Simulation sim = make_simulation(c);
-    sim.run(3000);
+    sim.advance(3000);
     const SavedContacts before = sim.neighbors().saved_contacts(sim.particles());
     ASSERT_FALSE(before.grain_pairs.empty());
     sim.reinitialise();
     EXPECT_TRUE(sim.neighbors().saved_contacts(sim.particles()) == before);
-    sim.run(1);
+    sim.advance(1);
     EXPECT_FALSE(sim.neighbors().saved_contacts(sim.particles()) == before);
 }
 
@@ -249,7 +249,8 @@ struct Outcome {
     SweepStats stats;
 };
 
-Outcome stream(int threads, std::size_t block_steps) {
+Outcome stream(int threads, std::size_t block_steps,
+               StepperChoice stepper = StepperChoice::ByRule) {
     const int saved = omp_get_max_threads();
     omp_set_num_threads(threads);
     const Config c = streaming_pipe();
@@ -258,18 +259,19 @@ Outcome stream(int threads, std::size_t block_steps) {
     for (std::size_t i = 0; i < p.n_grains; ++i) p.vx[i] = 2.0 + rng.uniform(-2.0, 2.0);
     SimulationParams params = simulation_params(c);
     params.grains_per_slab = 140;
-    params.block_steps = block_steps;
-    params.forecast_blocks = false;  // blocks regardless of the lists: fallbacks at rebuilds
-    params.balance_shares = false;
+    params.stepper = stepper;
+    params.wavefront.block_steps = block_steps;
+    params.wavefront.forecast_blocks = false;  // blocks regardless of the lists: fallbacks
+    params.wavefront.balance_shares = false;
     Simulation sim(std::move(p), params);
-    sim.run(600);
+    sim.advance(600);
     omp_set_num_threads(saved);
     return {test::state_hash(sim.particles()), sim.neighbors().saved_contacts(sim.particles()),
             sim.sweep_stats()};
 }
 
 TEST(ContactHistory, WavefrontFallbacksAndThreadsKeepTheBits) {
-    const Outcome plain = stream(1, 1);
+    const Outcome plain = stream(1, 1, StepperChoice::Plain);
     const Outcome blocks = stream(1, 16);
     const Outcome parallel = stream(2, 16);
     std::printf(

@@ -117,7 +117,7 @@ std::vector<Grain> run_granpipe(const std::vector<Grain>& grains, const ContactL
     params.integrator = IntegratorKind::VelocityVerlet;
     params.forces.law = law;
     Simulation sim(make_particles(specs(grains)), params);
-    sim.run(steps);
+    sim.advance(steps);
     const Particles& p = sim.particles();
     std::vector<Grain> out;
     for (std::uint32_t id = 0; id < grains.size(); ++id) {

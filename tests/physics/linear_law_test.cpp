@@ -75,7 +75,7 @@ Measured collide(Partner partner, const ContactLaw& law, double v, double t_c_gu
     state(xi_prev, u);
     double t_start = -1.0, t_end = -1.0;
     for (int n = 1; n < 10 * steps && t_end < 0.0; ++n) {
-        sim.step();
+        sim.advance(1);
         double xi;
         state(xi, u);
         const double t = sim.time_s();
@@ -83,7 +83,7 @@ Measured collide(Partner partner, const ContactLaw& law, double v, double t_c_gu
         if (t_start >= 0.0 && xi <= 0.0 && xi_prev > 0.0) t_end = t - dt * xi / (xi - xi_prev);
         xi_prev = xi;
     }
-    sim.run(50);  // let the Gear history settle after the contact
+    sim.advance(50);  // let the Gear history settle after the contact
     double xi;
     state(xi, u);
     return {t_end - t_start, -u / v};

@@ -71,12 +71,12 @@ Rebound engine_impact(const Impact& c, double psi1, IntegratorKind kind) {
                    params);
     bool touched = false;
     for (int n = 0; n < 40000; ++n) {
-        sim.step();
+        sim.advance(1);
         const bool touching = sim.particles().y[0] < kR;
         touched = touched || touching;
         if (touched && !touching) break;
     }
-    sim.run(20);  // let the Gear history settle after the contact
+    sim.advance(20);  // let the Gear history settle after the contact
     const Particles& p = sim.particles();
     const double u2 = p.vx[0] + kR * p.omega[0];
     return {c.lambda() * u2 / (kMu * kVn), p.omega[0] * kR / kVn, p.vy[0] / kVn};

@@ -38,9 +38,9 @@ TEST(RollingResistance, SlowsARollingSphereAtTheCappedRate) {
     const double expected = kMuRoll * kG / (1.0 + kSphere);
     for (IntegratorKind kind : {IntegratorKind::Gear, IntegratorKind::VelocityVerlet}) {
         Simulation sim = rolling_sphere(kind);
-        sim.run(2000);  // 10 ms: past the springs' first oscillations
+        sim.advance(2000);  // 10 ms: past the springs' first oscillations
         const double v1 = sim.particles().vx[0], t1 = sim.time_s();
-        sim.run(8000);
+        sim.advance(8000);
         const double v2 = sim.particles().vx[0], t2 = sim.time_s();
         const double a = (v1 - v2) / (t2 - t1);
         const Particles& p = sim.particles();
@@ -57,7 +57,7 @@ TEST(RollingResistance, SlowsARollingSphereAtTheCappedRate) {
 TEST(RollingResistance, AStoppedSphereStaysAtRest) {
     Simulation sim = rolling_sphere(IntegratorKind::Gear);
     const double t_stop = kV0 / (kMuRoll * kG / (1.0 + kSphere));
-    sim.run(static_cast<std::int64_t>(1.5 * t_stop / kDt));
+    sim.advance(static_cast<std::int64_t>(1.5 * t_stop / kDt));
     const Particles& p = sim.particles();
     std::printf("[rolling resistance stop] after 1.5 t_stop: v %.3e m/s, w %.3e rad/s\n", p.vx[0],
                 p.omega[0]);
@@ -75,7 +75,7 @@ TEST(RollingResistance, WithoutItTheSphereRollsOn) {
     Simulation sim(
         make_particles({{.x = 1.0, .y = kR - xi, .vx = kV0, .omega = -kV0 / kR, .radius = kR}}),
         params);
-    sim.run(10000);
+    sim.advance(10000);
     EXPECT_NEAR(sim.particles().vx[0], kV0, 1e-6 * kV0);
 }
 
