@@ -38,6 +38,7 @@ Simulation::Simulation(Particles particles, const SimulationParams& params)
       integrator_(make_integrator(params.integrator, params.dt_s)),
       wavefront_(params.wavefront) {
     neighbors_.set_grains_per_slab(params.grains_per_slab);
+    params_.forces.law.dt_s = params.dt_s;  // a contact's history advances by one step
     reinitialise();
 }
 
@@ -76,7 +77,8 @@ void Simulation::reinitialise(const FunctionRef<void(Particles&)>& edit) {
     runaway_.seen = false;
     neighbors_.setup_walls(particles_);  // walls may have been edited too
     neighbors_.rebuild(particles_);
-    particles_.prefer_huge_pages();  // the store now holds its ghosts too
+    particles_.prefer_huge_pages();                 // the store now holds its ghosts too
+    neighbors_.contact_history().hold_next = true;  // initial forces: read it, do not advance
     compute_forces(particles_, neighbors_, params_.forces);
     integrator_->initialise(particles_);
 }

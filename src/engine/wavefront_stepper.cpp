@@ -215,6 +215,7 @@ void WavefrontStepper::sweep(const StepParts& parts, std::size_t levels, bool cl
 
 void WavefrontStepper::save_motion(const StepParts& parts) {
     snapshot_.reserve_for(parts.particles);  // the slabs save into it as the block runs
+    snapshot_.save_history(parts.neighbors.contact_history());
     snapshot_step_ = parts.step;
     snapshot_moves_ = moves_;
     blocks_since_snapshot_ = 0;
@@ -258,6 +259,7 @@ void WavefrontStepper::roll_back(const StepParts& parts, std::int64_t end, bool 
     // step at a time.
     Particles& p = parts.particles;
     snapshot_.restore(p);
+    snapshot_.restore_history(parts.neighbors.contact_history());
     parts.neighbors.refresh_ghosts(p);
     moves_ = snapshot_moves_;
     moves_known_ = true;

@@ -39,7 +39,7 @@ class Writer {
     template <typename T>
     void array(const std::vector<T>& v, std::size_t n) {
         pod<std::uint64_t>(n);
-        buf_.append(reinterpret_cast<const char*>(v.data()), n * sizeof(T));
+        if (n > 0) buf_.append(reinterpret_cast<const char*>(v.data()), n * sizeof(T));
     }
     void text(const std::string& s) {
         pod<std::uint64_t>(s.size());
@@ -64,7 +64,10 @@ class Reader {
     }
     template <typename T>
     void array(std::vector<T>& v, std::size_t expected) {
-        const auto n = pod<std::uint64_t>();
+        array(v, pod<std::uint64_t>(), expected);
+    }
+    template <typename T>
+    void array(std::vector<T>& v, std::uint64_t n, std::size_t expected) {
         if (n != expected) {
             throw InputError(fmt::format("{}: corrupt checkpoint (array of {} values, expected {})",
                                          name_, n, expected));
@@ -74,6 +77,13 @@ class Reader {
         v.resize(n);
         if (n > 0) std::memcpy(v.data(), buf_.data() + pos_, n * sizeof(T));  // data() may be null
         pos_ += n * sizeof(T);
+    }
+    /// An array of any length the payload holds.
+    template <typename T>
+    void counted(std::vector<T>& v) {
+        const auto n = pod<std::uint64_t>();
+        if (n > remaining() / sizeof(T)) need(remaining() + 1);
+        array(v, n, n);
     }
     std::string text() {
         const auto n = pod<std::uint64_t>();
@@ -184,6 +194,30 @@ void check_contents(Checkpoint& c, const std::string& name) {
     }
 }
 
+/// The saved contacts in a fixed order, used by both directions.
+template <typename Visit>
+void visit_contacts(SavedContacts& c, Visit&& visit) {
+    visit(c.grain_pairs);
+    visit(c.wall_pairs);
+    visit(c.flat_walls);
+}
+
+/// Every saved contact names a pair of grains (or a grain and a wall grain) of the
+/// checkpoint, and the flat walls' entries are two per grain (or none).
+void check_contacts(const Checkpoint& c, const std::string& name) {
+    const std::size_t grains = c.particles.n_grains, walls = c.particles.n_walls;
+    for (const ContactRecord& r : c.contacts.grain_pairs) {
+        if (r.first >= r.second || r.second >= grains)
+            refuse(name, "a grain contact names no pair of its grains");
+    }
+    for (const ContactRecord& r : c.contacts.wall_pairs) {
+        if (r.first >= grains || r.second >= walls)
+            refuse(name, "a wall contact names no grain and wall grain");
+    }
+    const std::size_t flat = c.contacts.flat_walls.size();
+    if (flat != 0 && flat != 2 * grains) refuse(name, "flat-wall contacts are not two per grain");
+}
+
 }  // namespace
 
 Checkpoint capture_checkpoint(const Simulation& sim, std::string config_toml, std::string run_id,
@@ -198,6 +232,7 @@ Checkpoint capture_checkpoint(const Simulation& sim, std::string config_toml, st
     copy_saved_arrays(sim.particles(), c.particles);
     c.x_ref = sim.neighbors().x_ref();
     c.y_ref = sim.neighbors().y_ref();
+    c.contacts = sim.neighbors().saved_contacts(sim.particles());
     return c;
 }
 
@@ -215,6 +250,8 @@ void write_checkpoint(const std::filesystem::path& path, const Checkpoint& ckpt)
     visit_arrays(p, [&](auto& a, std::size_t n) { w.array(a, n); });
     w.array(ckpt.x_ref, ckpt.x_ref.size());
     w.array(ckpt.y_ref, ckpt.y_ref.size());
+    visit_contacts(const_cast<SavedContacts&>(ckpt.contacts),  // read only
+                   [&](const auto& a) { w.array(a, a.size()); });
 
     AtomicFile file(path);
     std::ostream& out = file.stream();
@@ -256,8 +293,9 @@ Checkpoint read_checkpoint(const std::filesystem::path& path) {
             "{}: checkpoint version {}, this granpipe reads version {}{}", name, version,
             kCheckpointVersion,
             version < kCheckpointVersion
-                ? " (written by an older granpipe, before runs had ids: it cannot be continued; "
-                  "run the scenario again from the directory's config.toml)"
+                ? " (written by an older granpipe, before runs had ids or the contacts' "
+                  "history was saved: it cannot be continued; run the scenario again from the "
+                  "directory's config.toml)"
                 : " (written by a newer granpipe)"));
     }
     if (bytes.size() != head + size + sizeof(std::uint64_t)) {
@@ -287,8 +325,10 @@ Checkpoint read_checkpoint(const std::filesystem::path& path) {
     visit_arrays(c.particles, [&](auto& a, std::size_t n) { r.array(a, n); });
     r.array(c.x_ref, grains);
     r.array(c.y_ref, grains);
+    visit_contacts(c.contacts, [&](auto& a) { r.counted(a); });
     if (!r.done()) throw InputError(fmt::format("{}: corrupt checkpoint (trailing bytes)", name));
     check_contents(c, name);
+    check_contacts(c, name);
     return c;
 }
 
@@ -298,6 +338,7 @@ Simulation restore_simulation(const Checkpoint& ckpt, const SimulationParams& pa
     // state back over them.
     sim.restore([&](Particles& p) { copy_saved_arrays(ckpt.particles, p); }, ckpt.step, ckpt.x_ref,
                 ckpt.y_ref, ckpt.rebuilds);
+    sim.neighbors().load_contacts(sim.particles(), ckpt.contacts);  // onto the restored lists
     return sim;
 }
 
