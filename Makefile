@@ -53,11 +53,11 @@ test: deps
 # build's granpipe (GRANPIPE_BIN, tests/CMakeLists.txt), so the runs they start are checked
 # too.
 # -O1, as the sanitizers advise for test runs: the same checks, several times faster than -O0.
+# The whole build: ctest's names are not all targets (the corpus shards share one program).
 asan: deps
 	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-g -O1" \
 	  -DGRANPIPE_WERROR=ON -DGRANPIPE_SANITIZE=ON $(CMAKE_FLAGS)
-	cmake --build $(ASAN_BUILD) -j $(JOBS) --target granpipe \
-	  $$(cd $(ASAN_BUILD) && ctest -N -LE validate | awk '/Test +#/ {print $$3}')
+	cmake --build $(ASAN_BUILD) -j $(JOBS)
 	cd $(ASAN_BUILD) && LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitizer/lsan.supp \
 	  UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j $(JOBS) -LE validate
 
