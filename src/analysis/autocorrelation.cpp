@@ -5,6 +5,7 @@
 #include <complex>
 
 #include "analysis/fft.hpp"
+#include "analysis/json_record.hpp"
 #include "analysis/stats.hpp"
 #include "core/error.hpp"
 
@@ -69,14 +70,7 @@ SeriesStatistics series_statistics(std::span<const double> x) {
     return s;
 }
 
-void to_json(nlohmann::json& j, const SeriesStatistics& s) {
-    j = nlohmann::json{{"n", s.n},
-                       {"mean", s.mean},
-                       {"stddev", s.stddev},
-                       {"relative_fluctuation", s.relative_fluctuation},
-                       {"tau_int_samples", s.tau_int_samples},
-                       {"standard_error", s.standard_error},
-                       {"blocking_standard_error", s.blocking_standard_error}};
-}
+GRANPIPE_JSON_FIELDS(SeriesStatistics, n, mean, stddev, relative_fluctuation, tau_int_samples,
+                     standard_error, blocking_standard_error)
 
 }  // namespace granpipe::analysis

@@ -35,5 +35,6 @@ struct SeriesStatistics {
 SeriesStatistics series_statistics(std::span<const double> x);
 
 void to_json(nlohmann::json& j, const SeriesStatistics& s);
+void from_json(const nlohmann::json& j, SeriesStatistics& s);
 
 }  // namespace granpipe::analysis

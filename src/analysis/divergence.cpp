@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "analysis/json_record.hpp"
 #include "analysis/stats.hpp"
 #include "core/error.hpp"
 
@@ -77,17 +78,7 @@ std::vector<double> field_distance(const DensityField& a, const DensityField& b)
     return r;
 }
 
-void to_json(nlohmann::json& j, const Divergence& d) {
-    j = nlohmann::json{{"rate_per_s", d.rate_per_s},
-                       {"rate_error_per_s", d.rate_error_per_s},
-                       {"t_lo_s", d.t_lo_s},
-                       {"t_hi_s", d.t_hi_s},
-                       {"floor", d.floor},
-                       {"saturation", d.saturation},
-                       {"e_folds", d.e_folds},
-                       {"range_ok", d.range_ok},
-                       {"range_method", d.range_method},
-                       {"fit", d.fit}};
-}
+GRANPIPE_JSON_FIELDS(Divergence, rate_per_s, rate_error_per_s, t_lo_s, t_hi_s, floor, saturation,
+                     e_folds, range_ok, range_method, fit)
 
 }  // namespace granpipe::analysis

@@ -54,5 +54,6 @@ std::vector<double> field_correlation(const DensityField& a, const DensityField&
 std::vector<double> field_distance(const DensityField& a, const DensityField& b);
 
 void to_json(nlohmann::json& j, const Divergence& d);
+void from_json(const nlohmann::json& j, Divergence& d);
 
 }  // namespace granpipe::analysis

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <vector>
 
+#include "analysis/json_record.hpp"
 #include "analysis/stats.hpp"
 #include "core/error.hpp"
 
@@ -79,17 +80,8 @@ TwoSampleTest ks_two_sample(std::span<const double> a, std::span<const double> b
     return t;
 }
 
-void to_json(nlohmann::json& j, const EnsembleSummary& s) {
-    j = nlohmann::json{
-        {"n", s.n}, {"mean", s.mean}, {"stddev", s.stddev}, {"standard_error", s.standard_error}};
-}
+GRANPIPE_JSON_FIELDS(EnsembleSummary, n, mean, stddev, standard_error)
 
-void to_json(nlohmann::json& j, const TwoSampleTest& t) {
-    j = nlohmann::json{{"statistic", t.statistic},
-                       {"dof", t.dof},
-                       {"p_value", t.p_value},
-                       {"significance", t.significance},
-                       {"different", t.different}};
-}
+GRANPIPE_JSON_FIELDS(TwoSampleTest, statistic, dof, p_value, significance, different)
 
 }  // namespace granpipe::analysis

@@ -39,6 +39,8 @@ TwoSampleTest ks_two_sample(std::span<const double> a, std::span<const double> b
 double kolmogorov_q(double lambda);
 
 void to_json(nlohmann::json& j, const EnsembleSummary& s);
+void from_json(const nlohmann::json& j, EnsembleSummary& s);
 void to_json(nlohmann::json& j, const TwoSampleTest& t);
+void from_json(const nlohmann::json& j, TwoSampleTest& t);
 
 }  // namespace granpipe::analysis

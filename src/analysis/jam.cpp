@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "analysis/json_record.hpp"
 #include "core/error.hpp"
 
 namespace granpipe::analysis {
@@ -42,13 +43,7 @@ JamDetection detect_jam(std::span<const std::int64_t> step, std::span<const doub
     return d;
 }
 
-void to_json(nlohmann::json& j, const JamDetection& d) {
-    j = nlohmann::json{{"jammed", d.jammed},
-                       {"jammed_fraction", d.jammed_fraction},
-                       {"flowing_until_step", d.flowing_until_step},
-                       {"jammed_from_step", d.jammed_from_step},
-                       {"step", d.step},
-                       {"resting_fraction", d.resting_fraction}};
-}
+GRANPIPE_JSON_FIELDS(JamDetection, jammed, jammed_fraction, flowing_until_step, jammed_from_step,
+                     step, resting_fraction)
 
 }  // namespace granpipe::analysis

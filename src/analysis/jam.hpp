@@ -46,5 +46,6 @@ JamDetection detect_jam(std::span<const std::int64_t> step,
                         std::span<const double> resting_fraction, const JamParams& params = {});
 
 void to_json(nlohmann::json& j, const JamDetection& d);
+void from_json(const nlohmann::json& j, JamDetection& d);
 
 }  // namespace granpipe::analysis

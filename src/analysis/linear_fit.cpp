@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "analysis/json_record.hpp"
 #include "analysis/stats.hpp"
 #include "core/error.hpp"
 
@@ -25,13 +26,6 @@ LinearFit fit_line(std::span<const double> x, std::span<const double> y) {
     return f;
 }
 
-void to_json(nlohmann::json& j, const LinearFit& f) {
-    j = nlohmann::json{{"intercept", f.intercept},
-                       {"slope", f.slope},
-                       {"intercept_error", f.intercept_error},
-                       {"slope_error", f.slope_error},
-                       {"r_squared", f.r_squared},
-                       {"n", f.n}};
-}
+GRANPIPE_JSON_FIELDS(LinearFit, intercept, slope, intercept_error, slope_error, r_squared, n)
 
 }  // namespace granpipe::analysis

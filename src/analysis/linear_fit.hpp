@@ -20,5 +20,6 @@ struct LinearFit {
 LinearFit fit_line(std::span<const double> x, std::span<const double> y);
 
 void to_json(nlohmann::json& j, const LinearFit& f);
+void from_json(const nlohmann::json& j, LinearFit& f);
 
 }  // namespace granpipe::analysis

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "analysis/json_record.hpp"
+
 namespace granpipe::analysis {
 
 LogHistogram log_histogram(std::span<const double> data, double bins_per_decade) {
@@ -42,9 +44,6 @@ LogHistogram log_histogram(std::span<const double> data, double bins_per_decade)
     return h;
 }
 
-void to_json(nlohmann::json& j, const LogHistogram& h) {
-    j = nlohmann::json{
-        {"edges", h.edges}, {"centres", h.centres}, {"counts", h.counts}, {"density", h.density}};
-}
+GRANPIPE_JSON_FIELDS(LogHistogram, edges, centres, counts, density)
 
 }  // namespace granpipe::analysis

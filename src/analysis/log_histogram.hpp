@@ -21,5 +21,6 @@ struct LogHistogram {
 LogHistogram log_histogram(std::span<const double> data, double bins_per_decade = 10.0);
 
 void to_json(nlohmann::json& j, const LogHistogram& h);
+void from_json(const nlohmann::json& j, LogHistogram& h);
 
 }  // namespace granpipe::analysis

@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "analysis/fft.hpp"
+#include "analysis/json_record.hpp"
 #include "analysis/stats.hpp"
 #include "core/error.hpp"
 
@@ -173,31 +174,48 @@ PatternVelocity pattern_velocity(const DensityField& f, const PatternVelocityPar
     return out;
 }
 
-void to_json(nlohmann::json& j, const PatternVelocity& v) {
-    const auto& u = v.pair_velocity_m_s;
-    j = nlohmann::json{{"n", u.size()}};
-    if (!u.empty()) {
-        j["mean"] = mean(u);
-        j["median"] = median(u);
-        j["min"] = *std::min_element(u.begin(), u.end());
-        j["max"] = *std::max_element(u.begin(), u.end());
-    }
-    if (u.size() >= 2) {
-        j["std"] = stddev(u);
-        j["standard_error"] = stddev(u) / std::sqrt(static_cast<double>(u.size()));
-    }
-    j["lag_samples"] = v.lag_samples;
-    j["lag_s"] = v.lag_s;
-    j["ridge"] = nlohmann::json{{"lag_s", v.ridge_lag_s},
-                                {"displacement_m", v.ridge_displacement_m},
-                                {"velocity_m_s", v.ridge_velocity_m_s},
-                                {"peak_correlation", v.ridge_peak_correlation}};
-    j["bin_width_m"] = v.bin_width_m;
+PatternVelocitySummary summarise(const PatternVelocity& v) {
+    PatternVelocitySummary s;
+    static_cast<SampleSummary&>(s) = summarise_estimates(v.pair_velocity_m_s);
+    s.lag_samples = v.lag_samples;
+    s.lag_s = v.lag_s;
+    s.ridge = {v.ridge_lag_s, v.ridge_displacement_m, v.ridge_velocity_m_s,
+               v.ridge_peak_correlation};
+    s.bin_width_m = v.bin_width_m;
+    return s;
+}
+
+GRANPIPE_JSON_FIELDS(PatternRidge, lag_s, displacement_m, velocity_m_s, peak_correlation)
+
+namespace {
+
+template <typename J, typename S, typename Field>
+void pattern_fields(J& j, S& s, Field field) {
+    field(j, "lag_samples", s.lag_samples);
+    field(j, "lag_s", s.lag_s);
+    field(j, "ridge", s.ridge);
+    field(j, "bin_width_m", s.bin_width_m);
+}
+
+}  // namespace
+
+void to_json(nlohmann::json& j, const PatternVelocitySummary& s) {
+    to_json(j, static_cast<const SampleSummary&>(s));
+    pattern_fields(j, s, json_record::Put{});
     j["method"] =
         "for every pair of density profiles lag_s apart, the shift of the peak of their "
         "normalised cross-correlation (located between bins by a parabola) over the time "
         "between them; the ridge gives the same for the pairs' mean correlation at shorter "
         "lags";
+}
+
+void from_json(const nlohmann::json& j, PatternVelocitySummary& s) {
+    from_json(j, static_cast<SampleSummary&>(s));
+    pattern_fields(j, s, json_record::Get{});
+}
+
+void to_json(nlohmann::json& j, const PatternVelocity& v) {
+    j = summarise(v);
 }
 
 }  // namespace granpipe::analysis

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "analysis/density_field.hpp"
+#include "analysis/sample_summary.hpp"
 
 namespace granpipe::analysis {
 
@@ -62,6 +63,27 @@ struct PatternVelocity {
 PatternVelocity pattern_velocity(const DensityField& field,
                                  const PatternVelocityParams& params = {});
 
+/// The ridge of a PatternVelocity, as a file keeps it.
+struct PatternRidge {
+    std::vector<double> lag_s, displacement_m, velocity_m_s, peak_correlation;
+};
+
+/// What a file keeps of a PatternVelocity: summarise_estimates of the per-pair
+/// velocities (m/s), the lag and the ridge (and, written only, the method in words).
+struct PatternVelocitySummary : SampleSummary {
+    std::size_t lag_samples = 0;
+    double lag_s = 0.0;
+    PatternRidge ridge;
+    double bin_width_m = 0.0;
+};
+
+PatternVelocitySummary summarise(const PatternVelocity& v);
+
+void to_json(nlohmann::json& j, const PatternRidge& r);
+void from_json(const nlohmann::json& j, PatternRidge& r);
+void to_json(nlohmann::json& j, const PatternVelocitySummary& s);
+void from_json(const nlohmann::json& j, PatternVelocitySummary& s);
+/// The summary's JSON.
 void to_json(nlohmann::json& j, const PatternVelocity& v);
 
 }  // namespace granpipe::analysis

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "analysis/json_record.hpp"
 #include "analysis/stats.hpp"
 #include "core/error.hpp"
 
@@ -187,39 +188,27 @@ PlugTracking track_plugs(const DensityField& field, const PlugParams& plug_param
     return track_plugs(samples, field.pipe_length_m(), field.x_com_m, params);
 }
 
-void to_json(nlohmann::json& j, const PlugTrack& t) {
-    j = nlohmann::json{{"id", t.id},
-                       {"first_time_s", t.time_s.front()},
-                       {"last_time_s", t.time_s.back()},
-                       {"n_samples", t.time_s.size()},
-                       {"lifetime_s", t.lifetime_s},
-                       {"mean_velocity_m_s", t.mean_velocity_m_s},
-                       {"censored", t.censored},
-                       {"born_by", t.born_by},
-                       {"ended_by", t.ended_by}};
+PlugTrackSummary summarise(const PlugTrack& t) {
+    return {t.id,         t.time_s.front(),    t.time_s.back(), t.time_s.size(),
+            t.lifetime_s, t.mean_velocity_m_s, t.censored,      t.born_by,
+            t.ended_by};
 }
 
-void to_json(nlohmann::json& j, const PlugEvent& e) {
-    j = nlohmann::json{{"type", e.type},
-                       {"step", e.step},
-                       {"time_s", e.time_s},
-                       {"position_m", e.position_m},
-                       {"multiplicity", e.multiplicity}};
+PlugTrackingSummary summarise(const PlugTracking& t) {
+    PlugTrackingSummary s;
+    static_cast<PlugTrackingTotals&>(s) = t;
+    s.n_tracks = t.tracks.size();
+    for (const PlugTrack& track : t.tracks) s.tracks.push_back(summarise(track));
+    s.events = t.events;
+    return s;
 }
 
-void to_json(nlohmann::json& j, const PlugTracking& t) {
-    j = nlohmann::json{{"n_tracks", t.tracks.size()},
-                       {"tracks", t.tracks},
-                       {"events", t.events},
-                       {"n_merges", t.n_merges},
-                       {"n_splits", t.n_splits},
-                       {"n_nucleations", t.n_nucleations},
-                       {"n_dissolutions", t.n_dissolutions},
-                       {"plug_velocity_m_s", t.plug_velocity_m_s},
-                       {"plug_velocity_error_m_s", t.plug_velocity_error_m_s},
-                       {"n_links", t.n_links},
-                       {"com_velocity_m_s", t.com_velocity_m_s},
-                       {"relative_velocity_m_s", t.relative_velocity_m_s}};
-}
+GRANPIPE_JSON_FIELDS(PlugEvent, type, step, time_s, position_m, multiplicity)
+GRANPIPE_JSON_FIELDS(PlugTrackingTotals, n_merges, n_splits, n_nucleations, n_dissolutions,
+                     plug_velocity_m_s, plug_velocity_error_m_s, n_links, com_velocity_m_s,
+                     relative_velocity_m_s)
+GRANPIPE_JSON_FIELDS(PlugTrackSummary, id, first_time_s, last_time_s, n_samples, lifetime_s,
+                     mean_velocity_m_s, censored, born_by, ended_by)
+GRANPIPE_JSON_FIELDS_EXTENDING(PlugTrackingSummary, PlugTrackingTotals, n_tracks, tracks, events)
 
 }  // namespace granpipe::analysis

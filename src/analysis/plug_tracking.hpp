@@ -52,9 +52,8 @@ struct PlugEvent {
     std::size_t multiplicity = 2;  ///< number of plugs merged / produced
 };
 
-struct PlugTracking {
-    std::vector<PlugTrack> tracks;
-    std::vector<PlugEvent> events;
+/// What a tracking measured, beside its tracks and events.
+struct PlugTrackingTotals {
     std::size_t n_merges = 0;  ///< sum over merge events of (multiplicity - 1)
     std::size_t n_splits = 0;  ///< sum over split events of (multiplicity - 1)
     std::size_t n_nucleations = 0;
@@ -68,6 +67,34 @@ struct PlugTracking {
     double com_velocity_m_s = std::numeric_limits<double>::quiet_NaN();
     double relative_velocity_m_s = std::numeric_limits<double>::quiet_NaN();  ///< plug - com
 };
+
+struct PlugTracking : PlugTrackingTotals {
+    std::vector<PlugTrack> tracks;
+    std::vector<PlugEvent> events;
+};
+
+/// What a file keeps of a track: its span and how it began and ended, not its samples.
+struct PlugTrackSummary {
+    std::size_t id = 0;
+    double first_time_s = 0.0;
+    double last_time_s = 0.0;
+    std::size_t n_samples = 0;
+    double lifetime_s = 0.0;
+    double mean_velocity_m_s = 0.0;
+    bool censored = false;
+    std::string born_by;
+    std::string ended_by;
+};
+
+/// What a file keeps of a tracking: the totals, the events and each track's summary.
+struct PlugTrackingSummary : PlugTrackingTotals {
+    std::size_t n_tracks = 0;
+    std::vector<PlugTrackSummary> tracks;
+    std::vector<PlugEvent> events;
+};
+
+PlugTrackSummary summarise(const PlugTrack& track);
+PlugTrackingSummary summarise(const PlugTracking& tracking);
 
 /// Tracks plugs through samples (time-ordered). `x_com_m` (optional, one value per sample,
 /// wrapped or unwrapped) gives the centre-of-mass velocity used for prediction and
@@ -87,8 +114,13 @@ PlugTracking track_plugs(const DensityField& field, const PlugParams& plug_param
 double com_velocity(std::span<const double> time_s, std::span<const double> x_com_m,
                     double pipe_length_m);
 
-void to_json(nlohmann::json& j, const PlugTrack& t);
 void to_json(nlohmann::json& j, const PlugEvent& e);
-void to_json(nlohmann::json& j, const PlugTracking& t);
+void from_json(const nlohmann::json& j, PlugEvent& e);
+void to_json(nlohmann::json& j, const PlugTrackingTotals& t);
+void from_json(const nlohmann::json& j, PlugTrackingTotals& t);
+void to_json(nlohmann::json& j, const PlugTrackSummary& t);
+void from_json(const nlohmann::json& j, PlugTrackSummary& t);
+void to_json(nlohmann::json& j, const PlugTrackingSummary& t);
+void from_json(const nlohmann::json& j, PlugTrackingSummary& t);
 
 }  // namespace granpipe::analysis

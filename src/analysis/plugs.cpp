@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "analysis/json_record.hpp"
 #include "analysis/stats.hpp"
 #include "core/error.hpp"
 
@@ -146,22 +147,10 @@ std::vector<double> plug_distances(std::span<const Plug> plugs, double pipe_leng
     return d;
 }
 
-void to_json(nlohmann::json& j, const PlugParams& p) {
-    j = nlohmann::json{
-        {"threshold", p.threshold},           {"relative_threshold", p.relative_threshold},
-        {"merge_gap_bins", p.merge_gap_bins}, {"min_bins", p.min_bins},
-        {"pipe_width_m", p.pipe_width_m},     {"grain_radius_m", p.grain_radius_m}};
-}
+GRANPIPE_JSON_FIELDS(PlugParams, threshold, relative_threshold, merge_gap_bins, min_bins,
+                     pipe_width_m, grain_radius_m)
 
-void to_json(nlohmann::json& j, const Plug& p) {
-    j = nlohmann::json{{"first_bin", p.first_bin},
-                       {"n_bins", p.n_bins},
-                       {"centre_m", p.centre_m},
-                       {"length_m", p.length_m},
-                       {"line_density_m", p.line_density_m},
-                       {"area_m2", p.area_m2},
-                       {"grains", p.grains},
-                       {"mean_phi", p.mean_phi}};
-}
+GRANPIPE_JSON_FIELDS(Plug, first_bin, n_bins, centre_m, length_m, line_density_m, area_m2, grains,
+                     mean_phi)
 
 }  // namespace granpipe::analysis

@@ -62,6 +62,8 @@ std::vector<Plug> find_plugs(std::span<const double> phi, double bin_width_m,
 std::vector<double> plug_distances(std::span<const Plug> plugs, double pipe_length_m);
 
 void to_json(nlohmann::json& j, const PlugParams& p);
+void from_json(const nlohmann::json& j, PlugParams& p);
 void to_json(nlohmann::json& j, const Plug& p);
+void from_json(const nlohmann::json& j, Plug& p);
 
 }  // namespace granpipe::analysis

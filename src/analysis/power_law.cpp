@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "analysis/json_record.hpp"
 #include "core/error.hpp"
 
 namespace granpipe::analysis {
@@ -122,14 +123,7 @@ PowerLawFit fit_power_law(std::span<const double> data, const PowerLawFitParams&
     return best;
 }
 
-void to_json(nlohmann::json& j, const PowerLawFit& f) {
-    j = nlohmann::json{{"alpha", f.alpha},
-                       {"alpha_error", f.alpha_error},
-                       {"xmin", f.xmin},
-                       {"ks_distance", f.ks_distance},
-                       {"n_tail", f.n_tail},
-                       {"n_total", f.n_total},
-                       {"log_likelihood", f.log_likelihood}};
-}
+GRANPIPE_JSON_FIELDS(PowerLawFit, alpha, alpha_error, xmin, ks_distance, n_tail, n_total,
+                     log_likelihood)
 
 }  // namespace granpipe::analysis

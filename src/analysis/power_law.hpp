@@ -54,5 +54,6 @@ double power_law_log_pdf(double x, double alpha, double xmin);
 double power_law_ks_distance(std::span<const double> sorted_tail, double alpha, double xmin);
 
 void to_json(nlohmann::json& j, const PowerLawFit& f);
+void from_json(const nlohmann::json& j, PowerLawFit& f);
 
 }  // namespace granpipe::analysis

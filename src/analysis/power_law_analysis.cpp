@@ -5,6 +5,8 @@
 #include <cmath>
 #include <vector>
 
+#include "analysis/json_record.hpp"
+
 namespace granpipe::analysis {
 
 PowerLawAnalysis analyze_power_law(std::span<const double> data,
@@ -22,7 +24,7 @@ PowerLawAnalysis analyze_power_law(std::span<const double> data,
     a.exponential = fit_exponential_tail(tail, xmin);
     a.lognormal = fit_lognormal_tail(tail, xmin);
     const double xmax = params.xmax > 0.0 ? std::max(params.xmax, tail.back()) : tail.back();
-    a.truncated = fit_truncated_power_law(tail, xmin, xmax * (1.0 + 1e-12));
+    a.truncated_power_law = fit_truncated_power_law(tail, xmin, xmax * (1.0 + 1e-12));
 
     std::vector<double> l_pl(tail.size()), l_exp(tail.size()), l_ln(tail.size());
     for (std::size_t i = 0; i < tail.size(); ++i) {
@@ -54,18 +56,8 @@ PowerLawAnalysis analyze_power_law(std::span<const double> data,
     return a;
 }
 
-void to_json(nlohmann::json& j, const PowerLawAnalysis& a) {
-    j = nlohmann::json{{"power_law", a.power_law},
-                       {"goodness_of_fit", a.goodness_of_fit},
-                       {"exponential", a.exponential},
-                       {"lognormal", a.lognormal},
-                       {"truncated_power_law", a.truncated},
-                       {"vs_exponential", a.vs_exponential},
-                       {"vs_lognormal", a.vs_lognormal},
-                       {"truncated_vs_plain", a.truncated_vs_plain},
-                       {"tail_decades", a.tail_decades},
-                       {"min_decades", a.min_decades},
-                       {"verdict", a.verdict}};
-}
+GRANPIPE_JSON_FIELDS(PowerLawAnalysis, power_law, goodness_of_fit, exponential, lognormal,
+                     truncated_power_law, vs_exponential, vs_lognormal, truncated_vs_plain,
+                     tail_decades, min_decades, verdict)
 
 }  // namespace granpipe::analysis

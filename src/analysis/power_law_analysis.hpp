@@ -36,7 +36,7 @@ struct PowerLawAnalysis {
     PowerLawGof goodness_of_fit;
     ExponentialTailFit exponential;
     LogNormalTailFit lognormal;
-    TruncatedPowerLawFit truncated;
+    TruncatedPowerLawFit truncated_power_law;
     VuongTest vs_exponential;           ///< model_a = power_law; R > 0 favours the power law
     VuongTest vs_lognormal;             ///< model_a = power_law
     TruncationTest truncated_vs_plain;  ///< nested: truncated at a free cut-off vs plain
@@ -56,5 +56,6 @@ PowerLawAnalysis analyze_power_law(std::span<const double> data,
                                    const PowerLawAnalysisParams& params = {});
 
 void to_json(nlohmann::json& j, const PowerLawAnalysis& a);
+void from_json(const nlohmann::json& j, PowerLawAnalysis& a);
 
 }  // namespace granpipe::analysis

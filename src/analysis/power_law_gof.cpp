@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "analysis/json_record.hpp"
 #include "core/error.hpp"
 #include "core/parallel_errors.hpp"
 #include "core/random.hpp"
@@ -63,13 +64,26 @@ PowerLawGof power_law_goodness_of_fit(std::span<const double> data, const PowerL
     return g;
 }
 
+namespace {
+
+template <typename J, typename G, typename Field>
+void gof_fields(J& j, G& g, Field field) {
+    field(j, "p_value", g.p_value);
+    field(j, "p_value_error", g.p_value_error);
+    field(j, "n_bootstrap", g.n_bootstrap);
+    field(j, "rejected", g.rejected);
+}
+
+}  // namespace
+
 void to_json(nlohmann::json& j, const PowerLawGof& g) {
-    j = nlohmann::json{
-        {"p_value", g.p_value},
-        {"p_value_error", g.p_value_error},
-        {"n_bootstrap", g.n_bootstrap},
-        {"rejected", g.rejected},
-        {"method", "semi-parametric bootstrap, Clauset-Shalizi-Newman 2009 sec. 4.1"}};
+    j = nlohmann::json::object();
+    gof_fields(j, g, json_record::Put{});
+    j["method"] = "semi-parametric bootstrap, Clauset-Shalizi-Newman 2009 sec. 4.1";
+}
+
+void from_json(const nlohmann::json& j, PowerLawGof& g) {
+    gof_fields(j, g, json_record::Get{});
 }
 
 }  // namespace granpipe::analysis

@@ -37,5 +37,6 @@ PowerLawGof power_law_goodness_of_fit(std::span<const double> data, const PowerL
                                       const PowerLawGofParams& params = {});
 
 void to_json(nlohmann::json& j, const PowerLawGof& g);
+void from_json(const nlohmann::json& j, PowerLawGof& g);
 
 }  // namespace granpipe::analysis

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "analysis/fft.hpp"
+#include "analysis/json_record.hpp"
 #include "core/error.hpp"
 
 namespace granpipe::analysis {
@@ -87,22 +88,37 @@ SpatialSpectrum spatial_power_spectrum(std::span<const std::vector<double>> prof
     return s;
 }
 
+namespace {
+
+template <typename J, typename S, typename Field>
+void spectrum_fields(J& j, S& s, Field field) {
+    field(j, "mode", s.mode);
+    field(j, "wavenumber_per_m", s.wavenumber_per_m);
+    field(j, "wavelength_m", s.wavelength_m);
+    field(j, "power", s.power);
+    field(j, "pipe_length_m", s.pipe_length_m);
+    field(j, "n_profiles", s.n_profiles);
+    field(j, "peak_mode", s.peak_mode);
+    field(j, "peak_wavelength_m", s.peak_wavelength_m);
+    field(j, "prominence", s.prominence);
+    field(j, "p_local", s.p_local);
+    field(j, "p_global", s.p_global);
+    field(j, "peak_at_edge", s.peak_at_edge);
+    field(j, "dominant", s.dominant);
+}
+
+}  // namespace
+
+// JSON has no infinity: the wavelength of mode 0 (the mean) is written as 0.
 void to_json(nlohmann::json& j, const SpatialSpectrum& s) {
-    std::vector<double> wl(s.wavelength_m.begin(), s.wavelength_m.end());
-    if (!wl.empty()) wl[0] = 0.0;  // JSON has no infinity; mode 0 is the mean
-    j = nlohmann::json{{"mode", s.mode},
-                       {"wavenumber_per_m", s.wavenumber_per_m},
-                       {"wavelength_m", wl},
-                       {"power", s.power},
-                       {"pipe_length_m", s.pipe_length_m},
-                       {"n_profiles", s.n_profiles},
-                       {"peak_mode", s.peak_mode},
-                       {"peak_wavelength_m", s.peak_wavelength_m},
-                       {"prominence", s.prominence},
-                       {"p_local", s.p_local},
-                       {"p_global", s.p_global},
-                       {"peak_at_edge", s.peak_at_edge},
-                       {"dominant", s.dominant}};
+    j = nlohmann::json::object();
+    spectrum_fields(j, s, json_record::Put{});
+    if (!s.wavelength_m.empty()) j["wavelength_m"][0] = 0.0;
+}
+
+void from_json(const nlohmann::json& j, SpatialSpectrum& s) {
+    spectrum_fields(j, s, json_record::Get{});
+    if (!s.wavelength_m.empty()) s.wavelength_m[0] = std::numeric_limits<double>::infinity();
 }
 
 }  // namespace granpipe::analysis

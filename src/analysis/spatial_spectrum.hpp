@@ -46,5 +46,6 @@ SpatialSpectrum spatial_power_spectrum(std::span<const std::vector<double>> prof
                                        double bin_width_m, const SpatialPeakParams& params = {});
 
 void to_json(nlohmann::json& j, const SpatialSpectrum& s);
+void from_json(const nlohmann::json& j, SpatialSpectrum& s);
 
 }  // namespace granpipe::analysis

@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "analysis/fft.hpp"
+#include "analysis/json_record.hpp"
 #include "core/error.hpp"
 
 namespace granpipe::analysis {
@@ -236,31 +237,22 @@ void to_json(nlohmann::json& j, const FourThirdsTest& t) {
     }
 }
 
-void to_json(nlohmann::json& j, const LocalSlopes& s) {
-    j = nlohmann::json{{"frequency_hz", s.frequency_hz},
-                       {"alpha", s.alpha},
-                       {"f_lo_hz", s.f_lo_hz},
-                       {"f_hi_hz", s.f_hi_hz}};
+void from_json(const nlohmann::json& j, FourThirdsTest& t) {
+    t = FourThirdsTest{};
+    json_record::get(j, "tested", t.tested);
+    if (t.tested) {
+        json_record::get(j, "z", t.z);
+        json_record::get(j, "consistent_2sigma", t.consistent_2sigma);
+    } else {
+        json_record::get(j, "reason", t.reason);
+    }
 }
 
-void to_json(nlohmann::json& j, const Psd& p) {
-    j = nlohmann::json{{"frequency_hz", p.frequency_hz},
-                       {"power", p.power},
-                       {"df_hz", p.df_hz},
-                       {"segment_length", p.segment_length},
-                       {"n_segments", p.n_segments}};
-}
+GRANPIPE_JSON_FIELDS(LocalSlopes, frequency_hz, alpha, f_lo_hz, f_hi_hz)
 
-void to_json(nlohmann::json& j, const SpectralSlope& s) {
-    j = nlohmann::json{{"alpha", s.alpha},
-                       {"alpha_error", s.alpha_error},
-                       {"f_lo_hz", s.f_lo_hz},
-                       {"f_hi_hz", s.f_hi_hz},
-                       {"decades", s.decades},
-                       {"range_ok", s.range_ok},
-                       {"n_frequencies", s.n_frequencies},
-                       {"range_method", s.range_method},
-                       {"fit", s.fit}};
-}
+GRANPIPE_JSON_FIELDS(Psd, frequency_hz, power, df_hz, segment_length, n_segments)
+
+GRANPIPE_JSON_FIELDS(SpectralSlope, alpha, alpha_error, f_lo_hz, f_hi_hz, decades, range_ok,
+                     n_frequencies, range_method, fit)
 
 }  // namespace granpipe::analysis

@@ -110,8 +110,12 @@ struct FourThirdsTest {
 FourThirdsTest compare_with_four_thirds(const SpectralSlope& s);
 
 void to_json(nlohmann::json& j, const FourThirdsTest& t);
+void from_json(const nlohmann::json& j, FourThirdsTest& t);
 void to_json(nlohmann::json& j, const LocalSlopes& s);
+void from_json(const nlohmann::json& j, LocalSlopes& s);
 void to_json(nlohmann::json& j, const Psd& p);
+void from_json(const nlohmann::json& j, Psd& p);
 void to_json(nlohmann::json& j, const SpectralSlope& s);
+void from_json(const nlohmann::json& j, SpectralSlope& s);
 
 }  // namespace granpipe::analysis

@@ -12,6 +12,7 @@
 #include <limits>
 #include <numbers>
 
+#include "analysis/json_record.hpp"
 #include "core/error.hpp"
 
 namespace granpipe::analysis {
@@ -201,25 +202,11 @@ TruncatedPowerLawFit fit_truncated_power_law(std::span<const double> tail, doubl
     return r;
 }
 
-void to_json(nlohmann::json& j, const ExponentialTailFit& f) {
-    j = nlohmann::json{{"rate", f.rate}, {"log_likelihood", f.log_likelihood}};
-}
+GRANPIPE_JSON_FIELDS(ExponentialTailFit, rate, log_likelihood)
 
-void to_json(nlohmann::json& j, const LogNormalTailFit& f) {
-    j = nlohmann::json{{"mu", f.mu},
-                       {"sigma", f.sigma},
-                       {"log_likelihood", f.log_likelihood},
-                       {"converged", f.converged}};
-}
+GRANPIPE_JSON_FIELDS(LogNormalTailFit, mu, sigma, log_likelihood, converged)
 
-void to_json(nlohmann::json& j, const TruncatedPowerLawFit& f) {
-    j = nlohmann::json{{"alpha", f.alpha},
-                       {"alpha_error", f.alpha_error},
-                       {"xmin", f.xmin},
-                       {"xmax", f.xmax},
-                       {"ks_distance", f.ks_distance},
-                       {"log_likelihood", f.log_likelihood},
-                       {"converged", f.converged}};
-}
+GRANPIPE_JSON_FIELDS(TruncatedPowerLawFit, alpha, alpha_error, xmin, xmax, ks_distance,
+                     log_likelihood, converged)
 
 }  // namespace granpipe::analysis

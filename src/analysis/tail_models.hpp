@@ -48,7 +48,10 @@ TruncatedPowerLawFit fit_truncated_power_law(std::span<const double> tail, doubl
 double truncated_power_law_log_pdf(double x, double alpha, double xmin, double xmax);
 
 void to_json(nlohmann::json& j, const ExponentialTailFit& f);
+void from_json(const nlohmann::json& j, ExponentialTailFit& f);
 void to_json(nlohmann::json& j, const LogNormalTailFit& f);
+void from_json(const nlohmann::json& j, LogNormalTailFit& f);
 void to_json(nlohmann::json& j, const TruncatedPowerLawFit& f);
+void from_json(const nlohmann::json& j, TruncatedPowerLawFit& f);
 
 }  // namespace granpipe::analysis

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <vector>
 
+#include "analysis/json_record.hpp"
 #include "core/error.hpp"
 
 namespace granpipe::analysis {
@@ -74,20 +75,8 @@ std::int64_t first_contact_step(std::span<const std::int64_t> step,
     return -1;
 }
 
-void to_json(nlohmann::json& j, const Transition& t) {
-    j = nlohmann::json{{"departed", t.departed},
-                       {"departure_step", t.departure_step},
-                       {"departure_time_s", t.departure_time_s},
-                       {"peak_step", t.peak_step},
-                       {"peak_time_s", t.peak_time_s},
-                       {"peak_e_kin", t.peak_e_kin},
-                       {"peak_ratio_to_free_fall", t.peak_ratio_to_free_fall},
-                       {"has_plateau", t.has_plateau},
-                       {"plateau_start_step", t.plateau_start_step},
-                       {"plateau_end_step", t.plateau_end_step},
-                       {"plateau_e_kin", t.plateau_e_kin},
-                       {"plateau_e_rot", t.plateau_e_rot},
-                       {"plateau_rot_over_kin", t.plateau_rot_over_kin}};
-}
+GRANPIPE_JSON_FIELDS(Transition, departed, departure_step, departure_time_s, peak_step, peak_time_s,
+                     peak_e_kin, peak_ratio_to_free_fall, has_plateau, plateau_start_step,
+                     plateau_end_step, plateau_e_kin, plateau_e_rot, plateau_rot_over_kin)
 
 }  // namespace granpipe::analysis

@@ -55,5 +55,6 @@ std::int64_t first_contact_step(std::span<const std::int64_t> step,
                                 double relative_tolerance = 1e-9);
 
 void to_json(nlohmann::json& j, const Transition& t);
+void from_json(const nlohmann::json& j, Transition& t);
 
 }  // namespace granpipe::analysis

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "analysis/json_record.hpp"
 #include "analysis/power_law.hpp"
 #include "analysis/tail_models.hpp"
 #include "core/error.hpp"
@@ -35,23 +36,36 @@ TruncationTest truncation_test(std::span<const double> tail, double xmin, double
     return t;
 }
 
+namespace {
+
+template <typename J, typename T, typename Field>
+void truncation_fields(J& j, T& t, Field field) {
+    field(j, "model_full", t.model_full);
+    field(j, "model_nested", t.model_nested);
+    field(j, "n", t.n);
+    field(j, "alpha_plain", t.alpha_plain);
+    field(j, "alpha_truncated", t.alpha_truncated);
+    field(j, "x_cut", t.x_cut);
+    field(j, "log_likelihood_ratio", t.log_likelihood_ratio);
+    field(j, "p_value", t.p_value);
+    field(j, "significance", t.significance);
+    field(j, "favoured", t.favoured);
+}
+
+}  // namespace
+
 void to_json(nlohmann::json& j, const TruncationTest& t) {
-    j = nlohmann::json{{"model_full", t.model_full},
-                       {"model_nested", t.model_nested},
-                       {"n", t.n},
-                       {"alpha_plain", t.alpha_plain},
-                       {"alpha_truncated", t.alpha_truncated},
-                       {"x_cut", t.x_cut},
-                       {"log_likelihood_ratio", t.log_likelihood_ratio},
-                       {"statistic_2r", 2.0 * t.log_likelihood_ratio},
-                       {"p_value", t.p_value},
-                       {"significance", t.significance},
-                       {"favoured", t.favoured},
-                       {"test",
-                        "likelihood ratio of nested models: power law truncated at the largest "
-                        "tail value (the cut-off's MLE) against the plain power law; "
-                        "p = exp(-R), the exact null law for a known exponent (2R ~ chi^2, 2 "
-                        "dof)"}};
+    j = nlohmann::json::object();
+    truncation_fields(j, t, json_record::Put{});
+    j["statistic_2r"] = 2.0 * t.log_likelihood_ratio;
+    j["test"] =
+        "likelihood ratio of nested models: power law truncated at the largest tail value (the "
+        "cut-off's MLE) against the plain power law; p = exp(-R), the exact null law for a known "
+        "exponent (2R ~ chi^2, 2 dof)";
+}
+
+void from_json(const nlohmann::json& j, TruncationTest& t) {
+    truncation_fields(j, t, json_record::Get{});
 }
 
 }  // namespace granpipe::analysis

@@ -47,5 +47,6 @@ TruncationTest truncation_test(std::span<const double> tail, double xmin,
                                double significance = 0.1);
 
 void to_json(nlohmann::json& j, const TruncationTest& t);
+void from_json(const nlohmann::json& j, TruncationTest& t);
 
 }  // namespace granpipe::analysis

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "analysis/json_record.hpp"
 #include "core/error.hpp"
 
 namespace granpipe::analysis {
@@ -113,23 +114,8 @@ VelocityProfile velocity_profile(std::span<const double> y_m, std::span<const do
     return p;
 }
 
-void to_json(nlohmann::json& j, const VelocityProfile& p) {
-    j = nlohmann::json{{"y_centre_m", p.y_centre_m},
-                       {"v_mean_m_s", p.v_mean_m_s},
-                       {"v_error_m_s", p.v_error_m_s},
-                       {"count", p.count},
-                       {"a", p.a},
-                       {"b", p.b},
-                       {"c", p.c},
-                       {"a_error", p.a_error},
-                       {"b_error", p.b_error},
-                       {"c_error", p.c_error},
-                       {"chi2_parabola", p.chi2_parabola},
-                       {"chi2_constant", p.chi2_constant},
-                       {"constant_m_s", p.constant_m_s},
-                       {"flatness", p.flatness},
-                       {"relative_curvature", p.relative_curvature},
-                       {"flat", p.flat}};
-}
+GRANPIPE_JSON_FIELDS(VelocityProfile, y_centre_m, v_mean_m_s, v_error_m_s, count, a, b, c, a_error,
+                     b_error, c_error, chi2_parabola, chi2_constant, constant_m_s, flatness,
+                     relative_curvature, flat)
 
 }  // namespace granpipe::analysis

@@ -42,5 +42,6 @@ VelocityProfile velocity_profile(std::span<const double> y_m, std::span<const do
                                  const VelocityProfileParams& params);
 
 void to_json(nlohmann::json& j, const VelocityProfile& p);
+void from_json(const nlohmann::json& j, VelocityProfile& p);
 
 }  // namespace granpipe::analysis

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "analysis/json_record.hpp"
 #include "core/error.hpp"
 
 namespace granpipe::analysis {
@@ -39,15 +40,7 @@ VuongTest vuong_test(std::span<const double> loglik_a, std::span<const double> l
     return t;
 }
 
-void to_json(nlohmann::json& j, const VuongTest& t) {
-    j = nlohmann::json{{"model_a", t.model_a},
-                       {"model_b", t.model_b},
-                       {"log_likelihood_ratio", t.log_likelihood_ratio},
-                       {"sigma", t.sigma},
-                       {"normalised_ratio", t.normalised_ratio},
-                       {"p_value", t.p_value},
-                       {"n", t.n},
-                       {"favoured", t.favoured}};
-}
+GRANPIPE_JSON_FIELDS(VuongTest, model_a, model_b, log_likelihood_ratio, sigma, normalised_ratio,
+                     p_value, n, favoured)
 
 }  // namespace granpipe::analysis

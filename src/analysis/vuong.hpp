@@ -27,5 +27,6 @@ VuongTest vuong_test(std::span<const double> loglik_a, std::span<const double> l
                      std::string model_a, std::string model_b, double significance = 0.1);
 
 void to_json(nlohmann::json& j, const VuongTest& t);
+void from_json(const nlohmann::json& j, VuongTest& t);
 
 }  // namespace granpipe::analysis

@@ -27,68 +27,53 @@ struct AnalyzeOptions {
     std::string format;
 };
 
-void print_headline(const nlohmann::json& j) {
-    auto avail = [&](const char* k) { return j.contains(k) && j[k].value("available", false); };
-    if (avail("flow") && j["flow"].value("jammed", false))
-        std::printf("flow: %s\n", j["flow"].value("criterion", std::string()).c_str());
-    if (avail("transition")) {
-        const auto& t = j["transition"];
+void print_headline(const AnalysisReport& j) {
+    if (const FlowSection* flow = j.flow.get(); flow && flow->jammed)
+        std::printf("flow: %s\n", flow->criterion.c_str());
+    if (const TransitionSection* t = j.transition.get()) {
         std::printf(
             "transition: departure step %lld, peak step %lld; plateau e_kin %.4g J (rel. fluct. "
             "%.3g), e_rot/e_kin %.3g\n",
-            t["departure_step"].get<long long>(), t["peak_step"].get<long long>(),
-            t["plateau_e_kin"].value("mean", 0.0),
-            t["plateau_e_kin"].value("relative_fluctuation", 0.0),
-            t["plateau_rot_over_kin"].value("mean", 0.0));
+            static_cast<long long>(t->departure_step), static_cast<long long>(t->peak_step),
+            t->plateau_e_kin.mean, t->plateau_e_kin.relative_fluctuation,
+            t->plateau_rot_over_kin.mean);
     }
-    if (avail("plugs")) {
-        const auto& p = j["plugs"];
+    if (const PlugsSection* p = j.plugs.get()) {
         std::printf(
             "plugs: %.2f per sample; tracked velocity %.4g m/s, pattern %.4g m/s, centre of mass "
-            "%.4g m/s; %d merges, %d splits\n",
-            p["count_per_sample"].value("mean", 0.0), p["velocity"].value("plug_m_s", 0.0),
-            p["velocity"]["pattern_m_s"].value("median", 0.0), p["velocity"].value("com_m_s", 0.0),
-            p["events"].value("merges", 0), p["events"].value("splits", 0));
+            "%.4g m/s; %zu merges, %zu splits\n",
+            p->count_per_sample.mean.value_or(0.0), p->velocity.plug_m_s,
+            p->velocity.pattern_m_s.median.value_or(0.0), p->velocity.com_m_s, p->events.merges,
+            p->events.splits);
     }
-    if (avail("distances")) {
-        const auto& f = j["distances"]["fit"];
-        if (f.value("available", false)) {
+    if (const DistancesSection* d = j.distances.get()) {
+        if (const analysis::PowerLawAnalysis* f = d->fit.get()) {
             std::printf(
                 "distances: n = %zu, power law alpha %.3g +- %.2g (x_min %.3g m), bootstrap p "
                 "%.3g: %s\n",
-                j["distances"].value("n", std::size_t{0}), f["power_law"].value("alpha", 0.0),
-                f["power_law"].value("alpha_error", 0.0), f["power_law"].value("xmin", 0.0),
-                f["goodness_of_fit"].value("p_value", 0.0),
-                f.value("verdict", std::string()).c_str());
+                d->n, f->power_law.alpha, f->power_law.alpha_error, f->power_law.xmin,
+                f->goodness_of_fit.p_value, f->verdict.c_str());
         } else {
-            std::printf("distances: n = %zu; fit: %s\n", j["distances"].value("n", std::size_t{0}),
-                        f.value("reason", std::string()).c_str());
+            std::printf("distances: n = %zu; fit: %s\n", d->n, d->fit.reason().c_str());
         }
     }
-    if (avail("spatial_spectrum")) {
-        const auto& s = j["spatial_spectrum"];
-        std::printf("wavelength: peak %.3g m, p_global %.3g: %s\n",
-                    s.value("peak_wavelength_m", 0.0), s.value("p_global", 1.0),
-                    s.value("dominant", false) ? "dominant" : "no dominant wavelength");
+    if (const SpatialSection* s = j.spatial_spectrum.get()) {
+        std::printf("wavelength: peak %.3g m, p_global %.3g: %s\n", s->peak_wavelength_m,
+                    s->p_global, s->dominant ? "dominant" : "no dominant wavelength");
     }
-    if (avail("time_spectrum")) {
-        const auto& s = j["time_spectrum"]["slope"];
-        if (s.value("available", false)) {
+    if (const TimeSpectrumSection* t = j.time_spectrum.get()) {
+        if (const SlopeFit* s = t->slope.get()) {
             std::printf(
                 "time spectrum: alpha %.3g +- %.2g over %.3g-%.3g Hz (%.2g decades, straight, "
                 "below the grain passage %.3g Hz)\n",
-                s.value("alpha", 0.0), s.value("alpha_error", 0.0), s.value("f_lo_hz", 0.0),
-                s.value("f_hi_hz", 0.0), s.value("decades", 0.0),
-                j["time_spectrum"].value("grain_passage_hz", 0.0));
+                s->alpha, s->alpha_error, s->f_lo_hz, s->f_hi_hz, s->decades, t->grain_passage_hz);
         } else {
-            std::printf("time spectrum: no slope: %s\n", s.value("reason", std::string()).c_str());
+            std::printf("time spectrum: no slope: %s\n", t->slope.reason().c_str());
         }
     }
-    if (avail("velocity_profile")) {
-        const auto& v = j["velocity_profile"];
+    if (const ProfileSection* v = j.velocity_profile.get()) {
         std::printf("velocity profile: relative curvature %.3g, flatness %.3g: %s\n",
-                    v.value("relative_curvature", 0.0), v.value("flatness", 0.0),
-                    v.value("flat", false) ? "flat" : "not flat");
+                    v->relative_curvature, v->flatness, v->flat ? "flat" : "not flat");
     }
 }
 
@@ -96,7 +81,7 @@ int analyze(const AnalyzeOptions& o) {
     const std::filesystem::path dir(o.directory);
     require_run_files(dir, "analyze",
                       {run_files::kConfig, run_files::kEnergies, run_files::kDensity});
-    const nlohmann::json j = write_run_analysis(dir, o.analysis);
+    const AnalysisReport j = write_run_analysis(dir, o.analysis);
     print_headline(j);
     if (!o.no_figures) {
         const std::string format =

@@ -14,8 +14,8 @@
 #include "cli/run_directory.hpp"
 #include "cli/scenario_options.hpp"
 #include "core/error.hpp"
-#include "io/atomic_file.hpp"
 #include "run/ensemble.hpp"
+#include "run/result_file.hpp"
 
 namespace granpipe::cli {
 
@@ -50,15 +50,14 @@ EnsembleRequest request_for(const EnsembleOptions& o, const ScenarioOptions& s,
     return rq;
 }
 
-void print_ensemble(const nlohmann::json& e) {
-    const auto& s = e["summary"];
+void print_ensemble(const EnsembleResult& e) {
     auto line = [&](const char* name, const char* unit) {
-        if (!s.contains(name) || !s[name].contains("standard_error")) return;
-        std::printf("  %-36s %.5g +- %.2g %s (n = %d)\n", name, s[name].value("mean", 0.0),
-                    s[name].value("standard_error", 0.0), unit, s[name].value("n", 0));
+        const auto it = e.summary.observables.find(name);
+        if (it == e.summary.observables.end() || !it->second.standard_error) return;
+        std::printf("  %-36s %.5g +- %.2g %s (n = %zu)\n", name, it->second.mean,
+                    *it->second.standard_error, unit, it->second.n);
     };
-    std::printf("granpipe ensemble: %s, %d seeds\n", e.value("scenario", std::string()).c_str(),
-                e.value("n_seeds", 0));
+    std::printf("granpipe ensemble: %s, %zu seeds\n", e.scenario.c_str(), e.n_seeds);
     line("departure_step", "steps");
     line("peak_step", "steps");
     line("plateau_e_kin_J", "J");
@@ -67,19 +66,16 @@ void print_ensemble(const nlohmann::json& e) {
     line("plug_velocity_m_s", "m/s");
     line("com_velocity_m_s", "m/s");
     line("time_spectrum_alpha", "");
-    const auto& d = e["pooled"]["distances"];
-    if (d["fit"].value("available", false)) {
-        std::printf("  pooled distances: n = %d, alpha %.3g +- %.2g, bootstrap p %.3g: %s\n",
-                    d.value("n", 0), d["fit"]["power_law"].value("alpha", 0.0),
-                    d["fit"]["power_law"].value("alpha_error", 0.0),
-                    d["fit"]["goodness_of_fit"].value("p_value", 0.0),
-                    d["fit"].value("verdict", std::string()).c_str());
+    const DistanceSet& d = e.pooled.distances;
+    if (const analysis::PowerLawAnalysis* f = d.fit.get()) {
+        std::printf("  pooled distances: n = %zu, alpha %.3g +- %.2g, bootstrap p %.3g: %s\n", d.n,
+                    f->power_law.alpha, f->power_law.alpha_error, f->goodness_of_fit.p_value,
+                    f->verdict.c_str());
     }
-    const auto& t = e["pooled"]["time_spectrum"];
-    if (t.value("available", false) && t["slope"].contains("alpha")) {
-        std::printf("  pooled time spectrum: alpha %.3g +- %.2g over %.3g-%.3g Hz\n",
-                    t["slope"].value("alpha", 0.0), t["slope"].value("alpha_error", 0.0),
-                    t["slope"].value("f_lo_hz", 0.0), t["slope"].value("f_hi_hz", 0.0));
+    const PooledSpectrum* t = e.pooled.time_spectrum.get();
+    if (const analysis::SpectralSlope* s = t ? t->slope.get() : nullptr) {
+        std::printf("  pooled time spectrum: alpha %.3g +- %.2g over %.3g-%.3g Hz\n", s->alpha,
+                    s->alpha_error, s->f_lo_hz, s->f_hi_hz);
     }
 }
 
@@ -87,7 +83,7 @@ int ensemble(const EnsembleOptions& o) {
     const Config c = resolve(o.scenario, false);
     check_ensemble_seeds(o.first_seed, o.seeds);  // before a directory is made
     const fs::path dir = create_run_directory(o.out, c.scenario.name + "-ensemble");
-    const nlohmann::json e = run_ensemble(request_for(o, o.scenario, dir));
+    const EnsembleResult e = run_ensemble(request_for(o, o.scenario, dir));
     print_ensemble(e);
     std::printf("granpipe ensemble: results in %s/ensemble.json\n", dir.c_str());
     return 0;
@@ -99,7 +95,7 @@ struct CompareOptions {
     double significance = 0.05;
 };
 
-nlohmann::json load_or_run(const CompareOptions& o, const std::string& what, const fs::path& base,
+EnsembleResult load_or_run(const CompareOptions& o, const std::string& what, const fs::path& base,
                            const char* tag) {
     if (fs::is_directory(what) || (fs::exists(what) && fs::path(what).extension() == ".json"))
         return read_ensemble(what);
@@ -125,14 +121,15 @@ int compare(const CompareOptions& o) {
     fs::path base;
     // compare.json goes where the scenarios run, or to --out; otherwise only to stdout.
     if (run_any || !o.ensemble.out.empty()) base = create_run_directory(o.ensemble.out, "compare");
-    const nlohmann::json a = load_or_run(o, o.a, base, "a");
-    const nlohmann::json b = load_or_run(o, o.b, base, "b");
-    nlohmann::json r = compare_ensembles(a, b, o.significance);
-    const bool different = r.value("different", false);
-    r["exit_status"] = different ? kCompareDifferent : 0;
-    if (!base.empty()) write_file_atomically(base / "compare.json", r.dump(2) + "\n");
-    std::printf("%s\n", r.dump(2).c_str());
-    const auto& config = r["differences"]["config"];
+    const EnsembleResult a = load_or_run(o, o.a, base, "a");
+    const EnsembleResult b = load_or_run(o, o.b, base, "b");
+    ComparisonResult r = compare_ensembles(a, b, o.significance);
+    const bool different = r.different;
+    r.exit_status = different ? kCompareDifferent : 0;
+    const nlohmann::json document = r;
+    if (!base.empty()) write_result_file(base / "compare.json", document, 2);
+    std::printf("%s\n", document.dump(2).c_str());
+    const nlohmann::json& config = r.differences.config;
     const std::string keys = config.is_null()
                                  ? std::string("scenario keys not recorded on both sides")
                                  : fmt::format("{} scenario keys differ", config.size());

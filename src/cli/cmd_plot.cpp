@@ -2,9 +2,8 @@
 // the analysis figures included: from analysis.json when it is as new as the run's data,
 // else after running the analysis (which writes analysis.json, as `granpipe analyze`).
 #include <cstdio>
-#include <fstream>
 #include <memory>
-#include <nlohmann/json.hpp>
+#include <optional>
 
 #include "cli/commands.hpp"
 #include "cli/run_directory.hpp"
@@ -21,36 +20,40 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// analysis.json, if it exists, parses and is not older than any of the run's tables.
-std::optional<nlohmann::json> current_analysis(const fs::path& dir) {
-    const fs::path file = dir / run_files::kAnalysis;
+/// Whether analysis.json exists and is not older than any of the run's tables.
+bool analysis_is_current(const fs::path& dir) {
     std::error_code ec;
-    const auto written = fs::last_write_time(file, ec);
-    if (ec) return std::nullopt;
+    const auto written = fs::last_write_time(dir / run_files::kAnalysis, ec);
+    if (ec) return false;
     for (const char* table :
          {run_files::kEnergies, run_files::kDensity, run_files::kProfile, run_files::kWindows}) {
         const auto t = fs::last_write_time(dir / table, ec);
-        if (!ec && t > written) return std::nullopt;
+        if (!ec && t > written) return false;
     }
-    std::ifstream in(file);
-    nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
-    if (j.is_discarded() || !j.is_object()) return std::nullopt;
-    return j;
+    return true;
 }
 
-/// The run's analysis, read or made; null when it cannot be made (the run's own
-/// figures are still drawn, and the reason is printed).
-nlohmann::json analysis_for(const fs::path& dir) {
-    if (auto j = current_analysis(dir)) return std::move(*j);
-    std::fprintf(stderr, "granpipe: %s/%s is missing or older than the run's data: analysing\n",
-                 dir.c_str(), run_files::kAnalysis);
+/// The run's analysis, read or made (again, when analysis.json is not one this granpipe
+/// reads, saying why); none when it cannot be made (the run's own figures are still drawn,
+/// and the reason is printed).
+std::optional<AnalysisReport> analysis_for(const fs::path& dir) {
+    if (analysis_is_current(dir)) {
+        try {
+            return read_analysis_report(dir / run_files::kAnalysis);
+        } catch (const InputError& e) {
+            std::fprintf(stderr, "granpipe: %s: analysing again\n", e.what());
+        }
+    } else {
+        std::fprintf(stderr, "granpipe: %s/%s is missing or older than the run's data: analysing\n",
+                     dir.c_str(), run_files::kAnalysis);
+    }
     try {
         return write_run_analysis(dir);
     } catch (const EnvironmentError&) {
         throw;  // the figures could not be written either
     } catch (const std::exception& e) {
         std::fprintf(stderr, "granpipe: warning: no analysis figures: %s\n", e.what());
-        return nullptr;
+        return std::nullopt;
     }
 }
 
@@ -73,9 +76,9 @@ void add_plot_command(CLI::App& app, Action& action) {
             require_run_files(opt->dir, "plot",
                               {run_files::kConfig, run_files::kEnergies, run_files::kDensity});
             if (opt->request.movie) render::require_ffmpeg();
-            const nlohmann::json analysis = analysis_for(opt->dir);
+            const std::optional<AnalysisReport> analysis = analysis_for(opt->dir);
             FigureRequest request = opt->request;
-            request.analysis = analysis.is_null() ? nullptr : &analysis;
+            request.analysis = analysis ? &*analysis : nullptr;
             for (const auto& f : make_figures(opt->dir, request)) std::printf("%s\n", f.c_str());
             return 0;
         };

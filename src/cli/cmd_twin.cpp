@@ -2,16 +2,19 @@
 // [--fit-from T --fit-to T] [scenario options]`: the sensitivity test (run/twin.hpp).
 #include <fmt/format.h>
 
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 
 #include "cli/commands.hpp"
 #include "cli/number_flags.hpp"
 #include "cli/run_directory.hpp"
 #include "cli/scenario_options.hpp"
 #include "core/error.hpp"
+#include "run/signals.hpp"
 #include "run/twin.hpp"
 
 namespace granpipe::cli {
@@ -34,37 +37,37 @@ int twin(TwinOptions& o) {
     rq.directory = create_run_directory(o.out, rq.config.scenario.name + "-twin");
     rq.figures = !o.no_figures;
     rq.analysis = !o.no_analysis;
-    nlohmann::json j;
+    std::optional<TwinResult> result;
     try {
-        j = run_twin(rq);
+        result = run_twin(rq);
     } catch (const InputError&) {
         fs::remove_all(rq.directory);  // bad input found while building: leave nothing
         throw;
     }
-    std::printf("granpipe twin: separation %.3g -> %.3g (max %.3g)\n",
-                j.value("initial_separation", 0.0), j.value("final_separation", 0.0),
-                j.value("max_separation", 0.0));
-    const auto& d = j["divergence"];
-    if (d.value("available", false)) {
+    if (!result) {
+        std::printf("granpipe twin: interrupted; no twin.json in %s/\n", rq.directory.c_str());
+        return 128 + pending_stop_signal();
+    }
+    const TwinResult& j = *result;
+    std::printf("granpipe twin: separation %.3g -> %.3g (max %.3g)\n", j.initial_separation,
+                j.final_separation, j.max_separation);
+    if (const DivergenceFit* d = j.divergence.get()) {
         std::printf(
             "granpipe twin: growth rate %.4g +- %.2g 1/s over t = %.4g..%.4g s (%.1f e-folds, "
             "%s)\n",
-            d.value("rate_per_s", 0.0), d.value("rate_error_per_s", 0.0), d.value("t_lo_s", 0.0),
-            d.value("t_hi_s", 0.0), d.value("e_folds", 0.0),
-            d.value("range_ok", false) ? "range ok" : "range NOT ok");
+            d->rate_per_s, d->rate_error_per_s, d->t_lo_s, d->t_hi_s, d->e_folds,
+            d->range_ok ? "range ok" : "range NOT ok");
     } else {
-        std::printf("granpipe twin: no growth-rate fit: %s\n",
-                    d.value("reason", std::string()).c_str());
+        std::printf("granpipe twin: no growth-rate fit: %s\n", j.divergence.reason().c_str());
     }
-    const auto& e = j["energy"];
-    if (e.contains("plateau_e_kin_z")) {
+    if (j.energy.plateau_e_kin_z) {
         std::printf("granpipe twin: plateau e_kin differs by z = %.2f standard errors\n",
-                    e.value("plateau_e_kin_z", 0.0));
+                    *j.energy.plateau_e_kin_z);
     }
-    const auto& dc = j["density_correlation"];
-    if (dc.contains("mean_last_fifth") && dc["mean_last_fifth"].is_number()) {
+    if (const DensityCorrelation* dc = j.density_correlation.get();
+        dc && std::isfinite(dc->mean_last_fifth)) {
         std::printf("granpipe twin: density-field correlation over the last fifth %.3g\n",
-                    dc["mean_last_fifth"].get<double>());
+                    dc->mean_last_fifth);
     }
     std::printf("granpipe twin: results in %s/ (twin.json, separation.csv, a/, b/, figures/)\n",
                 rq.directory.c_str());

@@ -4,10 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <exception>
 #include <limits>
 #include <numbers>
-#include <optional>
 
 #include "analysis/autocorrelation.hpp"
 #include "analysis/jam.hpp"
@@ -22,8 +20,8 @@
 #include "analysis/transition.hpp"
 #include "analysis/velocity_profile.hpp"
 #include "core/error.hpp"
-#include "io/atomic_file.hpp"
 #include "run/analysis_inputs.hpp"
+#include "run/result_file.hpp"
 #include "run/run_data.hpp"
 #include "run/run_files.hpp"
 #include "run/samplers.hpp"
@@ -32,41 +30,12 @@ namespace granpipe {
 
 namespace fs = std::filesystem;
 namespace ga = granpipe::analysis;
-using nlohmann::json;
 
 namespace {
 
-/// Runs one section; a section that lacks data reports why instead of failing the rest.
-template <typename Fn>
-json section(Fn&& fn) {
-    try {
-        json j = fn();
-        if (!j.contains("available")) j["available"] = true;
-        return j;
-    } catch (const std::exception& e) {
-        return unavailable(e.what());
-    }
-}
-
-json summary_of(std::span<const double> x) {
-    if (x.empty()) return json{{"n", 0}};
-    return json{{"n", x.size()},
-                {"mean", ga::mean(x)},
-                {"std", x.size() > 1 ? ga::stddev(x) : 0.0},
-                {"median", ga::median(x)},
-                {"min", *std::min_element(x.begin(), x.end())},
-                {"max", *std::max_element(x.begin(), x.end())}};
-}
-
-/// The steps whose samples describe the plug regime: from the kinetic-energy peak (or the
-/// later half of the record) to the last state seen flowing (all of the record unless the
-/// run jammed; -1 if it never flowed).
-struct Regime {
-    std::int64_t start_step = 0;
-    std::int64_t end_step = std::numeric_limits<std::int64_t>::max();
-    std::string criterion;
-};
-
+/// Whether `step` is one of the plug regime's: from the kinetic-energy peak (or the later
+/// half of the record) to the last state seen flowing (all of the record unless the run
+/// jammed; end_step -1 if it never flowed).
 bool in_regime(std::int64_t step, const Regime& r) {
     return step >= r.start_step && step <= r.end_step;
 }
@@ -87,28 +56,29 @@ EnergySeries energies_until(const EnergySeries& e, std::int64_t end_step) {
 
 /// Whether the run jammed, from the grains at rest in its snapshots and final state; a
 /// jammed run's regime ends at the last state seen flowing.
-json flow_section(const RestingStates& resting, double rest_speed_m_s, Regime& regime) {
+Section<FlowSection> flow_section(const RestingStates& resting, double rest_speed_m_s,
+                                  Regime& regime) {
     if (resting.step.empty())
-        return unavailable("no snapshots and no final.csv: grains at rest cannot be counted");
-    const ga::JamDetection jam = ga::detect_jam(resting.step, resting.fraction);
-    json j = jam;
-    j["available"] = true;
-    j["rest_speed_m_s"] = rest_speed_m_s;
+        return Section<FlowSection>::unavailable(
+            "no snapshots and no final.csv: grains at rest cannot be counted");
+    auto j = extended<FlowSection>(ga::detect_jam(resting.step, resting.fraction));
+    const ga::JamDetection& jam = j;
+    j.rest_speed_m_s = rest_speed_m_s;
     if (jam.jammed) {
         regime.end_step = jam.flowing_until_step;
-        j["criterion"] = jam.flowing_until_step >= 0
-                             ? fmt::format(
-                                   "jammed: from step {} on, at least {:.0f} % of the grains move "
-                                   "slower than {:.3g} m/s; flow statistics use the samples up to "
-                                   "step {}, the last state seen flowing",
-                                   jam.jammed_from_step, 100.0 * jam.jammed_fraction,
-                                   rest_speed_m_s, jam.flowing_until_step)
-                             : fmt::format(
-                                   "jammed: in every state at least {:.0f} % of the grains move "
-                                   "slower than {:.3g} m/s; no flow to measure",
-                                   100.0 * jam.jammed_fraction, rest_speed_m_s);
+        j.criterion = jam.flowing_until_step >= 0
+                          ? fmt::format(
+                                "jammed: from step {} on, at least {:.0f} % of the grains move "
+                                "slower than {:.3g} m/s; flow statistics use the samples up to "
+                                "step {}, the last state seen flowing",
+                                jam.jammed_from_step, 100.0 * jam.jammed_fraction, rest_speed_m_s,
+                                jam.flowing_until_step)
+                          : fmt::format(
+                                "jammed: in every state at least {:.0f} % of the grains move "
+                                "slower than {:.3g} m/s; no flow to measure",
+                                100.0 * jam.jammed_fraction, rest_speed_m_s);
     } else {
-        j["criterion"] = fmt::format(
+        j.criterion = fmt::format(
             "flowing: in the last state fewer than {:.0f} % of the grains move slower than "
             "{:.3g} m/s",
             100.0 * jam.jammed_fraction, rest_speed_m_s);
@@ -118,18 +88,18 @@ json flow_section(const RestingStates& resting, double rest_speed_m_s, Regime& r
 
 // ---- 1. transition ----------------------------------------------------------------
 
-json transition_section(const RunData& run, const EnergySeries& e, Regime& regime) {
+TransitionSection transition_section(const RunData& run, const EnergySeries& e, Regime& regime) {
     ga::TransitionParams p;
     p.total_mass_kg = run.total_grain_mass_kg;
     p.gravity_m_s2 = run.config.integration.gravity_m_s2;
     const ga::Transition t = ga::detect_transition(e.step, e.time_s, e.e_kin, e.e_rot, p);
-    json j = t;
-    j["criterion"] = fmt::format(
+    auto j = extended<TransitionSection>(t);
+    j.criterion = fmt::format(
         "departure: first sample with e_kin < (1 - {}) * 1/2 M (g t)^2 for {} consecutive samples; "
         "peak: maximum of e_kin; plateau: t >= t_peak + {} (t_end - t_peak)",
         p.tolerance, p.min_consecutive, p.settle_fraction);
-    j["total_grain_mass_kg"] = p.total_mass_kg;
-    j["first_contact_step"] = ga::first_contact_step(e.step, e.e_transverse);
+    j.total_grain_mass_kg = p.total_mass_kg;
+    j.first_contact_step = ga::first_contact_step(e.step, e.e_transverse);
     if (t.departed) {
         regime.start_step = t.peak_step;
         regime.criterion = "density samples at or after the kinetic-energy peak";
@@ -139,14 +109,14 @@ json transition_section(const RunData& run, const EnergySeries& e, Regime& regim
 
 // ---- decorrelation of the density field -------------------------------------------
 
-struct Decorrelation {
+struct DensityDecorrelation {
     std::size_t lag_samples = 1;
     bool reached = false;
     std::vector<double> rho;  ///< bin-averaged autocorrelation of phi
 };
 
-Decorrelation density_decorrelation(const ga::DensityField& f, double level) {
-    Decorrelation d;
+DensityDecorrelation density_decorrelation(const ga::DensityField& f, double level) {
+    DensityDecorrelation d;
     const std::size_t n = f.n_samples(), nb = f.n_bins();
     if (n < 4) return d;
     d.rho.assign(n / 2, 0.0);
@@ -195,8 +165,8 @@ ga::PlugParams plug_params(const RunData& run, double bin_width_m, const Analysi
     return plug_params(run, bin_width_m, o, o.dense_fraction);
 }
 
-json plugs_section(const RunData& run, const DensitySeries& all, const ga::DensityField& f,
-                   const AnalysisOptions& o) {
+PlugsSection plugs_section(const RunData& run, const DensitySeries& all, const ga::DensityField& f,
+                           const AnalysisOptions& o) {
     if (f.n_samples() < 2) throw InputError("fewer than 2 density samples in the plug regime");
     const ga::PlugParams pp = plug_params(run, f.bin_width_m, o);
     std::vector<double> counts, lengths, grains, phis;
@@ -210,36 +180,31 @@ json plugs_section(const RunData& run, const DensitySeries& all, const ga::Densi
         }
     }
     const ga::PlugTracking tr = ga::track_plugs(f, pp);
-    json j;
-    j["criterion"] = pp;
+    PlugsSection j;
     const double phi_max = dense_packing_phi(run);
-    j["criterion"]["dense_packing_phi"] = phi_max;
-    j["criterion"]["text"] = fmt::format(
-        "a bin of width {:.4g} m is dense if phi >= {:.4g} ({}); runs of dense bins with gaps of "
-        "at most {} bin merged; plugs shorter than {} bins ({} grain diameters) dropped",
-        f.bin_width_m, pp.threshold,
-        o.plug_threshold > 0.0 ? std::string("given")
-                               : fmt::format("{} x the dense packing {:.4g} of touching lanes",
-                                             o.dense_fraction, phi_max),
-        pp.merge_gap_bins, pp.min_bins, o.min_plug_diameters);
+    j.criterion = {pp, phi_max,
+                   fmt::format("a bin of width {:.4g} m is dense if phi >= {:.4g} ({}); runs of "
+                               "dense bins with gaps of at most {} bin merged; plugs shorter "
+                               "than {} bins ({} grain diameters) dropped",
+                               f.bin_width_m, pp.threshold,
+                               o.plug_threshold > 0.0
+                                   ? std::string("given")
+                                   : fmt::format("{} x the dense packing {:.4g} of touching lanes",
+                                                 o.dense_fraction, phi_max),
+                               pp.merge_gap_bins, pp.min_bins, o.min_plug_diameters)};
     // The first sample (the homogeneous initial state of a fresh run) is no plug regime:
     // the criterion must find nothing there.
-    j["first_sample"] = json{{"step", all.step.front()},
-                             {"plugs", ga::find_plugs(all.phi.front(), all.bin_width_m, pp).size()},
-                             {"mean_phi", ga::mean(all.phi.front())}};
-    j["samples"] = f.n_samples();
-    j["count_per_sample"] = summary_of(counts);
-    j["length_m"] = summary_of(lengths);
-    j["grains"] = summary_of(grains);
-    j["mean_phi"] = summary_of(phis);
+    j.first_sample = {all.step.front(), ga::find_plugs(all.phi.front(), all.bin_width_m, pp).size(),
+                      ga::mean(all.phi.front())};
+    j.samples = f.n_samples();
+    j.count_per_sample = ga::summarise_sample(counts);
+    j.length_m = ga::summarise_sample(lengths);
+    j.grains = ga::summarise_sample(grains);
+    j.mean_phi = ga::summarise_sample(phis);
     // The plugs of the last sample, with the velocity of the track each belongs to.
-    const auto last = ga::find_plugs(f.phi.back(), f.bin_width_m, pp);
-    json listed = json::array();
-    for (const auto& p : last) {
-        json q{{"centre_m", p.centre_m},
-               {"length_m", p.length_m},
-               {"grains", p.grains},
-               {"mean_phi", p.mean_phi}};
+    j.last_sample.step = f.step.back();
+    for (const auto& p : ga::find_plugs(f.phi.back(), f.bin_width_m, pp)) {
+        LastSamplePlug q{p.centre_m, p.length_m, p.grains, p.mean_phi, {}, {}};
         double best = std::numeric_limits<double>::infinity();
         for (const auto& t : tr.tracks) {
             if (t.time_s.back() != f.time_s.back()) continue;
@@ -247,13 +212,12 @@ json plugs_section(const RunData& run, const DensitySeries& all, const ga::Densi
                 std::fabs(ga::minimal_image(t.position_m.back() - p.centre_m, f.pipe_length_m()));
             if (d < best) {
                 best = d;
-                q["velocity_m_s"] = t.mean_velocity_m_s;
-                q["track_id"] = t.id;
+                q.velocity_m_s = t.mean_velocity_m_s;
+                q.track_id = t.id;
             }
         }
-        listed.push_back(q);
+        j.last_sample.plugs.push_back(q);
     }
-    j["last_sample"] = json{{"step", f.step.back()}, {"plugs", listed}};
     std::vector<double> life_all, life_done, track_v;
     for (const auto& t : tr.tracks) {
         if (t.time_s.size() < 2) continue;
@@ -261,21 +225,15 @@ json plugs_section(const RunData& run, const DensitySeries& all, const ga::Densi
         if (!t.censored) life_done.push_back(t.lifetime_s);
         if (std::isfinite(t.mean_velocity_m_s)) track_v.push_back(t.mean_velocity_m_s);
     }
-    json tj = tr;
-    tj["lifetime_s_all"] = summary_of(life_all);
-    tj["lifetime_s_uncensored"] = summary_of(life_done);
-    tj["track_velocity_m_s"] = summary_of(track_v);
-    j["tracking"] = tj;
-    j["velocity"] = json{{"plug_m_s", tr.plug_velocity_m_s},
-                         {"plug_error_m_s", tr.plug_velocity_error_m_s},
-                         {"com_m_s", tr.com_velocity_m_s},
-                         {"relative_m_s", tr.relative_velocity_m_s},
-                         {"plug_over_com", tr.plug_velocity_m_s / tr.com_velocity_m_s},
-                         {"pattern_m_s", ga::pattern_velocity(f)}};
-    j["events"] = json{{"merges", tr.n_merges},
-                       {"splits", tr.n_splits},
-                       {"nucleations", tr.n_nucleations},
-                       {"dissolutions", tr.n_dissolutions}};
+    j.tracking = {ga::summarise(tr), ga::summarise_sample(life_all),
+                  ga::summarise_sample(life_done), ga::summarise_sample(track_v)};
+    j.velocity = {tr.plug_velocity_m_s,
+                  tr.plug_velocity_error_m_s,
+                  tr.com_velocity_m_s,
+                  tr.relative_velocity_m_s,
+                  tr.plug_velocity_m_s / tr.com_velocity_m_s,
+                  ga::summarise(ga::pattern_velocity(f))};
+    j.events = {tr.n_merges, tr.n_splits, tr.n_nucleations, tr.n_dissolutions};
     return j;
 }
 
@@ -304,9 +262,9 @@ Distances decorrelated_distances(const ga::DensityField& f, std::size_t stride,
 }
 
 /// The CSN assessment of the distances (claim 6), or why it cannot be made.
-json distance_fit(const std::vector<double>& d, double pipe_length_m, const AnalysisOptions& o,
-                  std::size_t n_bootstrap) {
-    return section([&] {
+Section<ga::PowerLawAnalysis> distance_fit(const std::vector<double>& d, double pipe_length_m,
+                                           const AnalysisOptions& o, std::size_t n_bootstrap) {
+    return computed_section([&] {
         ga::PowerLawAnalysisParams p;
         p.fit.min_tail = o.min_tail;
         p.gof.n_bootstrap = n_bootstrap;
@@ -318,81 +276,75 @@ json distance_fit(const std::vector<double>& d, double pipe_length_m, const Anal
                             "(pool seeds: granpipe ensemble)",
                             d.size(), o.min_tail));
         }
-        return json(ga::analyze_power_law(d, p));
+        return ga::analyze_power_law(d, p);
     });
 }
 
+/// The verdict of a distance fit, as a row of the threshold scan shows it.
+Section<ScanFit> scan_fit(const Section<ga::PowerLawAnalysis>& fit) {
+    if (!fit.available()) return Section<ScanFit>::unavailable(fit.reason());
+    return ScanFit{fit->verdict,
+                   fit->power_law.alpha,
+                   fit->power_law.xmin,
+                   fit->power_law.n_tail,
+                   fit->tail_decades,
+                   fit->goodness_of_fit.p_value,
+                   fit->vs_exponential.favoured,
+                   fit->vs_lognormal.favoured};
+}
+
 /// Claim 6 under other plug criteria: does the verdict depend on the threshold?
-json threshold_scan(const RunData& run, const ga::DensityField& f, std::size_t stride,
-                    const AnalysisOptions& o) {
-    json scan = json::array();
-    const std::size_t scan_bootstrap = std::min(o.scan_bootstrap, o.n_bootstrap);
+ThresholdScan threshold_scan(const RunData& run, const ga::DensityField& f, std::size_t stride,
+                             const AnalysisOptions& o) {
+    ThresholdScan scan;
+    scan.bootstrap = std::min(o.scan_bootstrap, o.n_bootstrap);
     for (double fraction : o.scan_dense_fractions) {
         AnalysisOptions derived = o;
         derived.plug_threshold = 0.0;
         const ga::PlugParams pp = plug_params(run, f.bin_width_m, derived, fraction);
         const Distances d = decorrelated_distances(f, stride, pp);
-        json row{{"dense_fraction", fraction},
-                 {"threshold", pp.threshold},
-                 {"plugs_per_sample", d.plugs_per_sample},
-                 {"n", d.values_m.size()}};
-        const json fit = distance_fit(d.values_m, f.pipe_length_m(), o, scan_bootstrap);
-        row["available"] = fit.value("available", false);
-        if (row["available"].get<bool>()) {
-            row["verdict"] = fit["verdict"];
-            row["alpha"] = fit["power_law"]["alpha"];
-            row["xmin_m"] = fit["power_law"]["xmin"];
-            row["n_tail"] = fit["power_law"]["n_tail"];
-            row["tail_decades"] = fit["tail_decades"];
-            row["bootstrap_p"] = fit["goodness_of_fit"]["p_value"];
-            row["vs_exponential"] = fit["vs_exponential"]["favoured"];
-            row["vs_lognormal"] = fit["vs_lognormal"]["favoured"];
-        } else {
-            row["reason"] = fit["reason"];
-        }
-        scan.push_back(row);
+        scan.rows.push_back(
+            {fraction, pp.threshold, d.plugs_per_sample, d.values_m.size(),
+             scan_fit(distance_fit(d.values_m, f.pipe_length_m(), o, scan.bootstrap))});
     }
-    return json{{"bootstrap", scan_bootstrap}, {"rows", scan}};
+    return scan;
 }
 
-json distances_section(const RunData& run, const ga::DensityField& f, const Decorrelation& dec,
-                       const AnalysisOptions& o) {
+DistancesSection distances_section(const RunData& run, const ga::DensityField& f,
+                                   const DensityDecorrelation& dec, const AnalysisOptions& o) {
     if (f.n_samples() < 2) throw InputError("fewer than 2 density samples in the plug regime");
     const ga::PlugParams pp = plug_params(run, f.bin_width_m, o);
     const std::size_t stride = std::max<std::size_t>(1, dec.lag_samples);
     const Distances dist = decorrelated_distances(f, stride, pp);
     const std::vector<double>& d = dist.values_m;
     const std::int64_t dstep = f.n_samples() >= 2 ? f.step[1] - f.step[0] : 0;
-    json j;
-    j["decorrelation"] = json{
-        {"method",
-         fmt::format("first lag where the bin-averaged autocorrelation of phi drops below {:.4g}",
-                     o.decorrelation_level)},
-        {"lag_samples", stride},
-        {"lag_steps", static_cast<std::int64_t>(stride) * dstep},
-        {"reached", dec.reached}};
-    j["samples_used"] = dist.samples_used;
-    j["threshold"] = pp.threshold;
-    j["n"] = d.size();
-    j["pipe_length_m"] = f.pipe_length_m();
-    j["summary_m"] = summary_of(d);
-    if (o.keep_distance_values) j["values_m"] = d;
-    if (d.size() >= 2) j["log_histogram"] = ga::log_histogram(d);
-    j["fit"] = distance_fit(d, f.pipe_length_m(), o, o.n_bootstrap);
-    j["threshold_scan"] = threshold_scan(run, f, stride, o);
+    DistancesSection j;
+    j.decorrelation = {
+        fmt::format("first lag where the bin-averaged autocorrelation of phi drops below {:.4g}",
+                    o.decorrelation_level),
+        stride, static_cast<std::int64_t>(stride) * dstep, dec.reached};
+    j.samples_used = dist.samples_used;
+    j.threshold = pp.threshold;
+    j.n = d.size();
+    j.pipe_length_m = f.pipe_length_m();
+    j.summary_m = ga::summarise_sample(d);
+    if (o.keep_distance_values) j.values_m = d;
+    if (d.size() >= 2) j.log_histogram = ga::log_histogram(d);
+    j.fit = distance_fit(d, f.pipe_length_m(), o, o.n_bootstrap);
+    j.threshold_scan = threshold_scan(run, f, stride, o);
     return j;
 }
 
 // ---- 4. spatial spectrum -----------------------------------------------------------
 
-json spatial_section(const ga::DensityField& f, const Decorrelation& dec) {
+SpatialSection spatial_section(const ga::DensityField& f, const DensityDecorrelation& dec) {
     ga::SpatialPeakParams p;
     const double m = static_cast<double>(f.n_samples()) /
                      static_cast<double>(std::max<std::size_t>(1, dec.lag_samples));
     p.effective_samples = std::max(1.0, m);
-    json j = ga::spatial_power_spectrum(f.phi, f.bin_width_m, p);
-    j["effective_samples"] = p.effective_samples;
-    j["test"] = fmt::format(
+    auto j = extended<SpatialSection>(ga::spatial_power_spectrum(f.phi, f.bin_width_m, p));
+    j.effective_samples = p.effective_samples;
+    j.test = fmt::format(
         "largest ordinate m* against the mean of {} neighbours each side; F(2M, 2 n_nb M) with M = "
         "{:.1f} "
         "decorrelated profiles; global p = 1-(1-p_local)^K over the K candidate modes; dominant if "
@@ -403,8 +355,9 @@ json spatial_section(const ga::DensityField& f, const Decorrelation& dec) {
 
 // ---- 5. spectrum in time -----------------------------------------------------------
 
-json time_spectrum_section(const RunData& run, const WindowSeries& w, const Regime& regime,
-                           double com_velocity_m_s, const AnalysisOptions& o) {
+TimeSpectrumSection time_spectrum_section(const RunData& run, const WindowSeries& w,
+                                          const Regime& regime, double com_velocity_m_s,
+                                          const AnalysisOptions& o) {
     std::vector<std::vector<double>> counts(w.count.size());
     std::vector<double> t;
     for (std::size_t i = 0; i < w.step.size(); ++i) {
@@ -427,45 +380,42 @@ json time_spectrum_section(const RunData& run, const WindowSeries& w, const Regi
         }
     }
     for (double& v : avg.power) v /= static_cast<double>(counts.size());
-    json j;
-    j["window_length_m"] = w.window_length_m;
-    j["windows"] = counts.size();
-    j["samples"] = t.size();
-    j["dt_s"] = dt;
-    j["first_step"] = regime.start_step;
-    j["psd"] = avg;
+    TimeSpectrumSection j;
+    j.window_length_m = w.window_length_m;
+    j.windows = counts.size();
+    j.samples = t.size();
+    j.dt_s = dt;
+    j.first_step = regime.start_step;
+    j.psd = avg;
     const ga::SlopeRangeParams lp;
-    j["local_slope"] =
-        ga::local_slopes(avg, avg.frequency_hz.at(1 + lp.skip_low_bins), avg.frequency_hz.back(),
-                         lp.bins_per_decade, lp.window_bins);
+    j.local_slope = ga::local_slopes(avg, avg.frequency_hz.at(1 + lp.skip_low_bins),
+                                     avg.frequency_hz.back(), lp.bins_per_decade, lp.window_bins);
     // Grains of diameter 2<r> passing the window at the flow velocity put a bump into the
     // spectrum around v / 2<r> (60 Hz in the default run), starting near half of it.
     const double passage_hz =
         std::fabs(com_velocity_m_s) / (2.0 * grain_radius_moments(run).mean_m);
-    j["com_velocity_m_s"] = com_velocity_m_s;
-    j["grain_passage_hz"] = passage_hz;
+    j.com_velocity_m_s = com_velocity_m_s;
+    j.grain_passage_hz = passage_hz;
     ga::StraightRangeParams sp;
     sp.f_top_hz = passage_hz / o.passage_margin;
-    j["f_top_hz"] = sp.f_top_hz;
-    std::optional<ga::SpectralSlope> slope;
-    j["slope"] = section([&] {
+    j.f_top_hz = sp.f_top_hz;
+    j.slope = computed_section([&] {
         if (!std::isfinite(passage_hz) || !(passage_hz > 0.0))
             throw InputError("no flow velocity, no grain passage frequency to fit below");
-        slope = ga::fit_spectral_slope_straight(avg, sp);
-        json s = *slope;
-        s["criterion"] = fmt::format(
+        auto s = extended<SlopeFit>(ga::fit_spectral_slope_straight(avg, sp));
+        s.criterion = fmt::format(
             "straight part below f_top = grain passage / {} (v / 2<r> = {:.3g} Hz): grown down "
             "from f_top while each half-decade window's local alpha stays within {} of the fit",
             o.passage_margin, passage_hz, sp.tolerance);
         return s;
     });
-    if (slope) j["vs_four_thirds"] = ga::compare_with_four_thirds(*slope);
+    if (j.slope.available()) j.vs_four_thirds = ga::compare_with_four_thirds(*j.slope);
     return j;
 }
 
 // ---- 6. velocity profile -----------------------------------------------------------
 
-json profile_section(const ProfileSeries& p, const Regime& regime) {
+ProfileSection profile_section(const ProfileSeries& p, const Regime& regime) {
     const std::size_t nb = p.vx_m_s.empty() ? 0 : p.vx_m_s.front().size();
     const double h = (p.y_hi_m - p.y_lo_m) / static_cast<double>(std::max<std::size_t>(nb, 1));
     std::vector<double> y, v;
@@ -483,21 +433,14 @@ json profile_section(const ProfileSeries& p, const Regime& regime) {
     vp.y_min_m = p.y_lo_m;
     vp.y_max_m = p.y_hi_m;
     vp.n_bins = nb;
-    json j = ga::velocity_profile(y, v, vp);
-    j["samples"] = samples;
-    j["first_step"] = regime.start_step;
-    j["method"] =
-        "per-sample bin means of profile.csv pooled; error bars from their scatter over samples";
-    return j;
+    return {ga::velocity_profile(y, v, vp), samples, regime.start_step,
+            "per-sample bin means of profile.csv pooled; error bars from their scatter over "
+            "samples"};
 }
 
 }  // namespace
 
-json unavailable(const std::string& reason) {
-    return json{{"available", false}, {"reason", reason}};
-}
-
-json analyze_run_directory(const fs::path& dir, const AnalysisOptions& o) {
+AnalysisReport analyze_run_directory(const fs::path& dir, const AnalysisOptions& o) {
     const RunData run = open_run(dir);
     const Config& c = run.config;
     // Every input is read first: a file that is unreadable or malformed is an input error
@@ -511,78 +454,75 @@ json analyze_run_directory(const fs::path& dir, const AnalysisOptions& o) {
         ga::rest_speed_m_s(c.integration.gravity_m_s2, grain_radius_moments(run).mean_m);
     const RestingStates resting = read_resting_fractions(run, final_step, rest_speed);
 
-    json out;
-    out["granpipe_version"] = GRANPIPE_VERSION;
-    out["run"] =
-        json{{"directory", dir.string()},
-             {"scenario", c.scenario.name},
-             {"seed", c.scenario.seed},
-             {"steps", final_step},
-             {"dt_s", c.integration.dt_s},
-             {"grains", c.grains.count},
-             {"grain_radius_m", c.grains.radius_m},
-             {"radius_distribution",
-              c.grains.distribution == RadiusDistribution::Gaussian ? "gaussian" : "monodisperse"},
-             {"pipe_length_m", c.pipe.length_m},
-             {"pipe_width_m", c.pipe.width_m},
-             {"free_width_m", free_width_m(c)},
-             {"total_grain_mass_kg", run.total_grain_mass_kg}};
-    out["options"] =
-        json{{"plug_threshold", o.plug_threshold > 0.0 ? o.plug_threshold
-                                                       : o.dense_fraction * dense_packing_phi(run)},
-             {"dense_packing_phi", dense_packing_phi(run)},
-             {"plug_threshold_given", o.plug_threshold > 0.0},
-             {"dense_fraction", o.dense_fraction},
-             {"min_plug_diameters", o.min_plug_diameters},
-             {"scan_dense_fractions", o.scan_dense_fractions},
-             {"scan_bootstrap", o.scan_bootstrap},
-             {"n_bootstrap", o.n_bootstrap},
-             {"bootstrap_seed", o.bootstrap_seed},
-             {"min_tail", o.min_tail},
-             {"decorrelation_level", o.decorrelation_level}};
+    AnalysisReport out;
+    out.granpipe_version = GRANPIPE_VERSION;
+    out.run = {dir.string(),
+               c.scenario.name,
+               c.scenario.seed,
+               final_step,
+               c.integration.dt_s,
+               c.grains.count,
+               c.grains.radius_m,
+               c.grains.distribution == RadiusDistribution::Gaussian ? "gaussian" : "monodisperse",
+               c.pipe.length_m,
+               c.pipe.width_m,
+               free_width_m(c),
+               run.total_grain_mass_kg};
+    out.options = {
+        o.plug_threshold > 0.0 ? o.plug_threshold : o.dense_fraction * dense_packing_phi(run),
+        dense_packing_phi(run),
+        o.plug_threshold > 0.0,
+        o.dense_fraction,
+        o.min_plug_diameters,
+        o.scan_dense_fractions,
+        o.scan_bootstrap,
+        o.n_bootstrap,
+        o.bootstrap_seed,
+        o.min_tail,
+        o.decorrelation_level};
 
     Regime regime;
-    out["flow"] = flow_section(resting, rest_speed, regime);
+    out.flow = flow_section(resting, rest_speed, regime);
     const EnergySeries flowing = energies_until(e, regime.end_step);
     regime.start_step = flowing.step.empty() ? 0 : flowing.step.back() / 2;
     regime.criterion = "no transition detected: the later half of the run";
-    out["transition"] = section([&] { return transition_section(run, flowing, regime); });
+    out.transition = computed_section([&] { return transition_section(run, flowing, regime); });
     if (regime.end_step < final_step)
         regime.criterion += fmt::format(", up to step {} (the run jammed)", regime.end_step);
-    out["regime"] = json{{"start_step", regime.start_step},
-                         {"end_step", std::min(regime.end_step, final_step)},
-                         {"criterion", regime.criterion}};
+    out.regime = {regime.start_step, std::min(regime.end_step, final_step), regime.criterion};
 
     const ga::DensityField f = density_field_from(d, regime.start_step, regime.end_step);
-    const std::string no_flow =
-        regime.end_step < 0 ? out["flow"]["criterion"].get<std::string>() : std::string();
+    const std::string no_flow = regime.end_step < 0 ? out.flow->criterion : std::string();
     auto flow_statistic = [&](auto&& fn) {
-        return no_flow.empty() ? section(fn) : unavailable(no_flow);
+        using Part = std::decay_t<decltype(fn())>;
+        return no_flow.empty() ? computed_section(fn) : Section<Part>::unavailable(no_flow);
     };
     if (f.n_samples() >= 2 || !no_flow.empty()) {
-        const Decorrelation dec = density_decorrelation(f, o.decorrelation_level);
-        out["plugs"] = flow_statistic([&] { return plugs_section(run, d, f, o); });
-        out["distances"] = flow_statistic([&] { return distances_section(run, f, dec, o); });
-        out["spatial_spectrum"] = flow_statistic([&] { return spatial_section(f, dec); });
+        const DensityDecorrelation dec = density_decorrelation(f, o.decorrelation_level);
+        out.plugs = flow_statistic([&] { return plugs_section(run, d, f, o); });
+        out.distances = flow_statistic([&] { return distances_section(run, f, dec, o); });
+        out.spatial_spectrum = flow_statistic([&] { return spatial_section(f, dec); });
     } else {
         const std::string why =
             fmt::format("{} density samples in the regime (steps {}-{})", f.n_samples(),
                         regime.start_step, std::min(regime.end_step, final_step));
-        for (const char* k : {"plugs", "distances", "spatial_spectrum"}) out[k] = unavailable(why);
+        out.plugs = Section<PlugsSection>::unavailable(why);
+        out.distances = Section<DistancesSection>::unavailable(why);
+        out.spatial_spectrum = Section<SpatialSection>::unavailable(why);
     }
     const double com_velocity = f.n_samples() >= 2
                                     ? ga::com_velocity(f.time_s, f.x_com_m, f.pipe_length_m())
                                     : std::numeric_limits<double>::quiet_NaN();
-    out["time_spectrum"] = flow_statistic(
+    out.time_spectrum = flow_statistic(
         [&] { return time_spectrum_section(run, windows, regime, com_velocity, o); });
-    out["velocity_profile"] = flow_statistic([&] { return profile_section(profile, regime); });
+    out.velocity_profile = flow_statistic([&] { return profile_section(profile, regime); });
     return out;
 }
 
-json write_run_analysis(const fs::path& dir, const AnalysisOptions& o) {
-    json j = analyze_run_directory(dir, o);
-    write_file_atomically(dir / run_files::kAnalysis, j.dump(1) + "\n");
-    return j;
+AnalysisReport write_run_analysis(const fs::path& dir, const AnalysisOptions& o) {
+    AnalysisReport report = analyze_run_directory(dir, o);
+    write_result_file(dir / run_files::kAnalysis, report, 1);
+    return report;
 }
 
 }  // namespace granpipe

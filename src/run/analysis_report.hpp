@@ -7,8 +7,9 @@
 
 #include <cstdint>
 #include <filesystem>
-#include <nlohmann/json.hpp>
 #include <vector>
+
+#include "run/analysis_json.hpp"
 
 namespace granpipe {
 
@@ -41,14 +42,11 @@ struct AnalysisOptions {
 
 /// Analyses the run in `dir` (see the header comment). Throws InputError only if `dir` is
 /// not a run directory or its energy history is unreadable.
-nlohmann::json analyze_run_directory(const std::filesystem::path& dir,
+AnalysisReport analyze_run_directory(const std::filesystem::path& dir,
                                      const AnalysisOptions& options = {});
 
-/// analyze_run_directory, then DIR/analysis.json written atomically; returns the JSON.
-nlohmann::json write_run_analysis(const std::filesystem::path& dir,
+/// analyze_run_directory, then DIR/analysis.json written atomically; returns the report.
+AnalysisReport write_run_analysis(const std::filesystem::path& dir,
                                   const AnalysisOptions& options = {});
-
-/// A section that could not be computed: {"available": false, "reason": reason}.
-nlohmann::json unavailable(const std::string& reason);
 
 }  // namespace granpipe

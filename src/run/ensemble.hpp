@@ -10,11 +10,12 @@
 #include <cstdint>
 #include <filesystem>
 #include <limits>
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "run/analysis_report.hpp"
+#include "run/compare_json.hpp"
+#include "run/ensemble_json.hpp"
 #include "scenario/config.hpp"
 
 namespace granpipe {
@@ -40,22 +41,20 @@ inline constexpr std::uint64_t kLargestEnsembleSeed = std::numeric_limits<std::u
 void check_ensemble_seeds(std::uint64_t first_seed, std::size_t seeds);
 
 /// Runs, analyses and pools; writes and returns DIR/ensemble.json.
-nlohmann::json run_ensemble(const EnsembleRequest& request);
+EnsembleResult run_ensemble(const EnsembleRequest& request);
 
-/// Pools per-seed analysis.json documents (the part of run_ensemble after the runs).
-nlohmann::json pool_analyses(const std::vector<nlohmann::json>& analyses,
+/// Pools the seeds' analyses (the part of run_ensemble after the runs). A seed lacks an
+/// observable when its section is not available or the value is not finite.
+EnsembleResult pool_analyses(const std::vector<AnalysisReport>& analyses,
                              const AnalysisOptions& pooled);
 
-/// Reads DIR/ensemble.json (InputError if missing or malformed).
-nlohmann::json read_ensemble(const std::filesystem::path& dir);
-
-/// Compares two ensemble.json documents; `significance` is the family-wise level,
-/// split over the tests made (Bonferroni). The result's "different" is true when an
-/// observable differs significantly ("differing"); "differences" records what differs
-/// between the two sides: "config" (every scenario key, "key" -> {"a", "b"}; null, with
+/// Compares two ensembles; `significance` is the family-wise level, split over the tests
+/// made (Bonferroni). The result's "different" is true when an observable differs
+/// significantly ("differing"); "differences" records what differs between the two
+/// sides: "config" (every scenario key, "key" -> {"a", "b"}; null, with
 /// "config_not_recorded_by", if a side's ensemble.json has no config), "seeds",
 /// "granpipe_version" and "measured" (= "differing").
-nlohmann::json compare_ensembles(const nlohmann::json& a, const nlohmann::json& b,
-                                 double significance = 0.05);
+ComparisonResult compare_ensembles(const EnsembleResult& a, const EnsembleResult& b,
+                                   double significance = 0.05);
 
 }  // namespace granpipe

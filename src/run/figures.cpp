@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <nlohmann/json.hpp>
 
 #include "io/csv_state.hpp"
 #include "render/density_profile_plot.hpp"
@@ -20,7 +19,6 @@
 namespace granpipe {
 
 namespace fs = std::filesystem;
-using nlohmann::json;
 
 namespace {
 
@@ -35,19 +33,16 @@ std::vector<SnapshotFile> chosen_snapshots(const std::vector<SnapshotFile>& all)
     return out;
 }
 
-/// The number at a JSON pointer, if there is a finite one.
-std::optional<double> number_at(const json* j, const char* pointer) {
-    if (j == nullptr) return std::nullopt;
-    const json::json_pointer p(pointer);
-    if (!j->contains(p) || !j->at(p).is_number()) return std::nullopt;
-    const double v = j->at(p).get<double>();
-    return std::isfinite(v) ? std::optional<double>(v) : std::nullopt;
+/// A number of the analysis, if it is finite.
+std::optional<double> finite(std::optional<double> v) {
+    return v && std::isfinite(*v) ? v : std::nullopt;
 }
 
 std::optional<std::int64_t> transition_of(const FigureRequest& request) {
     if (request.transition_step) return request.transition_step;
-    const auto peak = number_at(request.analysis, "/transition/peak_step");
-    return peak ? std::optional<std::int64_t>(std::llround(*peak)) : std::nullopt;
+    if (request.analysis == nullptr || !request.analysis->transition.available())
+        return std::nullopt;
+    return request.analysis->transition->peak_step;
 }
 
 /// The newest write of anything a figure is drawn from: the tables, the configuration,
@@ -170,10 +165,11 @@ void draw_grains(Drawing& d, const std::vector<SnapshotFile>& snaps) {
 
 }  // namespace
 
-MovingFrameChoice moving_frame_for(const json* analysis) {
+MovingFrameChoice moving_frame_for(const AnalysisReport* analysis) {
     MovingFrameChoice f;
-    const auto pattern = number_at(analysis, "/plugs/velocity/pattern_m_s/median");
-    const auto com = number_at(analysis, "/plugs/velocity/com_m_s");
+    const PlugsSection* plugs = analysis ? analysis->plugs.get() : nullptr;
+    const auto pattern = finite(plugs ? plugs->velocity.pattern_m_s.median : std::nullopt);
+    const auto com = finite(plugs ? std::optional(plugs->velocity.com_m_s) : std::nullopt);
     if (pattern) {
         f.speed_m_s = *pattern;
         f.title = fmt::format(

@@ -8,10 +8,11 @@
 
 #include <cstdint>
 #include <filesystem>
-#include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "run/analysis_json.hpp"
 
 namespace granpipe {
 
@@ -21,7 +22,7 @@ struct FigureRequest {
     std::optional<std::int64_t> transition_step;  ///< marked on the energy plot
     /// The run's analysis (analysis.json): its figures, the transition step and the
     /// dense bands' speed for the moving frame. nullptr: the run's figures only.
-    const nlohmann::json* analysis = nullptr;
+    const AnalysisReport* analysis = nullptr;
 };
 
 /// Draws every figure the run's data (and the analysis) allow and puts them in place of
@@ -42,6 +43,6 @@ struct MovingFrameChoice {
     std::string title;
     std::string subtitle;
 };
-MovingFrameChoice moving_frame_for(const nlohmann::json* analysis);
+MovingFrameChoice moving_frame_for(const AnalysisReport* analysis);
 
 }  // namespace granpipe

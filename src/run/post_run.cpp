@@ -4,17 +4,15 @@
 #include <exception>
 
 #include "run/analysis_figures.hpp"
-#include "run/analysis_report.hpp"
 #include "run/figures.hpp"
 
 namespace granpipe {
 
 PostRunResult post_run(const std::filesystem::path& run_dir, bool figures, bool analysis,
                        bool quiet, const std::string& figure_format,
-                       const FunctionRef<bool()>& stop) {
+                       const FunctionRef<bool()>& stop, const AnalysisOptions& analysis_options) {
     PostRunResult result;
     auto stopped = [&] { return stop && stop(); };
-    nlohmann::json report;
     if (analysis) {
         // First, so the energy figure can mark the transition. Sections that lack data say
         // so inside analysis.json; anything else is reported but does not fail the run.
@@ -22,13 +20,14 @@ PostRunResult post_run(const std::filesystem::path& run_dir, bool figures, bool 
             result.analysis = "interrupted";
         } else {
             try {
-                report = write_run_analysis(run_dir);
+                result.report = write_run_analysis(run_dir, analysis_options);
                 result.analysis = "done";
                 if (!quiet)
                     std::fprintf(stderr, "granpipe: analysis in %s/analysis.json\n",
                                  run_dir.c_str());
             } catch (const std::exception& e) {
                 result.analysis = "failed";
+                result.analysis_failure = e.what();
                 std::fprintf(stderr, "granpipe: warning: analysis failed: %s\n", e.what());
             }
         }
@@ -40,7 +39,7 @@ PostRunResult post_run(const std::filesystem::path& run_dir, bool figures, bool 
         }
         FigureRequest request;
         request.format = figure_format;
-        request.analysis = report.is_null() ? nullptr : &report;
+        request.analysis = result.report ? &*result.report : nullptr;
         const auto files = make_figures(run_dir, request);
         result.figures = "done";
         if (!quiet)

@@ -4,9 +4,11 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include "core/function_ref.hpp"
+#include "run/analysis_report.hpp"
 
 namespace granpipe {
 
@@ -15,6 +17,8 @@ namespace granpipe {
 struct PostRunResult {
     std::string analysis = "skipped";
     std::string figures = "skipped";
+    std::optional<AnalysisReport> report;  ///< the analysis, when it was "done"
+    std::string analysis_failure;          ///< why it "failed"
     bool interrupted() const { return analysis == "interrupted" || figures == "interrupted"; }
 };
 
@@ -22,6 +26,7 @@ struct PostRunResult {
 /// analysis figures); once it answers true, the parts not begun are "interrupted".
 PostRunResult post_run(const std::filesystem::path& run_dir, bool figures, bool analysis,
                        bool quiet, const std::string& figure_format = "png",
-                       const FunctionRef<bool()>& stop = {});
+                       const FunctionRef<bool()>& stop = {},
+                       const AnalysisOptions& analysis_options = {});
 
 }  // namespace granpipe

@@ -4,8 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <nlohmann/json.hpp>
 #include <numbers>
 
 #include "core/error.hpp"
@@ -13,6 +11,7 @@
 #include "io/csv_table.hpp"
 #include "physics/grain_mass.hpp"
 #include "run/run_files.hpp"
+#include "run/summary_json.hpp"
 #include "scenario/config_loader.hpp"
 
 namespace granpipe {
@@ -68,14 +67,8 @@ RunData open_run(const fs::path& dir) {
     RunData run;
     run.directory = dir;
     run.config = load_config_file(config);
-    const fs::path summary = dir / run_files::kSummary;
-    if (fs::exists(summary)) {
-        std::ifstream in(summary);
-        const auto j = nlohmann::json::parse(in, nullptr, false);
-        if (!j.is_discarded() && j.contains("total_grain_mass_kg")) {
-            run.total_grain_mass_kg = j["total_grain_mass_kg"].get<double>();
-        }
-    }
+    if (fs::exists(dir / run_files::kSummary))
+        run.total_grain_mass_kg = read_run_summary(dir).total_grain_mass_kg;
     if (run.total_grain_mass_kg <= 0.0) run.total_grain_mass_kg = mass_from_final(run);
     return run;
 }

@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <optional>
 
+#include "run/analysis_report.hpp"
+#include "run/run_in_progress.hpp"
 #include "scenario/config.hpp"
 
 namespace granpipe {
@@ -20,15 +22,7 @@ struct RunRequest {
     bool quiet = false;                       ///< no progress output
     bool figures = true;                      ///< draw figures at the end
     bool analysis = true;                     ///< run the analysis at the end
-};
-
-struct RunOutcome {
-    int exit_code = 0;            ///< 0, or 128 + signal when interrupted
-    bool complete = false;        ///< every step was run (the analysis may be interrupted)
-    std::int64_t first_step = 0;  ///< the step the run started from
-    std::int64_t last_step = 0;   ///< the step it reached
-    double wall_s = 0.0;          ///< seconds spent stepping
-    Config config;  ///< the configuration the run used (from the checkpoint on resume)
+    AnalysisOptions analysis_options;         ///< of that analysis
 };
 
 /// Runs the request. Throws InputError for bad input found while building or resuming
@@ -41,5 +35,10 @@ struct RunOutcome {
 /// and figures after a complete run, it ends them cleanly: summary.json is written (its
 /// "analysis" and "figures" say "interrupted") and the exit code is 128 + signal.
 RunOutcome execute_run(const RunRequest& request);
+
+/// What execute_run does after the steps (`outcome` of run.run() or its finish_stepping):
+/// the run's final outputs; if it is complete, its analysis and figures (as `request`
+/// asks) and summary.json. Returns `outcome` with how the post-run went.
+RunOutcome finish_run(RunInProgress& run, RunOutcome outcome, const RunRequest& request);
 
 }  // namespace granpipe

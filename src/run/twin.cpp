@@ -5,33 +5,27 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
+#include <limits>
 #include <optional>
 
 #include "analysis/divergence.hpp"
 #include "analysis/stats.hpp"
 #include "analysis/transition.hpp"
 #include "core/error.hpp"
-#include "engine/system_builder.hpp"
 #include "io/atomic_file.hpp"
-#include "io/csv_state.hpp"
-#include "io/initial_state.hpp"
-#include "observe/energies.hpp"
 #include "render/analysis_plots.hpp"
-#include "run/analysis_inputs.hpp"
-#include "run/post_run.hpp"
+#include "run/result_file.hpp"
 #include "run/run_data.hpp"
+#include "run/run_driver.hpp"
 #include "run/run_files.hpp"
-#include "run/samplers.hpp"
+#include "run/run_in_progress.hpp"
 #include "run/schedule.hpp"
-#include "scenario/config_writer.hpp"
 #include "state/grain_order.hpp"
 
 namespace granpipe {
 
 namespace fs = std::filesystem;
 namespace ga = granpipe::analysis;
-using nlohmann::json;
 
 namespace {
 
@@ -55,33 +49,8 @@ Separation separation(const Particles& a, const Particles& b, double L, double R
     return {std::sqrt(pos + vel), std::sqrt(pos)};
 }
 
-void write_minimal_summary(const fs::path& dir, const Config& c, const Simulation& sim) {
-    json j{{"granpipe_version", GRANPIPE_VERSION},
-           {"scenario", c.scenario.name},
-           {"seed", c.scenario.seed},
-           {"steps", sim.step_count()},
-           {"time_s", sim.time_s()},
-           {"grains", sim.particles().n_grains},
-           {"total_grain_mass_kg", total_grain_mass(sim.particles())},
-           {"twin", true}};
-    write_file_atomically(dir / run_files::kSummary, j.dump(2) + "\n");
-}
-
-json plateau(const RunData& run) {
-    const EnergySeries e = read_energies(run);
-    ga::TransitionParams p;
-    p.total_mass_kg = run.total_grain_mass_kg;
-    p.gravity_m_s2 = run.config.integration.gravity_m_s2;
-    try {
-        return json(ga::detect_transition(e.step, e.time_s, e.e_kin, e.e_rot, p));
-    } catch (const std::exception& ex) {
-        return json{{"available", false}, {"reason", ex.what()}};
-    }
-}
-
-void twin_figures(const fs::path& dir, const json& tj, const std::vector<double>& t,
+void twin_figures(const fs::path& dir, const TwinResult& tj, const std::vector<double>& t,
                   const std::vector<double>& d, const EnergySeries& ea, const EnergySeries& eb,
-                  const std::vector<double>& tc, const std::vector<double>& corr,
                   const std::string& ext) {
     using render::Chart;
     using render::SeriesColour;
@@ -94,26 +63,24 @@ void twin_figures(const fs::path& dir, const json& tj, const std::vector<double>
         c.y_label = "separation d (dimensionless)";
         c.log_y = true;
         c.series.push_back({"d(t)", t, d, {}, SeriesStyle::Line, SeriesColour::Blue});
-        const json& f = tj["divergence"];
-        if (f.value("range_ok", false) || f.value("t_hi_s", 0.0) > f.value("t_lo_s", 0.0)) {
-            const double a = f["fit"].value("intercept", 0.0), b = f["fit"].value("slope", 0.0);
+        const DivergenceFit* f = tj.divergence.get();
+        if (f && (f->range_ok || f->t_hi_s > f->t_lo_s)) {
+            const double a = f->fit.intercept, b = f->fit.slope;
             std::vector<double> x, y;
             for (int i = 0; i <= 20; ++i) {
-                const double q = f.value("t_lo_s", 0.0) +
-                                 (f.value("t_hi_s", 0.0) - f.value("t_lo_s", 0.0)) * i / 20.0;
+                const double q = f->t_lo_s + (f->t_hi_s - f->t_lo_s) * i / 20.0;
                 x.push_back(q);
                 y.push_back(std::exp(a + b * q));
             }
             c.series.push_back(
-                {fmt::format("fit λ = {:.3g} ± {:.2g} /s", f.value("rate_per_s", 0.0),
-                             f.value("rate_error_per_s", 0.0)),
+                {fmt::format("fit λ = {:.3g} ± {:.2g} /s", f->rate_per_s, f->rate_error_per_s),
                  x,
                  y,
                  {},
                  SeriesStyle::Dashed,
                  SeriesColour::Red});
         }
-        c.notes.push_back(fmt::format("ε = {:g} R", tj.value("epsilon", 0.0)));
+        c.notes.push_back(fmt::format("ε = {:g} R", tj.epsilon));
         render::render_chart(c, dir / run_files::kFigures / ("twin_separation" + ext));
     }
     {
@@ -139,167 +106,192 @@ void twin_figures(const fs::path& dir, const json& tj, const std::vector<double>
             {"E#dr#u run b", steps(eb), eb.e_rot, {}, SeriesStyle::Dashed, SeriesColour::Green});
         render::render_chart(c, dir / run_files::kFigures / ("twin_energies" + ext));
     }
-    if (!tc.empty()) {
+    if (const DensityCorrelation* dc = tj.density_correlation.get(); dc && !dc->time_s.empty()) {
         Chart c;
         c.title = "Twin runs: correlation of the two density fields";
         c.x_label = "t (s)";
         c.y_label = "Pearson r of phi#da#u(x), phi#db#u(x)";
-        c.series.push_back({"r(t)", tc, corr, {}, SeriesStyle::Line, SeriesColour::Blue});
+        c.series.push_back(
+            {"r(t)", dc->time_s, dc->correlation, {}, SeriesStyle::Line, SeriesColour::Blue});
         render::render_chart(c, dir / run_files::kFigures / ("twin_density_correlation" + ext));
     }
 }
 
-}  // namespace
+/// The phase-space separation of the twins, sampled every `sample_every` steps, in a
+/// pipe of length L with grains of radius R under gravity g (m, m, m/s^2).
+struct SeparationRecord {
+    double L = 0.0, R = 0.0, g = 0.0;
+    std::vector<std::int64_t> step;
+    std::vector<double> time_s, phase, position;
 
-json run_twin(const TwinRequest& rq) {
-    // What runs: a state file's grain count replaces grains.count (io/initial_state.hpp).
-    BuiltSystem built = build_run_system(rq.config);
-    const Config c = built.config;
-    if (!(rq.epsilon > 0.0)) throw InputError("--epsilon must be positive");
-    if (rq.sample_every < 1) throw InputError("--sample-every must be at least 1");
-    if (rq.grain >= static_cast<std::size_t>(c.grains.count)) {
-        throw InputError(
-            fmt::format("--grain {}: the scenario has {} grains", rq.grain, c.grains.count));
-    }
-    const fs::path da = rq.directory / "a", db = rq.directory / "b";
-    fs::create_directories(da);
-    fs::create_directories(db);
-    Simulation a = make_simulation(std::move(built)), b = make_simulation(build_run_system(c));
-    const double R = c.grains.radius_m, L = c.pipe.length_m, g = c.integration.gravity_m_s2;
-    {
-        Particles& p = b.mutable_particles();
-        const auto at = grain_index_by_id(p);
-        p.x[at[rq.grain]] += rq.epsilon * R;
-    }
-    // Both restart their motion history from their own forces, so the twins differ only
-    // by the displacement.
-    a.reinitialise();
-    b.reinitialise();
-    const std::string toml = to_toml(c);
-    write_file_atomically(da / run_files::kConfig, toml);
-    write_file_atomically(db / run_files::kConfig, toml);
-    Samplers sa(da, c, std::nullopt), sb(db, c, std::nullopt);
-    sa.sample(a);
-    sb.sample(b);
-    std::vector<double> ts, dphase, dpos;
-    std::vector<std::int64_t> steps;
-    auto record = [&] {
+    void add(const Simulation& a, const Simulation& b) {
         const Separation s = separation(a.particles(), b.particles(), L, R, g);
-        steps.push_back(a.step_count());
-        ts.push_back(a.time_s());
-        dphase.push_back(s.phase);
-        dpos.push_back(s.position);
-    };
-    record();
-    const std::int64_t last = c.scenario.steps;
-    const std::int64_t report_every = std::max<std::int64_t>(1, last / 10);
-    while (a.step_count() < last) {
-        const std::int64_t now = a.step_count();
-        const std::int64_t due =
-            std::min({last, sa.next_due(now), next_multiple(now, rq.sample_every),
-                      next_multiple(now, report_every)});
-        a.advance(due - now);
-        b.advance(due - now);
-        sa.sample(a);
-        sb.sample(b);
-        if (a.step_count() % rq.sample_every == 0) record();
-        if (!rq.quiet && a.step_count() % report_every == 0) {
-            std::fprintf(stderr, "granpipe twin: step %lld / %lld, separation %.3g\n",
-                         static_cast<long long>(a.step_count()), static_cast<long long>(last),
-                         dphase.back());
-        }
+        step.push_back(a.step_count());
+        time_s.push_back(a.time_s());
+        phase.push_back(s.phase);
+        position.push_back(s.position);
     }
-    sa.finish();
-    sb.finish();
-    write_state_csv(da / run_files::kFinal, particles_to_table(a.particles(), L));
-    write_state_csv(db / run_files::kFinal, particles_to_table(b.particles(), L));
-    write_minimal_summary(da, c, a);
-    write_minimal_summary(db, c, b);
-    {
-        std::string csv = "step,time,d_phase,d_position\n";
-        for (std::size_t i = 0; i < ts.size(); ++i) {
-            csv += fmt::format("{},{:.17g},{:.17g},{:.17g}\n", steps[i], ts[i], dphase[i], dpos[i]);
-        }
-        write_file_atomically(rq.directory / "separation.csv", csv);
-    }
-    for (const fs::path& d : {da, db})
-        post_run(d, rq.figures && c.output.figures, rq.analysis, true, c.output.figure_format);
 
+    std::string csv() const {
+        std::string out = "step,time,d_phase,d_position\n";
+        for (std::size_t i = 0; i < time_s.size(); ++i)
+            out += fmt::format("{},{:.17g},{:.17g},{:.17g}\n", step[i], time_s[i], phase[i],
+                               position[i]);
+        return out;
+    }
+};
+
+/// Steps the twins side by side to their last step, each as the run driver steps a run,
+/// and samples their separation; false when a stop signal ended them first.
+bool step_side_by_side(RunInProgress& a, RunInProgress& b, const TwinRequest& rq,
+                       SeparationRecord& d) {
+    const std::int64_t last = a.last_step();
+    const std::int64_t report_every = std::max<std::int64_t>(1, last / 10);
+    d.add(a.simulation(), b.simulation());
+    a.start(true);
+    b.start(true);
+    while (a.simulation().step_count() < last) {
+        const std::int64_t now = a.simulation().step_count();
+        const std::int64_t due =
+            std::min({last, next_multiple(now, rq.sample_every), next_multiple(now, report_every)});
+        a.advance_to(due);
+        b.advance_to(due);
+        if (a.simulation().step_count() != due || b.simulation().step_count() != due) return false;
+        if (due % rq.sample_every == 0) d.add(a.simulation(), b.simulation());
+        if (!rq.quiet && due % report_every == 0) {
+            std::fprintf(stderr, "granpipe twin: step %lld / %lld, separation %.3g\n",
+                         static_cast<long long>(due), static_cast<long long>(last), d.phase.back());
+        }
+    }
+    return true;
+}
+
+/// twin.json but for the comparison of the two runs' files: what was perturbed, the
+/// separation and its growth rate.
+TwinResult separation_result(const TwinRequest& rq, const Config& c, const SeparationRecord& d) {
+    TwinResult tj;
+    tj.scenario = c.scenario.name;
+    tj.seed = c.scenario.seed;
+    tj.steps = c.scenario.steps;
+    tj.epsilon = rq.epsilon;
+    tj.perturbed_grain_id = rq.grain;
+    tj.perturbation =
+        fmt::format("grain {} of run b moved by {:g} R along +x at t = 0", rq.grain, rq.epsilon);
+    tj.sample_every_steps = rq.sample_every;
+    tj.separation_definition =
+        "d = sqrt(sum_i |dr_i|^2/R^2 + (|dv_i|^2 + R^2 domega_i^2)/(g R)), minimal image along x";
+    tj.initial_separation = d.phase.front();
+    tj.final_separation = d.phase.back();
+    tj.max_separation = *std::max_element(d.phase.begin(), d.phase.end());
     ga::DivergenceParams dp;
     dp.t_lo_s = rq.fit_t_lo_s;
     dp.t_hi_s = rq.fit_t_hi_s;
-    json tj;
-    tj["scenario"] = c.scenario.name;
-    tj["seed"] = c.scenario.seed;
-    tj["steps"] = last;
-    tj["epsilon"] = rq.epsilon;
-    tj["perturbed_grain_id"] = rq.grain;
-    tj["perturbation"] =
-        fmt::format("grain {} of run b moved by {:g} R along +x at t = 0", rq.grain, rq.epsilon);
-    tj["sample_every_steps"] = rq.sample_every;
-    tj["separation_definition"] =
-        "d = sqrt(sum_i |dr_i|^2/R^2 + (|dv_i|^2 + R^2 domega_i^2)/(g R)), minimal image along x";
-    tj["initial_separation"] = dphase.front();
-    tj["final_separation"] = dphase.back();
-    tj["max_separation"] = *std::max_element(dphase.begin(), dphase.end());
-    try {
-        tj["divergence"] = ga::fit_divergence(ts, dphase, dp);
-        tj["divergence"]["available"] = true;
-        const double lam = tj["divergence"].value("rate_per_s", 0.0);
-        tj["divergence"]["e_folding_steps"] = lam > 0 ? 1.0 / (lam * c.integration.dt_s) : 0.0;
-    } catch (const std::exception& e) {
-        tj["divergence"] = json{{"available", false}, {"reason", e.what()}};
-    }
-    const RunData ra = open_run(da), rb = open_run(db);
-    const EnergySeries ea = read_energies(ra), eb = read_energies(rb);
-    json energy;
-    energy["a"] = plateau(ra);
-    energy["b"] = plateau(rb);
-    if (energy["a"].contains("plateau_e_kin") && energy["b"].contains("plateau_e_kin")) {
-        const json &pa = energy["a"]["plateau_e_kin"], &pb = energy["b"]["plateau_e_kin"];
-        const double diff = pa.value("mean", 0.0) - pb.value("mean", 0.0);
-        const double se =
-            std::hypot(pa.value("standard_error", 0.0), pb.value("standard_error", 0.0));
-        energy["plateau_e_kin_difference"] = diff;
-        energy["plateau_e_kin_z"] = se > 0 ? diff / se : 0.0;
-        energy["same_within_2sigma"] = se > 0 && std::fabs(diff / se) < 2.0;
+    tj.divergence = computed_section([&] {
+        auto f = extended<DivergenceFit>(ga::fit_divergence(d.time_s, d.phase, dp));
+        const double lam = f.rate_per_s;
+        f.e_folding_steps = lam > 0 ? 1.0 / (lam * c.integration.dt_s) : 0.0;
+        return f;
+    });
+    return tj;
+}
+
+/// The transition of a run's energy history, or why there is none.
+Section<ga::Transition> plateau(const RunData& run, const EnergySeries& e) {
+    ga::TransitionParams p;
+    p.total_mass_kg = run.total_grain_mass_kg;
+    p.gravity_m_s2 = run.config.integration.gravity_m_s2;
+    return computed_section(
+        [&] { return ga::detect_transition(e.step, e.time_s, e.e_kin, e.e_rot, p); });
+}
+
+TwinEnergies compare_energies(const RunData& ra, const EnergySeries& ea, const RunData& rb,
+                              const EnergySeries& eb) {
+    TwinEnergies energy;
+    energy.a = plateau(ra, ea);
+    energy.b = plateau(rb, eb);
+    if (energy.a.available() && energy.b.available()) {
+        const ga::SeriesStatistics &pa = energy.a->plateau_e_kin, &pb = energy.b->plateau_e_kin;
+        const double diff = pa.mean - pb.mean;
+        const double se = std::hypot(pa.standard_error, pb.standard_error);
+        energy.plateau_e_kin_difference = diff;
+        energy.plateau_e_kin_z = se > 0 ? diff / se : 0.0;
+        energy.same_within_2sigma = se > 0 && std::fabs(diff / se) < 2.0;
     }
     double max_rel = 0.0;
     for (std::size_t i = 0; i < std::min(ea.e_kin.size(), eb.e_kin.size()); ++i) {
         const double s = 0.5 * (ea.e_kin[i] + eb.e_kin[i]);
         if (s > 0) max_rel = std::max(max_rel, std::fabs(ea.e_kin[i] - eb.e_kin[i]) / s);
     }
-    energy["max_relative_e_kin_difference"] = max_rel;
-    tj["energy"] = energy;
-    std::vector<double> tc, corr;
-    try {
-        const DensitySeries fa = read_density(ra), fb = read_density(rb);
-        corr = ga::field_correlation(fa, fb);
-        tc = fa.time_s;
-        json dc;
-        dc["time_s"] = tc;
-        dc["correlation"] = corr;
-        double t_half = -1.0;
-        for (std::size_t i = 0; i < corr.size(); ++i) {
-            if (std::isfinite(corr[i]) && corr[i] < 0.5) {
-                t_half = tc[i];
-                break;
-            }
+    energy.max_relative_e_kin_difference = max_rel;
+    return energy;
+}
+
+DensityCorrelation correlate_density(const RunData& ra, const RunData& rb) {
+    const DensitySeries fa = read_density(ra), fb = read_density(rb);
+    DensityCorrelation dc;
+    dc.correlation = ga::field_correlation(fa, fb);
+    dc.time_s = fa.time_s;
+    const std::vector<double>& corr = dc.correlation;
+    constexpr double kNone = std::numeric_limits<double>::quiet_NaN();  // null in twin.json
+    dc.time_below_half_s = kNone;
+    for (std::size_t i = 0; i < corr.size(); ++i) {
+        if (std::isfinite(corr[i]) && corr[i] < 0.5) {
+            dc.time_below_half_s = dc.time_s[i];
+            break;
         }
-        dc["time_below_half_s"] = t_half >= 0 ? json(t_half) : json(nullptr);
-        std::vector<double> tail;
-        for (std::size_t i = corr.size() - corr.size() / 5; i < corr.size(); ++i)
-            if (std::isfinite(corr[i])) tail.push_back(corr[i]);
-        dc["mean_last_fifth"] = tail.empty() ? json(nullptr) : json(ga::mean(tail));
-        tj["density_correlation"] = dc;
-    } catch (const std::exception& e) {
-        tj["density_correlation"] = json{{"available", false}, {"reason", e.what()}};
     }
-    write_file_atomically(rq.directory / "twin.json", tj.dump(1) + "\n");
+    std::vector<double> tail;
+    for (std::size_t i = corr.size() - corr.size() / 5; i < corr.size(); ++i)
+        if (std::isfinite(corr[i])) tail.push_back(corr[i]);
+    dc.mean_last_fifth = tail.empty() ? kNone : ga::mean(tail);
+    return dc;
+}
+
+}  // namespace
+
+std::optional<TwinResult> run_twin(const TwinRequest& rq) {
+    if (!(rq.epsilon > 0.0)) throw InputError("--epsilon must be positive");
+    if (rq.sample_every < 1) throw InputError("--sample-every must be at least 1");
+    const fs::path da = rq.directory / "a", db = rq.directory / "b";
+    fs::create_directories(da);
+    fs::create_directories(db);
+    // Both restart their motion history from their own forces, so the twins differ only
+    // by the displacement.
+    auto restart = [](Simulation& sim) { sim.reinitialise(); };
+    RunInProgress a(da, rq.config, restart);
+    const Config& c = a.config();  // what runs: a state file's grain count replaces grains.count
+    auto perturb = [&](Simulation& sim) {
+        Particles& p = sim.mutable_particles();
+        if (rq.grain >= p.n_grains)
+            throw InputError(
+                fmt::format("--grain {}: the scenario has {} grains", rq.grain, p.n_grains));
+        p.x[grain_index_by_id(p)[rq.grain]] += rq.epsilon * c.grains.radius_m;
+        sim.reinitialise();
+    };
+    RunInProgress b(db, rq.config, perturb);
+    SeparationRecord d{
+        c.pipe.length_m, c.grains.radius_m, c.integration.gravity_m_s2, {}, {}, {}, {}};
+    const bool stepped = step_side_by_side(a, b, rq, d);
+    RunRequest post;  // each twin's analysis and figures, as those of a run
+    post.quiet = true;
+    post.figures = rq.figures;
+    post.analysis = rq.analysis;
+    post.directory = da;
+    const RunOutcome oa = finish_run(a, a.finish_stepping(), post);
+    post.directory = db;
+    const RunOutcome ob = finish_run(b, b.finish_stepping(), post);
+    if (!stepped || oa.exit_code != 0 || ob.exit_code != 0) return std::nullopt;
+    write_file_atomically(rq.directory / "separation.csv", d.csv());
+
+    TwinResult tj = separation_result(rq, c, d);
+    const RunData ra = open_run(da), rb = open_run(db);
+    const EnergySeries ea = read_energies(ra), eb = read_energies(rb);
+    tj.energy = compare_energies(ra, ea, rb, eb);
+    tj.density_correlation = computed_section([&] { return correlate_density(ra, rb); });
+    write_result_file(rq.directory / "twin.json", tj, 1);
     if (rq.figures) {
         try {
-            twin_figures(rq.directory, tj, ts, dphase, ea, eb, tc, corr,
-                         "." + c.output.figure_format);
+            twin_figures(rq.directory, tj, d.time_s, d.phase, ea, eb, "." + c.output.figure_format);
         } catch (const std::exception& e) {
             std::fprintf(stderr, "granpipe: warning: twin figures: %s\n", e.what());
         }

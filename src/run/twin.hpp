@@ -9,8 +9,9 @@
 
 #include <cstdint>
 #include <filesystem>
-#include <nlohmann/json.hpp>
+#include <optional>
 
+#include "run/twin_json.hpp"
 #include "scenario/config.hpp"
 
 namespace granpipe {
@@ -28,9 +29,13 @@ struct TwinRequest {
     bool quiet = false;
 };
 
-/// Runs the twins and writes DIR/twin.json (returned) and DIR/separation.csv. The
-/// phase-space separation is d = sqrt(sum_i |dr_i|^2/R^2 + |dv_i|^2/(g R) + R^2 domega_i^2/(g R)),
-/// dimensionless, d(0) = epsilon (minimal image along the periodic axis).
-nlohmann::json run_twin(const TwinRequest& request);
+/// Runs the twins and writes DIR/twin.json (returned) and DIR/separation.csv. Each twin is
+/// a run of the run driver (run/run_in_progress.hpp) in DIR/a, DIR/b, the two stepped side
+/// by side. The phase-space separation is
+/// d = sqrt(sum_i |dr_i|^2/R^2 + |dv_i|^2/(g R) + R^2 domega_i^2/(g R)), dimensionless,
+/// d(0) = epsilon (minimal image along the periodic axis). Returns nothing when a stop
+/// signal (SIGINT, SIGTERM: 128 + pending_stop_signal()) ended the twins before their last
+/// step: each directory is then a resumable run, and there is no twin.json.
+std::optional<TwinResult> run_twin(const TwinRequest& request);
 
 }  // namespace granpipe

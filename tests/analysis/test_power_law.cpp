@@ -158,7 +158,7 @@ TEST(PowerLaw, TruncatedPowerLawRecoversExponentAndBeatsPlainOne) {
     p.fit.fixed_xmin = lo;
     p.xmax = hi;
     const auto r = ga::analyze_power_law(x, p);
-    EXPECT_GT(r.truncated.log_likelihood, r.power_law.log_likelihood);
+    EXPECT_GT(r.truncated_power_law.log_likelihood, r.power_law.log_likelihood);
     EXPECT_EQ(r.truncated_vs_plain.favoured, "truncated_power_law");
 }
 

@@ -12,13 +12,23 @@ namespace {
 
 using nlohmann::json;
 
-/// An ensemble.json with one observable, `x`, per seed.
+/// An ensemble.json with one observable, `x`, per seed (and every other key an
+/// ensemble.json has, without pooled fits).
 json ensemble_with(const std::vector<double>& x, bool with_config = true) {
+    const json none{{"available", false}, {"reason", "synthetic"}};
     json e{{"scenario", "synthetic"},
            {"n_seeds", x.size()},
            {"seeds", json::array()},
+           {"steps", 1000},
+           {"radius_distribution", "monodisperse"},
+           {"directory", "synthetic"},
            {"granpipe_version", "0.1.0"},
-           {"per_seed", {{"x", x}}}};
+           {"per_seed", {{"x", x}}},
+           {"summary", {{"dominant_wavelength_seeds", {{"dominant", 0}, {"of", 0}}}}},
+           {"pooled",
+            {{"distances",
+              {{"n", 0}, {"pipe_length_m", 6.66}, {"values_m", json::array()}, {"fit", none}}},
+             {"time_spectrum", none}}}};
     for (std::size_t k = 0; k < x.size(); ++k) e["seeds"].push_back(k + 1);
     if (with_config) e["config"] = json{{"contact.mu", 0.5}, {"grains.count", 600}};
     return e;
@@ -62,6 +72,27 @@ TEST(CliCompare, BadInputIsTwo) {
     std::ofstream(dir / "broken.json") << "{\"per_seed\": [";
     EXPECT_EQ(run_cli("compare a.json broken.json", dir.path()).status, 2);
     EXPECT_EQ(run_cli("compare a.json no-such-scenario", dir.path()).status, 2);
+}
+
+TEST(CliCompare, RefusesAnEnsembleThatLacksAKeyNamingIt) {
+    // A renamed or missing key is bad input, not an empty part: without "pooled" the KS
+    // test on the distances would silently not be made.
+    ScratchDir dir;
+    write_json(dir / "a.json", ensemble_with({1.0, 1.1, 0.9}));
+    json b = ensemble_with({1.0, 1.1, 0.9});
+    b.erase("pooled");
+    write_json(dir / "b.json", b);
+    const CliResult r = run_cli("compare a.json b.json --out c", dir.path());
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find("b.json: key '/pooled' is missing"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(dir / "c" / "compare.json"));
+    b = ensemble_with({1.0, 1.1, 0.9});
+    b["per_seed"]["x"][1] = "1.1";
+    write_json(dir / "b.json", b);
+    const CliResult typed = run_cli("compare a.json b.json", dir.path());
+    EXPECT_EQ(typed.status, 2) << typed.output;
+    EXPECT_NE(typed.output.find("key '/per_seed/x/1' is a string, not a number"), std::string::npos)
+        << typed.output;
 }
 
 TEST(CliCompare, SaysWhenASideRecordsNoConfig) {

@@ -288,10 +288,20 @@ void write_synthetic(const fs::path& dir, double shift, std::uint64_t seed) {
     std::mt19937_64 rng(seed);
     std::normal_distribution<double> n(1.0, 0.1);
     std::exponential_distribution<double> ex(1.0 / (0.3 + shift));
-    json e;
-    e["scenario"] = fmt::format("synthetic-{}", shift);
-    e["n_seeds"] = 16;
+    // Every key of an ensemble.json (compare refuses one without), no pooled fits.
+    const json none{{"available", false}, {"reason", "synthetic"}};
+    json e{{"scenario", fmt::format("synthetic-{}", shift)},
+           {"n_seeds", 16},
+           {"steps", 100000},
+           {"radius_distribution", "monodisperse"},
+           {"directory", dir.string()},
+           {"granpipe_version", "synthetic"},
+           {"summary", {{"dominant_wavelength_seeds", {{"dominant", 0}, {"of", 0}}}}},
+           {"pooled",
+            {{"distances", {{"n", 800}, {"pipe_length_m", 6.66}, {"fit", none}}},
+             {"time_spectrum", none}}}};
     for (int i = 0; i < 16; ++i) {
+        e["seeds"].push_back(seed * 100 + i);
         e["per_seed"]["plateau_e_kin_J"].push_back(n(rng) + shift);
         e["per_seed"]["peak_step"].push_back(30000 + 1000 * n(rng));
     }

@@ -8,34 +8,39 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <nlohmann/json.hpp>
 
 #include "run/figures.hpp"
 
 namespace granpipe {
 namespace {
 
-using nlohmann::json;
+namespace ga = granpipe::analysis;
 
 // The default run: R = 1 cm, D = 5 cm between the wall centre lines, wall grains R/3,
 // so the free width is 5 cm - 2 R/3 and the lower inner surface is at y = R/3.
-json run_section() {
-    return json{
-        {"grain_radius_m", 0.01}, {"pipe_width_m", 0.05}, {"free_width_m", 0.05 - 0.02 / 3}};
+AnalysedRun run_section() {
+    AnalysedRun run;
+    run.grain_radius_m = 0.01;
+    run.pipe_width_m = 0.05;
+    run.free_width_m = 0.05 - 0.02 / 3;
+    return run;
 }
 
 // 8 populated bins of the 12 across the free width (grain centres cannot reach the
 // outer two on each side), with the fit of a real run.
-json profile_section() {
+ga::VelocityProfile profile_section() {
     const double lo = 0.01 / 3, bin = (0.05 - 0.02 / 3) / 12;
-    json y = json::array(), v = json::array(), e = json::array();
+    ga::VelocityProfile p;
     for (int b = 2; b < 10; ++b) {
-        y.push_back(lo + (b + 0.5) * bin);
-        v.push_back(1.15);
-        e.push_back(0.01);
+        p.y_centre_m.push_back(lo + (b + 0.5) * bin);
+        p.v_mean_m_s.push_back(1.15);
+        p.v_error_m_s.push_back(0.01);
     }
-    return json{{"y_centre_m", y}, {"v_mean_m_s", v}, {"v_error_m_s", e},         {"a", 1.1992065},
-                {"b", -0.0005001}, {"c", -0.1742732}, {"constant_m_s", 1.1677782}};
+    p.a = 1.1992065;
+    p.b = -0.0005001;
+    p.c = -0.1742732;
+    p.constant_m_s = 1.1677782;
+    return p;
 }
 
 // Linear interpolation of a series at x.
@@ -50,13 +55,13 @@ double at(const render::ChartSeries& s, double x) {
 }
 
 TEST(VelocityProfileChart, DrawsTheFittedParabolaOverTheFreeWidth) {
-    const json v = profile_section();
+    const ga::VelocityProfile v = profile_section();
     const render::Chart c = velocity_profile_chart(v, run_section());
     ASSERT_EQ(c.series.size(), 3u);
     const render::ChartSeries& bins = c.series[0];
     const render::ChartSeries& parabola = c.series[1];
     // x = distance from the lower wall's inner surface (y = R/3) in units of R.
-    const double first_y = v["y_centre_m"][0].get<double>();
+    const double first_y = v.y_centre_m[0];
     EXPECT_NEAR(bins.x.front(), (first_y - 0.01 / 3) / 0.01, 1e-9);  // 0.903, not 0.18
     EXPECT_NEAR(parabola.x.front(), 0.0, 1e-9);
     EXPECT_NEAR(parabola.x.back(), (0.05 - 0.02 / 3) / 0.01, 1e-9);  // 4.33 R
@@ -69,26 +74,34 @@ TEST(VelocityProfileChart, DrawsTheFittedParabolaOverTheFreeWidth) {
 }
 
 TEST(VelocityProfileChart, RefusesARunSectionWithoutTheWidths) {
-    EXPECT_THROW(velocity_profile_chart(profile_section(), json::object()), std::invalid_argument);
+    EXPECT_THROW(velocity_profile_chart(profile_section(), AnalysedRun{}), std::invalid_argument);
 }
 
 TEST(DistanceChart, ABootstrapPOfZeroReadsBelowOneOverB) {
-    EXPECT_EQ(bootstrap_p_text(json{{"p_value", 0.0}, {"n_bootstrap", 1000}}),
-              "p < 1/B = 0.001 (B = 1000)");
-    EXPECT_EQ(bootstrap_p_text(json{{"p_value", 0.42}, {"n_bootstrap", 1000}}), "p = 0.42");
-    json d = {{"n", 300},
-              {"log_histogram",
-               {{"centres", {0.1, 0.2}}, {"density", {1.0, 0.5}}, {"edges", {0.05, 0.15, 0.3}}}},
-              {"fit",
-               {{"available", true},
-                {"power_law", {{"xmin", 0.1}, {"alpha", 2.5}, {"n_tail", 100}, {"n_total", 300}}},
-                {"truncated_power_law", {{"alpha", 2.4}, {"xmax", 1.0}}},
-                {"exponential", {{"rate", 3.0}}},
-                {"lognormal", {{"mu", -1.0}, {"sigma", 0.5}}},
-                {"goodness_of_fit", {{"p_value", 0.0}, {"n_bootstrap", 500}}},
-                {"vs_exponential", {{"favoured", "power_law"}}},
-                {"vs_lognormal", {{"favoured", "lognormal"}}},
-                {"verdict", "rejected"}}}};
+    ga::PowerLawGof gof;
+    gof.n_bootstrap = 1000;
+    EXPECT_EQ(bootstrap_p_text(gof), "p < 1/B = 0.001 (B = 1000)");
+    gof.p_value = 0.42;
+    EXPECT_EQ(bootstrap_p_text(gof), "p = 0.42");
+    DistanceSet d;
+    d.n = 300;
+    d.log_histogram = ga::LogHistogram{{0.05, 0.15, 0.3}, {0.1, 0.2}, {}, {1.0, 0.5}};
+    ga::PowerLawAnalysis fit;
+    fit.power_law.xmin = 0.1;
+    fit.power_law.alpha = 2.5;
+    fit.power_law.n_tail = 100;
+    fit.power_law.n_total = 300;
+    fit.truncated_power_law.alpha = 2.4;
+    fit.truncated_power_law.xmax = 1.0;
+    fit.exponential.rate = 3.0;
+    fit.lognormal.mu = -1.0;
+    fit.lognormal.sigma = 0.5;
+    fit.goodness_of_fit.p_value = 0.0;
+    fit.goodness_of_fit.n_bootstrap = 500;
+    fit.vs_exponential.favoured = "power_law";
+    fit.vs_lognormal.favoured = "lognormal";
+    fit.verdict = "rejected";
+    d.fit = fit;
     const render::Chart c = distance_chart(d, "t");
     ASSERT_FALSE(c.notes.empty());
     EXPECT_NE(c.notes[0].find("p < 1/B = 0.002 (B = 500)"), std::string::npos) << c.notes[0];
@@ -99,11 +112,12 @@ TEST(DistanceChart, ABootstrapPOfZeroReadsBelowOneOverB) {
 }
 
 TEST(SpatialSpectrumChart, AxisIsInCyclesPerMetre) {
-    const json s = {{"wavenumber_per_m", {0.0, 0.15, 0.30, 0.45}},
-                    {"power", {0.0, 1e-3, 2e-3, 5e-4}},
-                    {"pipe_length_m", 6.66},
-                    {"peak_mode", 2},
-                    {"peak_wavelength_m", 3.33}};
+    ga::SpatialSpectrum s;
+    s.wavenumber_per_m = {0.0, 0.15, 0.30, 0.45};
+    s.power = {0.0, 1e-3, 2e-3, 5e-4};
+    s.pipe_length_m = 6.66;
+    s.peak_mode = 2;
+    s.peak_wavelength_m = 3.33;
     const render::Chart c = spatial_spectrum_chart(s);
     EXPECT_NE(c.x_label.find("cycles per m"), std::string::npos) << c.x_label;
     ASSERT_EQ(c.markers.size(), 1u);
@@ -112,8 +126,11 @@ TEST(SpatialSpectrumChart, AxisIsInCyclesPerMetre) {
 }
 
 TEST(MovingFrame, FollowsTheDenseBandsWhenTheAnalysisMeasuredTheirSpeed) {
-    const json a = {
-        {"plugs", {{"velocity", {{"com_m_s", 1.13}, {"pattern_m_s", {{"median", 1.74}}}}}}}};
+    PlugsSection plugs;
+    plugs.velocity.com_m_s = 1.13;
+    plugs.velocity.pattern_m_s.median = 1.74;
+    AnalysisReport a;
+    a.plugs = plugs;
     const MovingFrameChoice f = moving_frame_for(&a);
     ASSERT_TRUE(f.speed_m_s.has_value());
     EXPECT_DOUBLE_EQ(*f.speed_m_s, 1.74);
@@ -127,7 +144,8 @@ TEST(MovingFrame, FallsBackToTheCentreOfMassAndSaysWhy) {
     EXPECT_FALSE(none.speed_m_s.has_value());
     EXPECT_NE(none.title.find("centre of mass"), std::string::npos);
     EXPECT_NE(none.subtitle.find("without the analysis"), std::string::npos);
-    const json unavailable = {{"plugs", {{"available", false}, {"reason", "too short"}}}};
+    AnalysisReport unavailable;
+    unavailable.plugs = Section<PlugsSection>::unavailable("too short");
     const MovingFrameChoice without = moving_frame_for(&unavailable);
     EXPECT_FALSE(without.speed_m_s.has_value());
     EXPECT_NE(without.subtitle.find("no speed of the dense bands"), std::string::npos);

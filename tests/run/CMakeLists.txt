@@ -1,3 +1,6 @@
 # The run layer: health checks of a state, checkpoints.
 granpipe_test(run_health_check_test SOURCES health_check_test.cpp LIBS granpipe_run LABELS unit)
 granpipe_test(run_checkpoint_test SOURCES checkpoint_test.cpp LIBS granpipe_run LABELS unit)
+granpipe_test(run_result_json_test SOURCES result_json_test.cpp LIBS granpipe_run LABELS unit)
+granpipe_test(run_ensemble_pool_test SOURCES ensemble_pool_test.cpp LIBS granpipe_run LABELS unit)
+granpipe_test(run_twin_driver_test SOURCES twin_driver_test.cpp LIBS granpipe_run LABELS integration)
