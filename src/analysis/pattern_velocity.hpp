@@ -21,8 +21,8 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
-#include "analysis/density_field.hpp"
 #include "analysis/sample_summary.hpp"
+#include "observe/density_series.hpp"
 
 namespace granpipe::analysis {
 
@@ -60,7 +60,7 @@ struct PatternVelocity {
 
 /// Measures the pattern velocity of a density field with at least 2 samples and 3 bins
 /// (throws granpipe::InputError otherwise). Positive velocities point along +x.
-PatternVelocity pattern_velocity(const DensityField& field,
+PatternVelocity pattern_velocity(const DensitySeries& field,
                                  const PatternVelocityParams& params = {});
 
 /// The ridge of a PatternVelocity, as a file keeps it.

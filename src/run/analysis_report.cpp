@@ -115,7 +115,7 @@ struct DensityDecorrelation {
     std::vector<double> rho;  ///< bin-averaged autocorrelation of phi
 };
 
-DensityDecorrelation density_decorrelation(const ga::DensityField& f, double level) {
+DensityDecorrelation density_decorrelation(const DensitySeries& f, double level) {
     DensityDecorrelation d;
     const std::size_t n = f.n_samples(), nb = f.n_bins();
     if (n < 4) return d;
@@ -165,7 +165,7 @@ ga::PlugParams plug_params(const RunData& run, double bin_width_m, const Analysi
     return plug_params(run, bin_width_m, o, o.dense_fraction);
 }
 
-PlugsSection plugs_section(const RunData& run, const DensitySeries& all, const ga::DensityField& f,
+PlugsSection plugs_section(const RunData& run, const DensitySeries& all, const DensitySeries& f,
                            const AnalysisOptions& o) {
     if (f.n_samples() < 2) throw InputError("fewer than 2 density samples in the plug regime");
     const ga::PlugParams pp = plug_params(run, f.bin_width_m, o);
@@ -246,7 +246,7 @@ struct Distances {
     double plugs_per_sample = 0.0;  ///< over the samples used
 };
 
-Distances decorrelated_distances(const ga::DensityField& f, std::size_t stride,
+Distances decorrelated_distances(const DensitySeries& f, std::size_t stride,
                                  const ga::PlugParams& pp) {
     Distances d;
     std::size_t plugs = 0;
@@ -294,7 +294,7 @@ Section<ScanFit> scan_fit(const Section<ga::PowerLawAnalysis>& fit) {
 }
 
 /// Claim 6 under other plug criteria: does the verdict depend on the threshold?
-ThresholdScan threshold_scan(const RunData& run, const ga::DensityField& f, std::size_t stride,
+ThresholdScan threshold_scan(const RunData& run, const DensitySeries& f, std::size_t stride,
                              const AnalysisOptions& o) {
     ThresholdScan scan;
     scan.bootstrap = std::min(o.scan_bootstrap, o.n_bootstrap);
@@ -310,7 +310,7 @@ ThresholdScan threshold_scan(const RunData& run, const ga::DensityField& f, std:
     return scan;
 }
 
-DistancesSection distances_section(const RunData& run, const ga::DensityField& f,
+DistancesSection distances_section(const RunData& run, const DensitySeries& f,
                                    const DensityDecorrelation& dec, const AnalysisOptions& o) {
     if (f.n_samples() < 2) throw InputError("fewer than 2 density samples in the plug regime");
     const ga::PlugParams pp = plug_params(run, f.bin_width_m, o);
@@ -337,7 +337,7 @@ DistancesSection distances_section(const RunData& run, const ga::DensityField& f
 
 // ---- 4. spatial spectrum -----------------------------------------------------------
 
-SpatialSection spatial_section(const ga::DensityField& f, const DensityDecorrelation& dec) {
+SpatialSection spatial_section(const DensitySeries& f, const DensityDecorrelation& dec) {
     ga::SpatialPeakParams p;
     const double m = static_cast<double>(f.n_samples()) /
                      static_cast<double>(std::max<std::size_t>(1, dec.lag_samples));
@@ -491,7 +491,7 @@ AnalysisReport analyze_run_directory(const fs::path& dir, const AnalysisOptions&
         regime.criterion += fmt::format(", up to step {} (the run jammed)", regime.end_step);
     out.regime = {regime.start_step, std::min(regime.end_step, final_step), regime.criterion};
 
-    const ga::DensityField f = density_field_from(d, regime.start_step, regime.end_step);
+    const DensitySeries f = density_series_between(d, regime.start_step, regime.end_step);
     const std::string no_flow = regime.end_step < 0 ? out.flow->criterion : std::string();
     auto flow_statistic = [&](auto&& fn) {
         using Part = std::decay_t<decltype(fn())>;

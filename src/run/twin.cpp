@@ -261,12 +261,12 @@ std::optional<TwinResult> run_twin(const TwinRequest& rq) {
     RunInProgress a(da, rq.config, restart);
     const Config& c = a.config();  // what runs: a state file's grain count replaces grains.count
     auto perturb = [&](Simulation& sim) {
-        Particles& p = sim.mutable_particles();
-        if (rq.grain >= p.n_grains)
-            throw InputError(
-                fmt::format("--grain {}: the scenario has {} grains", rq.grain, p.n_grains));
-        p.x[grain_index_by_id(p)[rq.grain]] += rq.epsilon * c.grains.radius_m;
-        sim.reinitialise();
+        sim.reinitialise([&](Particles& p) {
+            if (rq.grain >= p.n_grains)
+                throw InputError(
+                    fmt::format("--grain {}: the scenario has {} grains", rq.grain, p.n_grains));
+            p.x[grain_index_by_id(p)[rq.grain]] += rq.epsilon * c.grains.radius_m;
+        });
     };
     RunInProgress b(db, rq.config, perturb);
     SeparationRecord d{
