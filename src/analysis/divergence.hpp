@@ -54,5 +54,6 @@ std::vector<double> field_correlation(const DensitySeries& a, const DensitySerie
 std::vector<double> field_distance(const DensitySeries& a, const DensitySeries& b);
 
 void to_json(nlohmann::json& j, const Divergence& d);
+void from_json(const nlohmann::json& j, Divergence& d);
 
 }  // namespace granpipe::analysis
