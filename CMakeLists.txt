@@ -21,8 +21,12 @@ if(GRANPIPE_WERROR)
   target_compile_options(granpipe_flags INTERFACE -Werror)
 endif()
 if(GRANPIPE_SANITIZE)
+  # GCC 12 warns "may be used uninitialized" inside libstdc++'s <regex> when the
+  # sanitizers' instrumentation changes inlining (a known false positive); the release
+  # build keeps the warning.
   target_compile_options(granpipe_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
-                                                  -fno-sanitize-recover=undefined)
+                                                  -fno-sanitize-recover=undefined
+                                                  -Wno-maybe-uninitialized)
   target_link_options(granpipe_flags INTERFACE -fsanitize=address,undefined)
 endif()
 # Fuzzing: every library instrumented for libFuzzer's coverage and checked by ASan + UBSan;
