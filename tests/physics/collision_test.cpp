@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include "engine/simulation.hpp"
+#include "support/contact_timing.hpp"
 #include "support/hertz_oracle.hpp"
 #include "support/particle_factory.hpp"
 
@@ -17,11 +18,6 @@ namespace {
 constexpr double kR = 0.01;      // grain radius (m)
 constexpr double kK = 1e5;       // Hertz constant (N/m^1.5)
 constexpr double kLength = 1.0;  // pipe length (m); the collision happens in the middle
-
-struct Measured {
-    double duration;     // s, from interpolated start and end of the overlap
-    double restitution;  // exit / impact relative normal speed
-};
 
 enum class Partner { Grain, WallInfinite, WallDensity };
 
@@ -82,22 +78,7 @@ Measured collide(Partner partner, double v, double gamma, bool clamp, Integrator
         overlap = kR + r_partner - (xb - xa);
         rel_speed = q.vx[a] - vb;
     };
-    double xi_prev, u_prev;
-    state(xi_prev, u_prev);
-    double t_start = -1.0, t_end = -1.0;
-    for (int n = 1; n < 10 * steps_per_tc && t_end < 0.0; ++n) {
-        sim.advance(1);
-        double xi, u;
-        state(xi, u);
-        const double t = sim.time_s();
-        if (t_start < 0.0 && xi > 0.0) t_start = t - dt * xi / (xi - xi_prev);
-        if (t_start >= 0.0 && xi <= 0.0 && xi_prev > 0.0) t_end = t - dt * xi / (xi - xi_prev);
-        xi_prev = xi;
-    }
-    sim.advance(50);  // let the Gear history settle after the contact
-    double xi, u;
-    state(xi, u);
-    return {t_end - t_start, -u / v};
+    return time_contact(sim, state, v, dt, 10 * steps_per_tc);
 }
 
 const char* name(Partner p) {

@@ -10,6 +10,7 @@
 
 #include "engine/simulation.hpp"
 #include "engine/system_builder.hpp"
+#include "support/contact_timing.hpp"
 #include "support/particle_factory.hpp"
 
 namespace granpipe::test {
@@ -18,11 +19,6 @@ namespace {
 constexpr double kR = 0.01;
 constexpr double kLength = 1.0;
 constexpr double kPi = std::numbers::pi;
-
-struct Measured {
-    double duration;     // s, from interpolated start and end of the overlap
-    double restitution;  // exit / impact relative normal speed
-};
 
 enum class Partner { Grain, WallGrain, FlatWall };
 
@@ -71,22 +67,7 @@ Measured collide(Partner partner, const ContactLaw& law, double v, double t_c_gu
         overlap = kR + rb - (xb - unwrapped_x(q, a, kLength));
         rel_speed = q.vx[a] - vb;
     };
-    double xi_prev, u;
-    state(xi_prev, u);
-    double t_start = -1.0, t_end = -1.0;
-    for (int n = 1; n < 10 * steps && t_end < 0.0; ++n) {
-        sim.advance(1);
-        double xi;
-        state(xi, u);
-        const double t = sim.time_s();
-        if (t_start < 0.0 && xi > 0.0) t_start = t - dt * xi / (xi - xi_prev);
-        if (t_start >= 0.0 && xi <= 0.0 && xi_prev > 0.0) t_end = t - dt * xi / (xi - xi_prev);
-        xi_prev = xi;
-    }
-    sim.advance(50);  // let the Gear history settle after the contact
-    double xi;
-    state(xi, u);
-    return {t_end - t_start, -u / v};
+    return time_contact(sim, state, v, dt, 10 * steps);
 }
 
 /// N3 for m_eff xi'' = -k xi - gamma m_eff xi', written out independently of the engine.
