@@ -19,6 +19,7 @@ option(GRANPIPE_BUILD_BENCH "The bench suite of `granpipe bench` and the Google 
 microbenchmarks of bench/" ON)
 include(CTest)  # BUILD_TESTING: the tests of tests/ (GoogleTest)
 include(GNUInstallDirs)
+option(GRANPIPE_FUZZ "Build the parser fuzz harnesses (clang++, libFuzzer; tests/fuzz)" OFF)
 
 # Flags shared by every target of the project.
 add_library(granpipe_flags INTERFACE)
@@ -27,8 +28,22 @@ if(GRANPIPE_WERROR)
   target_compile_options(granpipe_flags INTERFACE -Werror)
 endif()
 if(GRANPIPE_SANITIZE)
+  # GCC 12 warns "may be used uninitialized" inside libstdc++'s <regex> when the
+  # sanitizers' instrumentation changes inlining (a known false positive); the release
+  # build keeps the warning.
   target_compile_options(granpipe_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
-                                                  -fno-sanitize-recover=undefined)
+                                                  -fno-sanitize-recover=undefined
+                                                  -Wno-maybe-uninitialized)
+  target_link_options(granpipe_flags INTERFACE -fsanitize=address,undefined)
+endif()
+# Fuzzing: every library instrumented for libFuzzer's coverage and checked by ASan + UBSan;
+# the harnesses of tests/fuzz link libFuzzer itself.
+if(GRANPIPE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "GRANPIPE_FUZZ needs clang++ (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  target_compile_options(granpipe_flags INTERFACE -fsanitize=fuzzer-no-link,address,undefined
+                                                  -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(granpipe_flags INTERFACE -fsanitize=address,undefined)
 endif()
 if(GRANPIPE_NATIVE)

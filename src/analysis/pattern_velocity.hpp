@@ -21,7 +21,8 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
-#include "analysis/density_field.hpp"
+#include "analysis/sample_summary.hpp"
+#include "observe/density_series.hpp"
 
 namespace granpipe::analysis {
 
@@ -59,9 +60,30 @@ struct PatternVelocity {
 
 /// Measures the pattern velocity of a density field with at least 2 samples and 3 bins
 /// (throws granpipe::InputError otherwise). Positive velocities point along +x.
-PatternVelocity pattern_velocity(const DensityField& field,
+PatternVelocity pattern_velocity(const DensitySeries& field,
                                  const PatternVelocityParams& params = {});
 
+/// The ridge of a PatternVelocity, as a file keeps it.
+struct PatternRidge {
+    std::vector<double> lag_s, displacement_m, velocity_m_s, peak_correlation;
+};
+
+/// What a file keeps of a PatternVelocity: summarise_estimates of the per-pair
+/// velocities (m/s), the lag and the ridge (and, written only, the method in words).
+struct PatternVelocitySummary : SampleSummary {
+    std::size_t lag_samples = 0;
+    double lag_s = 0.0;
+    PatternRidge ridge;
+    double bin_width_m = 0.0;
+};
+
+PatternVelocitySummary summarise(const PatternVelocity& v);
+
+void to_json(nlohmann::json& j, const PatternRidge& r);
+void from_json(const nlohmann::json& j, PatternRidge& r);
+void to_json(nlohmann::json& j, const PatternVelocitySummary& s);
+void from_json(const nlohmann::json& j, PatternVelocitySummary& s);
+/// The summary's JSON.
 void to_json(nlohmann::json& j, const PatternVelocity& v);
 
 }  // namespace granpipe::analysis

@@ -35,6 +35,9 @@ void NeighborList::setup_walls(Particles& p) {
         if (p.x[w] < reach_ + wall_overhang_) near_seam.push_back(static_cast<std::uint32_t>(w));
     }
     p.resize_ghosts(near_seam.size(), 0);
+    for (std::vector<double>* f : {&p.fx, &p.fy, &p.torque}) {
+        std::fill(f->begin() + static_cast<std::ptrdiff_t>(p.n_grains), f->end(), 0.0);
+    }
     for (std::size_t k = 0; k < near_seam.size(); ++k) {
         const std::size_t g = p.ghost_begin() + k, o = near_seam[k];
         p.x[g] = p.x[o] + length_;
@@ -69,25 +72,20 @@ DisplacementBounds NeighborList::displacement_since_rebuild(const double* x, con
     return displacement_bounds(x, y, x_ref_.data() + b, y_ref_.data() + b, e - b);
 }
 
-bool NeighborList::needs_rebuild(const Particles& p) const {
-    if (x_ref_.size() != p.n_grains) return true;
-    std::vector<DisplacementBounds> part(static_cast<std::size_t>(omp_get_max_threads()));
+DisplacementBounds NeighborList::displacement_since_rebuild(const Particles& p) {
+    if (x_ref_.size() != p.n_grains) return {};
+    // One slot per chunk of parallel_range (at most one chunk per thread).
+    const auto threads = static_cast<std::size_t>(omp_get_max_threads());
+    if (thread_moves_.size() < threads) thread_moves_.resize(threads);
     std::atomic<std::size_t> used{0};
     parallel_range(p.n_grains, [&](std::size_t b, std::size_t e) {
-        part[used.fetch_add(1)] = displacement_since_rebuild(p.x.data() + b, p.y.data() + b, b, e);
+        thread_moves_[used.fetch_add(1)] =
+            displacement_since_rebuild(p.x.data() + b, p.y.data() + b, b, e);
     });
     DisplacementBounds all;
-    for (const DisplacementBounds& d : part) all.merge(d);  // exact in any order
-    return all.stale(skin_);
-}
-
-bool NeighborList::update(Particles& p, const DisplacementBounds* known) {
-    if (known ? stale(p, *known) : needs_rebuild(p)) {
-        rebuild(p);
-        return true;
-    }
-    refresh_ghosts(p);
-    return false;
+    for (std::size_t k = 0; k < used.load(); ++k)
+        all.merge(thread_moves_[k]);  // exact in any order
+    return all;
 }
 
 void NeighborList::wrap_grains(Particles& p) const {
@@ -178,19 +176,27 @@ void NeighborList::sort_into_slabs(Particles& p) {
 }
 
 void NeighborList::rebuild(Particles& p) {
-    const auto t0 = std::chrono::steady_clock::now();
+    const auto t0 = rebuild_seconds_ ? std::chrono::steady_clock::now()
+                                     : std::chrono::steady_clock::time_point{};
+    if (history_.kept) save_pair_contacts(p, grain_pairs_, wall_pairs_, history_, carry_.saved);
     wrap_grains(p);
     sort_into_slabs(p);
     make_grain_ghosts(p);
     build_lists(p);
+    if (history_.kept) {
+        restore_pair_contacts(p, grain_pairs_, wall_pairs_, carry_.saved, history_, carry_);
+    }
     save_reference(p);
     ++rebuilds_;
-    rebuild_seconds_ +=
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (rebuild_seconds_) {
+        *rebuild_seconds_ +=
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
 }
 
 void NeighborList::rebuild_from_reference(Particles& p, const std::vector<double>& x_ref,
                                           const std::vector<double>& y_ref) {
+    if (history_.kept) save_pair_contacts(p, grain_pairs_, wall_pairs_, history_, carry_.saved);
     // The lists depend only on the positions at the rebuild; swap them in, build, swap back.
     std::vector<double> x_now(p.x.begin(), p.x.begin() + static_cast<std::ptrdiff_t>(p.n_grains));
     std::vector<double> y_now(p.y.begin(), p.y.begin() + static_cast<std::ptrdiff_t>(p.n_grains));
@@ -206,10 +212,32 @@ void NeighborList::rebuild_from_reference(Particles& p, const std::vector<double
     }
     make_grain_ghosts(p);
     build_lists(p);
+    if (history_.kept) {
+        restore_pair_contacts(p, grain_pairs_, wall_pairs_, carry_.saved, history_, carry_);
+    }
     save_reference(p);
     std::copy(x_now.begin(), x_now.end(), p.x.begin());
     std::copy(y_now.begin(), y_now.end(), p.y.begin());
     refresh_ghosts(p);
+}
+
+SavedContacts NeighborList::saved_contacts(const Particles& p) const {
+    SavedContacts saved;
+    if (!history_.kept) return saved;
+    save_pair_contacts(p, grain_pairs_, wall_pairs_, history_, saved);
+    // By pair: the form does not depend on the order of the grains in the store.
+    std::sort(saved.grain_pairs.begin(), saved.grain_pairs.end(), ContactRecord::by_pair);
+    std::sort(saved.wall_pairs.begin(), saved.wall_pairs.end(), ContactRecord::by_pair);
+    saved.flat_walls = history_.flat_walls;
+    return saved;
+}
+
+void NeighborList::load_contacts(const Particles& p, const SavedContacts& saved) const {
+    // Nothing saved: a law without history keeps none (one with history starts at zero).
+    if (saved.grain_pairs.empty() && saved.wall_pairs.empty() && saved.flat_walls.empty()) return;
+    history_.kept = true;
+    restore_pair_contacts(p, grain_pairs_, wall_pairs_, saved, history_, carry_);
+    if (!saved.flat_walls.empty()) history_.flat_walls = saved.flat_walls;
 }
 
 namespace {

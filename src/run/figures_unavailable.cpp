@@ -1,8 +1,6 @@
 // The drawing functions of the run layer in a granpipe built without figures
 // (GRANPIPE_BUILD_RENDER=OFF, no Cairo or PLplot): built instead of the files that draw
 // (src/run/CMakeLists.txt), each says so with exit status 3, before anything is written.
-#include <nlohmann/json.hpp>
-
 #include "core/error.hpp"
 #include "run/analysis_figures.hpp"
 #include "run/figures.hpp"
@@ -11,7 +9,6 @@
 namespace granpipe {
 
 namespace fs = std::filesystem;
-using nlohmann::json;
 
 namespace {
 
@@ -33,21 +30,24 @@ std::vector<fs::path> make_figures(const fs::path&, const FigureRequest&) {
     no_figures();
 }
 
-std::vector<fs::path> make_analysis_figures(const fs::path&, const json&, const std::string&) {
+std::vector<fs::path> make_analysis_figures(const fs::path&, const AnalysisReport&,
+                                            const std::string&) {
     no_figures();
 }
 
-void draw_distance_figure(const json&, const std::string&, const fs::path&) {
+void draw_distance_figure(const DistanceSet&, const std::string&, const fs::path&) {
     no_figures();
 }
 
-void draw_time_spectrum_figure(const json&, const json&, const std::string&, const fs::path&) {
+void draw_time_spectrum_figure(const std::vector<double>&, const std::vector<double>&,
+                               const analysis::SpectralSlope*, const std::string&,
+                               const fs::path&) {
     no_figures();
 }
 
-void draw_twin_figures(const fs::path&, const json&, const std::vector<double>&,
+void draw_twin_figures(const fs::path&, const TwinResult&, const std::vector<double>&,
                        const std::vector<double>&, const EnergySeries&, const EnergySeries&,
-                       const std::vector<double>&, const std::vector<double>&, const std::string&) {
+                       const std::string&) {
     no_figures();
 }
 

@@ -10,11 +10,9 @@
 namespace granpipe {
 
 namespace fs = std::filesystem;
-using nlohmann::json;
 
-void draw_twin_figures(const fs::path& dir, const json& tj, const std::vector<double>& t,
+void draw_twin_figures(const fs::path& dir, const TwinResult& tj, const std::vector<double>& t,
                        const std::vector<double>& d, const EnergySeries& ea, const EnergySeries& eb,
-                       const std::vector<double>& tc, const std::vector<double>& corr,
                        const std::string& ext) {
     using render::Chart;
     using render::SeriesColour;
@@ -27,26 +25,24 @@ void draw_twin_figures(const fs::path& dir, const json& tj, const std::vector<do
         c.y_label = "separation d (dimensionless)";
         c.log_y = true;
         c.series.push_back({"d(t)", t, d, {}, SeriesStyle::Line, SeriesColour::Blue});
-        const json& f = tj["divergence"];
-        if (f.value("range_ok", false) || f.value("t_hi_s", 0.0) > f.value("t_lo_s", 0.0)) {
-            const double a = f["fit"].value("intercept", 0.0), b = f["fit"].value("slope", 0.0);
+        const DivergenceFit* f = tj.divergence.get();
+        if (f && (f->range_ok || f->t_hi_s > f->t_lo_s)) {
+            const double a = f->fit.intercept, b = f->fit.slope;
             std::vector<double> x, y;
             for (int i = 0; i <= 20; ++i) {
-                const double q = f.value("t_lo_s", 0.0) +
-                                 (f.value("t_hi_s", 0.0) - f.value("t_lo_s", 0.0)) * i / 20.0;
+                const double q = f->t_lo_s + (f->t_hi_s - f->t_lo_s) * i / 20.0;
                 x.push_back(q);
                 y.push_back(std::exp(a + b * q));
             }
             c.series.push_back(
-                {fmt::format("fit λ = {:.3g} ± {:.2g} /s", f.value("rate_per_s", 0.0),
-                             f.value("rate_error_per_s", 0.0)),
+                {fmt::format("fit λ = {:.3g} ± {:.2g} /s", f->rate_per_s, f->rate_error_per_s),
                  x,
                  y,
                  {},
                  SeriesStyle::Dashed,
                  SeriesColour::Red});
         }
-        c.notes.push_back(fmt::format("ε = {:g} R", tj.value("epsilon", 0.0)));
+        c.notes.push_back(fmt::format("ε = {:g} R", tj.epsilon));
         render::render_chart(c, dir / run_files::kFigures / ("twin_separation" + ext));
     }
     {
@@ -72,12 +68,13 @@ void draw_twin_figures(const fs::path& dir, const json& tj, const std::vector<do
             {"E#dr#u run b", steps(eb), eb.e_rot, {}, SeriesStyle::Dashed, SeriesColour::Green});
         render::render_chart(c, dir / run_files::kFigures / ("twin_energies" + ext));
     }
-    if (!tc.empty()) {
+    if (const DensityCorrelation* dc = tj.density_correlation.get(); dc && !dc->time_s.empty()) {
         Chart c;
         c.title = "Twin runs: correlation of the two density fields";
         c.x_label = "t (s)";
         c.y_label = "Pearson r of phi#da#u(x), phi#db#u(x)";
-        c.series.push_back({"r(t)", tc, corr, {}, SeriesStyle::Line, SeriesColour::Blue});
+        c.series.push_back(
+            {"r(t)", dc->time_s, dc->correlation, {}, SeriesStyle::Line, SeriesColour::Blue});
         render::render_chart(c, dir / run_files::kFigures / ("twin_density_correlation" + ext));
     }
 }

@@ -4,21 +4,19 @@
 #pragma once
 
 #include <filesystem>
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "run/run_data.hpp"
+#include "run/twin_json.hpp"
 
 namespace granpipe {
 
-/// `twin`: twin.json (its divergence fit and epsilon); `t_s`, `separation`: d(t);
-/// `a`, `b`: the two energy histories; `correlation_t_s`, `correlation`: r(t), empty when
-/// not measured; `ext`: the figures' format (".png"). Throws when a file cannot be written.
-void draw_twin_figures(const std::filesystem::path& dir, const nlohmann::json& twin,
+/// `twin`: the results of twin.json (its divergence fit, epsilon, the density
+/// correlation when measured); `t_s`, `separation`: d(t); `a`, `b`: the two energy
+/// histories; `ext`: the figures' format (".png"). Throws when a file cannot be written.
+void draw_twin_figures(const std::filesystem::path& dir, const TwinResult& twin,
                        const std::vector<double>& t_s, const std::vector<double>& separation,
-                       const EnergySeries& a, const EnergySeries& b,
-                       const std::vector<double>& correlation_t_s,
-                       const std::vector<double>& correlation, const std::string& ext);
+                       const EnergySeries& a, const EnergySeries& b, const std::string& ext);
 
 }  // namespace granpipe

@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <nlohmann/json.hpp>
 #include <string>
 
 #include "run/analysis_figures.hpp"
@@ -17,7 +16,6 @@ namespace granpipe {
 namespace {
 
 namespace fs = std::filesystem;
-using nlohmann::json;
 using test::error_message;
 
 void expect_names_the_option(const std::function<void()>& draw) {
@@ -31,14 +29,13 @@ TEST(FiguresUnavailable, SaysSoBeforeWritingAnything) {
     EXPECT_FALSE(figures_built());
     expect_names_the_option([] { require_figure_tools({}); });
     expect_names_the_option([&] { make_figures(dir.path(), {}); });
-    expect_names_the_option([&] { make_analysis_figures(dir.path(), json::object()); });
+    expect_names_the_option([&] { make_analysis_figures(dir.path(), AnalysisReport{}); });
     expect_names_the_option(
-        [&] { draw_distance_figure(json::object(), "t", dir.path() / "d.png"); });
-    expect_names_the_option([&] {
-        draw_time_spectrum_figure(json::object(), json::object(), "t", dir.path() / "s.png");
-    });
+        [&] { draw_distance_figure(DistanceSet{}, "t", dir.path() / "d.png"); });
     expect_names_the_option(
-        [&] { draw_twin_figures(dir.path(), json::object(), {}, {}, {}, {}, {}, {}, ".png"); });
+        [&] { draw_time_spectrum_figure({}, {}, nullptr, "t", dir.path() / "s.png"); });
+    expect_names_the_option(
+        [&] { draw_twin_figures(dir.path(), TwinResult{}, {}, {}, {}, {}, ".png"); });
     EXPECT_TRUE(fs::is_empty(dir.path()));
 }
 
