@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/bench_suite.hpp"
+#include "bench/bench_suite.hpp"
 
 namespace {
 

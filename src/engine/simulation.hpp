@@ -19,8 +19,8 @@
 #include "engine/step_probe.hpp"
 #include "engine/wavefront_stepper.hpp"
 #include "integrate/integrator.hpp"
+#include "integrate/integrator_kind.hpp"
 #include "neighbor/neighbor_list.hpp"
-#include "scenario/config.hpp"
 #include "state/particles.hpp"
 
 namespace granpipe {

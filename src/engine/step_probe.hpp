@@ -1,5 +1,5 @@
 // Where the wall-clock time of Simulation::advance goes: the time split `granpipe bench`
-// prints (engine/bench_suite.cpp). A probe is attached to a simulation on purpose
+// prints (bench/bench_suite.cpp). A probe is attached to a simulation on purpose
 // (Simulation::attach_probe); without one, the step loop reads no clock.
 #pragma once
 

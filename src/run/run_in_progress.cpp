@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "engine/system_builder.hpp"
+#include "setup/system_builder.hpp"
 #include "io/atomic_file.hpp"
 #include "io/csv_state.hpp"
 #include "io/initial_state.hpp"

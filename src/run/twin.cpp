@@ -13,13 +13,13 @@
 #include "analysis/transition.hpp"
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
-#include "render/analysis_plots.hpp"
 #include "run/result_file.hpp"
 #include "run/run_data.hpp"
 #include "run/run_driver.hpp"
 #include "run/run_files.hpp"
 #include "run/run_in_progress.hpp"
 #include "run/schedule.hpp"
+#include "run/twin_figures.hpp"
 #include "state/grain_order.hpp"
 
 namespace granpipe {
@@ -47,74 +47,6 @@ Separation separation(const Particles& a, const Particles& b, double L, double R
         vel += (dvx * dvx + dvy * dvy + dw * dw) / v2;
     }
     return {std::sqrt(pos + vel), std::sqrt(pos)};
-}
-
-void twin_figures(const fs::path& dir, const TwinResult& tj, const std::vector<double>& t,
-                  const std::vector<double>& d, const EnergySeries& ea, const EnergySeries& eb,
-                  const std::string& ext) {
-    using render::Chart;
-    using render::SeriesColour;
-    using render::SeriesStyle;
-    fs::create_directories(dir / run_files::kFigures);
-    {
-        Chart c;
-        c.title = "Twin runs: phase-space separation";
-        c.x_label = "t (s)";
-        c.y_label = "separation d (dimensionless)";
-        c.log_y = true;
-        c.series.push_back({"d(t)", t, d, {}, SeriesStyle::Line, SeriesColour::Blue});
-        const DivergenceFit* f = tj.divergence.get();
-        if (f && (f->range_ok || f->t_hi_s > f->t_lo_s)) {
-            const double a = f->fit.intercept, b = f->fit.slope;
-            std::vector<double> x, y;
-            for (int i = 0; i <= 20; ++i) {
-                const double q = f->t_lo_s + (f->t_hi_s - f->t_lo_s) * i / 20.0;
-                x.push_back(q);
-                y.push_back(std::exp(a + b * q));
-            }
-            c.series.push_back(
-                {fmt::format("fit λ = {:.3g} ± {:.2g} /s", f->rate_per_s, f->rate_error_per_s),
-                 x,
-                 y,
-                 {},
-                 SeriesStyle::Dashed,
-                 SeriesColour::Red});
-        }
-        c.notes.push_back(fmt::format("ε = {:g} R", tj.epsilon));
-        render::render_chart(c, dir / run_files::kFigures / ("twin_separation" + ext));
-    }
-    {
-        Chart c;
-        c.title = "Twin runs: energy histories";
-        c.x_label = "time step";
-        c.y_label = "energy (J)";
-        c.log_y = true;
-        auto steps = [](const EnergySeries& e) {
-            return std::vector<double>(e.step.begin(), e.step.end());
-        };
-        c.series.push_back(
-            {"E#dk#u run a", steps(ea), ea.e_kin, {}, SeriesStyle::Line, SeriesColour::Blue});
-        c.series.push_back({"E#dk#u run b (perturbed)",
-                            steps(eb),
-                            eb.e_kin,
-                            {},
-                            SeriesStyle::Dashed,
-                            SeriesColour::Red});
-        c.series.push_back(
-            {"E#dr#u run a", steps(ea), ea.e_rot, {}, SeriesStyle::Line, SeriesColour::Grey});
-        c.series.push_back(
-            {"E#dr#u run b", steps(eb), eb.e_rot, {}, SeriesStyle::Dashed, SeriesColour::Green});
-        render::render_chart(c, dir / run_files::kFigures / ("twin_energies" + ext));
-    }
-    if (const DensityCorrelation* dc = tj.density_correlation.get(); dc && !dc->time_s.empty()) {
-        Chart c;
-        c.title = "Twin runs: correlation of the two density fields";
-        c.x_label = "t (s)";
-        c.y_label = "Pearson r of phi#da#u(x), phi#db#u(x)";
-        c.series.push_back(
-            {"r(t)", dc->time_s, dc->correlation, {}, SeriesStyle::Line, SeriesColour::Blue});
-        render::render_chart(c, dir / run_files::kFigures / ("twin_density_correlation" + ext));
-    }
 }
 
 /// The phase-space separation of the twins, sampled every `sample_every` steps, in a
@@ -291,7 +223,8 @@ std::optional<TwinResult> run_twin(const TwinRequest& rq) {
     write_result_file(rq.directory / "twin.json", tj, 1);
     if (rq.figures) {
         try {
-            twin_figures(rq.directory, tj, d.time_s, d.phase, ea, eb, "." + c.output.figure_format);
+            draw_twin_figures(rq.directory, tj, d.time_s, d.phase, ea, eb,
+                              "." + c.output.figure_format);
         } catch (const std::exception& e) {
             std::fprintf(stderr, "granpipe: warning: twin figures: %s\n", e.what());
         }

@@ -6,11 +6,11 @@
 set(granpipe_fuzz_harnesses scenario set_override csv_state lammps_data lammps_dump checkpoint)
 set(granpipe_fuzz_libs_scenario granpipe_scenario)
 set(granpipe_fuzz_libs_set_override granpipe_scenario)
-set(granpipe_fuzz_libs_csv_state granpipe_io)
-set(granpipe_fuzz_libs_lammps_data granpipe_io)
-set(granpipe_fuzz_libs_lammps_dump granpipe_io)
+set(granpipe_fuzz_libs_csv_state granpipe_setup)
+set(granpipe_fuzz_libs_lammps_data granpipe_setup)
+set(granpipe_fuzz_libs_lammps_dump granpipe_setup)
 # The checkpoint reader alone, not the whole run layer (figures, analysis) it lives in.
-set(granpipe_fuzz_libs_checkpoint granpipe_io granpipe_scenario)
+set(granpipe_fuzz_libs_checkpoint granpipe_engine granpipe_io granpipe_scenario)
 set(granpipe_fuzz_sources_checkpoint ${PROJECT_SOURCE_DIR}/src/run/checkpoint.cpp
     ${PROJECT_SOURCE_DIR}/src/run/test_signal.cpp)
 

@@ -4,10 +4,10 @@
 // neighbour lists are where an unchecked number from a file once wrote past an array.
 #pragma once
 
-#include "engine/system_builder.hpp"
 #include "fuzz_support.hpp"
-#include "io/particle_table.hpp"
+#include "io/particle_file.hpp"
 #include "scenario/config.hpp"
+#include "setup/system_builder.hpp"
 
 namespace granpipe::fuzz {
 

@@ -9,7 +9,9 @@ set(physics_unit_tests free_fall collision rolling contact_law conservation
 granpipe_test(physics_lammps_laws_test SOURCES lammps_laws_test.cpp LIBS granpipe_engine fmt::fmt
               LABELS integration)
 foreach(t ${physics_unit_tests})
-  granpipe_test(physics_${t}_test SOURCES ${t}_test.cpp LIBS granpipe_engine fmt::fmt LABELS unit)
+  granpipe_test(physics_${t}_test SOURCES ${t}_test.cpp LIBS granpipe_setup granpipe_observe fmt::fmt
+                LABELS unit)
 endforeach()
-granpipe_test(physics_paper_small_test SOURCES paper_small_test.cpp LIBS granpipe_engine fmt::fmt
+granpipe_test(physics_paper_small_test SOURCES paper_small_test.cpp
+              LIBS granpipe_setup granpipe_observe fmt::fmt
               LABELS integration)

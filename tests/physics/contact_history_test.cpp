@@ -12,7 +12,7 @@
 #include <tuple>
 
 #include "core/random.hpp"
-#include "engine/system_builder.hpp"
+#include "setup/system_builder.hpp"
 #include "perf/state_hash.hpp"
 #include "support/particle_factory.hpp"
 

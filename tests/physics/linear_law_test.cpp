@@ -9,7 +9,7 @@
 #include <numbers>
 
 #include "engine/simulation.hpp"
-#include "engine/system_builder.hpp"
+#include "setup/system_builder.hpp"
 #include "support/contact_timing.hpp"
 #include "support/particle_factory.hpp"
 

@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "core/random.hpp"
-#include "engine/system_builder.hpp"
+#include "setup/system_builder.hpp"
 
 namespace granpipe {
 namespace {

@@ -1,6 +1,6 @@
-// A plain table of particles, the exchange format between the engine and files:
-// initial states read from CSV, LAMMPS data or dump files, final.csv, snapshots.
-// Units: SI (m, m/s, rad, rad/s). Wall grains have fixed = true.
+// A particle table as a reader gives it (io/csv_state.hpp, io/lammps_data.hpp,
+// io/lammps_dump.hpp): the particles (state/particle_table.hpp) with what the checks of an
+// initial state need to name a row, and the most rows a reader may read.
 #pragma once
 
 #include <array>
@@ -10,23 +10,9 @@
 #include <string>
 #include <vector>
 
+#include "state/particle_table.hpp"
+
 namespace granpipe {
-
-struct ParticleRecord {
-    double x = 0.0;        ///< m, along the pipe axis
-    double y = 0.0;        ///< m, across the pipe
-    double radius = 0.0;   ///< m
-    double vx = 0.0;       ///< m/s
-    double vy = 0.0;       ///< m/s
-    double omega = 0.0;    ///< rad/s, counter-clockwise positive
-    double angle = 0.0;    ///< rad, rotation angle since the start (for drawing)
-    bool fixed = false;    ///< true for wall grains
-    double density = 0.0;  ///< kg/m^3; 0: the scenario's grains.density_kg_m3
-
-    bool operator==(const ParticleRecord&) const = default;
-};
-
-using ParticleTable = std::vector<ParticleRecord>;
 
 /// A particle table as read from a file, with what the checks of an initial state need
 /// to name a row: where each particle came from, the file's own ids, its box.
@@ -44,7 +30,7 @@ struct ParticleFile {
 };
 
 /// How many particles a reader may read at most (the memory of the machine: see
-/// engine/memory_budget.hpp); the particle past it is an InputError naming its line,
+/// state/memory_budget.hpp); the particle past it is an InputError naming its line,
 /// `max_rows` and `reason`.
 struct RowLimit {
     std::size_t max_rows = static_cast<std::size_t>(-1);

@@ -69,7 +69,7 @@ struct BenchRow {
     PairedRatio speedup;
     /// The host's own speedup for this thread count in the same rounds (as `speedup`):
     /// register-only arithmetic, and streaming reads of this system's store
-    /// (engine/host_yardstick.hpp). speedup / host_arithmetic is granpipe's share of it.
+    /// (bench/host_yardstick.hpp). speedup / host_arithmetic is granpipe's share of it.
     PairedRatio host_arithmetic, host_streaming;
     /// A "-h" row: ns per grain-step over that of the paper's law on the same system and
     /// thread count, in the window next to it, round by round (the 1.3x budget of a law
