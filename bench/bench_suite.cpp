@@ -150,8 +150,10 @@ void time_rounds(TimedSystem& system, const std::vector<int>& threads, int round
 
 /// Row k of a system timed in rounds. A one-thread row is compared with the reference
 /// windows of its rounds; `is_reference`: the system is the reference itself (1.00).
+/// `particles_held`: grains and wall grains of every system alive in the process (this
+/// one, its companion, the reference and the paper's), which share the peak RSS.
 BenchRow make_row(const TimedSystem& system, const std::vector<int>& threads, std::size_t k,
-                  const Reference& ref, bool is_reference) {
+                  const Reference& ref, bool is_reference, double particles_held) {
     const Simulation& sim = *system.sim;
     const std::vector<Window>& ws = system.windows[k];
     std::vector<double> wall, cpu;
@@ -178,7 +180,7 @@ BenchRow make_row(const TimedSystem& system, const std::vector<int>& threads, st
     row.grain_steps_per_s = row.steps_per_s * static_cast<double>(row.grains);
     row.ns_per_grain_step = 1e9 / row.grain_steps_per_s;
     row.peak_rss_bytes = peak_rss_bytes();
-    row.bytes_per_particle = row.peak_rss_bytes / static_cast<double>(row.grains + row.walls);
+    row.bytes_per_particle = row.peak_rss_bytes / particles_held;
     const auto timed = static_cast<std::int64_t>(ws.size()) * system.steps;
     row.blocked_share =
         static_cast<double>(blocked) / static_cast<double>(std::max<std::int64_t>(timed, 1));
@@ -352,16 +354,26 @@ std::vector<BenchRow> run_bench_suite(const BenchOptions& options, std::ostream&
         return options.quick ? std::max<std::int64_t>(100, 20000000 / grains)
                              : std::max<std::int64_t>(200, 120000000 / grains);
     };
+    std::optional<Simulation> reference;  // the /6e3 reference, made when first needed
+    auto particles = [](const Simulation* sim) {
+        return sim ? static_cast<double>(sim->particles().n_grains + sim->particles().n_walls)
+                   : 0.0;
+    };
     auto emit = [&](const TimedSystem& system, const Reference& ref, bool is_reference,
                     const TimedSystem* companion) {
+        // The paper's system lives through the whole run, the reference from the first
+        // row that needs it on.
+        const double held = particles(system.sim) + (companion ? particles(companion->sim) : 0) +
+                            (reference ? particles(&*reference) : 0) +
+                            (system.sim == &paper ? 0 : particles(&paper));
         for (std::size_t k = 0; k < threads.size(); ++k) {
-            rows.push_back(make_row(system, threads, k, ref, is_reference));
+            rows.push_back(make_row(system, threads, k, ref, is_reference, held));
             print_row(out, rows.back());
         }
         if (!companion) return;
         const Reference none;
         for (std::size_t k = 0; k < threads.size(); ++k) {
-            rows.push_back(make_row(*companion, threads, k, none, false));
+            rows.push_back(make_row(*companion, threads, k, none, false, held));
             rows.back().cost_vs_paper_law = cost_vs(*companion, system, k);
             print_row(out, rows.back());
         }
@@ -387,7 +399,6 @@ std::vector<BenchRow> run_bench_suite(const BenchOptions& options, std::ostream&
     // The /6e3 reference: the 6,000-grain pipe on one thread, timed next to each
     // one-thread window of a longer pipe.
     constexpr std::int64_t kReferenceTiles = kReferenceGrains / kPaperGrains;
-    std::optional<Simulation> reference;
     for (std::int64_t size : options.sizes) {
         if (options.quick && size > 60000) continue;
         const std::int64_t tiles = std::max<std::int64_t>(1, size / kPaperGrains);

@@ -59,7 +59,7 @@ struct BenchRow {
     double grain_steps_per_s = 0;
     double ns_per_grain_step = 0;
     double peak_rss_bytes = 0;      ///< process peak RSS after the row (getrusage)
-    double bytes_per_particle = 0;  ///< peak RSS / (grains + wall grains)
+    double bytes_per_particle = 0;  ///< peak RSS / grains and wall grains of every live system
     /// One thread: ns per grain-step over that of the 6,000-grain pipe on one thread in
     /// the window next to it, round by round (the linear-cost target of
     /// docs/performance.md); not measured for several threads.
