@@ -10,6 +10,8 @@
 
 #include "cli/commands.hpp"
 #include "core/error.hpp"
+#include "run/build_info.hpp"
+#include "run/provenance.hpp"
 
 namespace {
 
@@ -30,9 +32,10 @@ int report(const char* kind, const std::string& message, int status) {
 
 int main(int argc, char** argv) {
     using namespace granpipe;
+    record_command_line(argc, argv);
     CLI::App app{"granpipe: granular flow through narrow pipes (2D DEM, Poschel 1992 and beyond)",
                  "granpipe"};
-    app.set_version_flag("--version", std::string("granpipe ") + GRANPIPE_VERSION);
+    app.set_version_flag("--version", version_text(build_info()));
     app.require_subcommand(1);
     cli::Action action;
     cli::add_run_command(app, action);

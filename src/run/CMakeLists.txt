@@ -8,3 +8,19 @@ else()
   granpipe_layer(run EXCLUDE ${drawing})
 endif()
 target_link_libraries(granpipe_run PUBLIC nlohmann_json::nlohmann_json PRIVATE fmt::fmt)
+
+# The build's identity (run/build_info.*): a header generated at configure time and again
+# at every build, included by build_info.cpp only (cmake/GranpipeBuildInfo.cmake).
+find_package(Git QUIET)
+set(build_info_header ${PROJECT_BINARY_DIR}/generated/granpipe_build_info.hpp)
+set(build_info_command ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DOUTPUT=${build_info_header} -DGIT_EXECUTABLE=${GIT_EXECUTABLE}
+    -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+    "-DCOMPILER=${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
+    -P ${PROJECT_SOURCE_DIR}/cmake/GranpipeBuildInfo.cmake)
+execute_process(COMMAND ${build_info_command})
+add_custom_target(granpipe_build_info COMMAND ${build_info_command}
+                  BYPRODUCTS ${build_info_header} VERBATIM)
+add_dependencies(granpipe_run granpipe_build_info)
+set_property(SOURCE build_info.cpp APPEND PROPERTY INCLUDE_DIRECTORIES
+             ${PROJECT_BINARY_DIR}/generated)

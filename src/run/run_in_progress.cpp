@@ -5,19 +5,20 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "setup/system_builder.hpp"
 #include "io/atomic_file.hpp"
 #include "io/csv_state.hpp"
 #include "io/initial_state.hpp"
 #include "observe/energies.hpp"
 #include "run/checkpoint.hpp"
 #include "run/final_lammps_data.hpp"
+#include "run/provenance.hpp"
 #include "run/run_files.hpp"
 #include "run/schedule.hpp"
 #include "run/signals.hpp"
 #include "run/summary_json.hpp"
 #include "run/test_signal.hpp"
 #include "scenario/config_writer.hpp"
+#include "setup/system_builder.hpp"
 
 namespace granpipe {
 
@@ -87,6 +88,7 @@ void write_summary_of(const fs::path& dir, const Config& config, const RunIdenti
         s.analysis = ending.post_run.analysis;
         s.figures = ending.post_run.figures;
     }
+    s.provenance = provenance_of_run(outcome.started_at);
     write_run_summary(dir, s);
 }
 
@@ -164,6 +166,7 @@ void RunInProgress::start(bool quiet) {
     last_good_step_ = outcome_.first_step;
     sim_->watch_runaway(health_->runaway_displacement_m());
     progress_.emplace(outcome_.first_step, last_step(), quiet);
+    outcome_.started_at = std::chrono::system_clock::now();
     start_ = std::chrono::steady_clock::now();
 }
 

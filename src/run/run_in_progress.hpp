@@ -31,6 +31,7 @@ struct RunOutcome {
     std::int64_t first_step = 0;  ///< the step the run started from
     std::int64_t last_step = 0;   ///< the step it reached
     double wall_s = 0.0;          ///< seconds spent stepping
+    std::chrono::system_clock::time_point started_at{};  ///< when the stepping began
     Config config;           ///< the configuration the run used (from the checkpoint on resume)
     PostRunResult post_run;  ///< the analysis and figures after a complete run
 };

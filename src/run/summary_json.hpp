@@ -8,6 +8,8 @@
 #include <optional>
 #include <string>
 
+#include "run/provenance.hpp"
+
 namespace granpipe {
 
 struct RunSummary {
@@ -34,8 +36,13 @@ struct RunSummary {
     std::optional<double> final_e_rot_J;
     std::optional<std::string> analysis;  ///< "done", "skipped", "failed" or "interrupted"
     std::optional<std::string> figures;
+    /// The build, command line, host, threads and times (run/provenance.hpp). Every run
+    /// writes it; a summary.json written before granpipe recorded it has none, and reads.
+    std::optional<RunProvenance> provenance;
 };
 
+void to_json(nlohmann::json& j, const RunProvenance& p);
+void from_json(const nlohmann::json& j, RunProvenance& p);
 void to_json(nlohmann::json& j, const RunSummary& s);
 void from_json(const nlohmann::json& j, RunSummary& s);
 

@@ -1,4 +1,5 @@
 granpipe_test(cli_errors_test SOURCES cli_errors_test.cpp LIBS granpipe_io LABELS integration)
+granpipe_test(cli_version_test SOURCES cli_version_test.cpp LABELS integration)
 granpipe_test(cli_run_test SOURCES cli_run_test.cpp LIBS granpipe_run nlohmann_json::nlohmann_json LABELS integration)
 granpipe_test(cli_interop_test SOURCES cli_interop_test.cpp LIBS granpipe_io nlohmann_json::nlohmann_json LABELS integration)
 granpipe_test(cli_ensemble_test SOURCES cli_ensemble_test.cpp LIBS nlohmann_json::nlohmann_json LABELS integration)

@@ -49,6 +49,16 @@ TEST(CliRun, WritesEveryOutputAndASummaryLast) {
     }
     EXPECT_EQ(s["steps"], 2000);
     EXPECT_EQ(s["scenario"], "poschel1992");
+    // Where, when and by which build: the command line as given, UTC times in order.
+    const auto& p = s["provenance"];
+    EXPECT_EQ(p["command_line"], (nlohmann::json{granpipe_bin(), "run", "--steps", "2000", "--out",
+                                                 "r", "--no-figures", "--no-analysis"}));
+    EXPECT_FALSE(p["host"].get<std::string>().empty());
+    EXPECT_GE(p["threads"].get<int>(), 1);
+    EXPECT_LE(p["started_utc"].get<std::string>(), p["ended_utc"].get<std::string>());
+    EXPECT_EQ(p["started_utc"].get<std::string>().size(), 20u);  // 2026-12-17T12:30:05Z
+    EXPECT_TRUE(p["git_dirty"].is_boolean());
+    EXPECT_FALSE(p["build_type"].get<std::string>().empty());
     EXPECT_EQ(read_state_csv(dir / "r" / "final.csv").size(),
               600u + s["wall_grains"].get<std::size_t>());
 }

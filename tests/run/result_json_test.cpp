@@ -179,6 +179,54 @@ TEST(ResultJson, RunSummaryRoundTripsCompleteAndBlownUp) {
     EXPECT_FALSE(json(b).contains("final_e_kin_J"));
 }
 
+RunProvenance provenance() {
+    RunProvenance p;
+    p.git_commit = "b7b4c222ce3f6ffed9a3363cd8ec12061940eb12";
+    p.git_dirty = true;
+    p.build_type = "Release";
+    p.compiler = "GNU 12.2.0";
+    p.command_line = {"granpipe", "run", "--steps", "100"};
+    p.host = "node7";
+    p.threads = 2;
+    p.started_utc = "2026-12-17T12:30:00Z";
+    p.ended_utc = "2026-12-17T12:31:05Z";
+    return p;
+}
+
+TEST(ResultJson, RunSummaryCarriesItsProvenanceAndReadsOlderFilesWithout) {
+    RunSummary s;
+    s.status = "complete";
+    s.provenance = provenance();
+    expect_round_trip(s);
+    const json j = written(s);
+    EXPECT_EQ(j["provenance"]["command_line"], (json{"granpipe", "run", "--steps", "100"}));
+    EXPECT_EQ(j["provenance"]["git_dirty"], true);
+    EXPECT_EQ(j["provenance"]["threads"], 2);
+    // A summary.json of a granpipe that recorded no provenance reads, without one.
+    json old = j;
+    old.erase("provenance");
+    EXPECT_FALSE(result_from_json<RunSummary>(old, "summary.json").provenance.has_value());
+    // Once there, the provenance is read as strictly as the rest.
+    json partial = j;
+    partial["provenance"].erase("host");
+    EXPECT_EQ(refusal<RunSummary>(partial), "result.json: key '/provenance/host' is missing");
+    json wrong = j;
+    wrong["provenance"]["command_line"] = "granpipe run";
+    EXPECT_EQ(refusal<RunSummary>(wrong),
+              "result.json: key '/provenance/command_line' is a string, not an array");
+}
+
+TEST(ResultJson, ARunDirectoryWithAnOlderSummaryOpens) {
+    const test::ScratchDir dir;
+    dir.write("config.toml", to_toml(Config{}));
+    RunSummary s;
+    s.total_grain_mass_kg = 0.25;
+    json summary = s;
+    ASSERT_FALSE(summary.contains("provenance"));
+    dir.write("summary.json", summary.dump());
+    EXPECT_EQ(open_run(dir.path()).total_grain_mass_kg, 0.25);
+}
+
 EnsembleResult ensemble() {
     EnsembleResult e;
     e.n_seeds = 2;
