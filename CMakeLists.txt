@@ -85,6 +85,8 @@ add_subdirectory(src)
 if(GRANPIPE_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+# The CMake package, the man page and the bash completion (`make install`).
+include(cmake/GranpipeInstall.cmake)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()

@@ -13,9 +13,10 @@ EXTRA_PACKAGES ?=
 # Debian 12 packages the build needs (see README.md, "Dependencies").
 DEB_PACKAGES := g++ cmake make pkg-config libtomlplusplus-dev libcli11-dev libfmt-dev \
   nlohmann-json3-dev libcairo2-dev libplplot-dev plplot-driver-cairo libfftw3-dev \
-  libgsl-dev libgtest-dev libgmock-dev libbenchmark-dev ffmpeg zlib1g-dev python3-vtk9
+  libgsl-dev libgtest-dev libgmock-dev libbenchmark-dev ffmpeg zlib1g-dev python3-vtk9 \
+  help2man bash-completion
 
-.PHONY: all deps build run test asan validate bench bench-lammps fuzz reproduce format clean
+.PHONY: all deps build install run test asan validate bench bench-lammps fuzz reproduce format clean
 
 all: build
 
@@ -36,6 +37,12 @@ $(BUILD)/CMakeCache.txt: | deps
 
 build: deps $(BUILD)/CMakeCache.txt
 	cmake --build $(BUILD) -j $(JOBS)
+
+# The binary, libraries, headers, CMake package, man page and bash completion under
+# PREFIX (README.md, "Install"); sudo for a system prefix is the caller's.
+PREFIX ?= /usr/local
+install: build
+	cmake --install $(BUILD) --prefix $(PREFIX)
 
 # The paper's run (scenario poschel1992, 200,000 steps) into runs/poschel1992-<stamp>.
 run: build

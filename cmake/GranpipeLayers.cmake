@@ -58,8 +58,9 @@ endif()
 # granpipe_<name>, STATIC from the folder's .cpp files (but the EXCLUDEd ones) or
 # INTERFACE when it has none (header-only). Its headers are a file set based on the
 # folder's parent, so that "<name>/file.hpp" names them, and are installed under
-# include/granpipe/. Links the layers of its table line that are built: the public ones
-# PUBLIC (INTERFACE for a header-only layer), the private ones PRIVATE.
+# include/granpipe/, the library in the export set granpipeTargets. Links the layers of
+# its table line that are built: the public ones PUBLIC (INTERFACE for a header-only
+# layer), the private ones PRIVATE.
 function(granpipe_layer name)
   cmake_parse_arguments(L "" "EXECUTABLE" "EXCLUDE" ${ARGN})
   if(NOT name IN_LIST GRANPIPE_LAYERS)
@@ -101,6 +102,9 @@ function(granpipe_layer name)
     target_sources(${target} INTERFACE FILE_SET HEADERS BASE_DIRS ${base} FILES ${headers})
     target_link_libraries(${target} INTERFACE ${public})
   endif()
-  install(TARGETS ${target} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  # Exported as granpipe::<name> (cmake/GranpipeInstall.cmake); consumers include the
+  # headers as the project does, "engine/simulation.hpp", from include/granpipe/.
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${name})
+  install(TARGETS ${target} EXPORT granpipeTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
           FILE_SET HEADERS DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/granpipe)
 endfunction()

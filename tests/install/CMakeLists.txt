@@ -1,4 +1,12 @@
-# The script that stamps the build with its git commit.
+# The installed tree: `cmake --install` into a scratch prefix, a consumer project built
+# against it (find_package(granpipe)), the man page and the completion; and the script
+# that stamps the build with its git commit.
+find_program(HELP2MAN help2man)
+add_test(NAME install_consumer_test
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_install.py
+                 --build ${PROJECT_BINARY_DIR} --source ${PROJECT_SOURCE_DIR}
+                 --cxx ${CMAKE_CXX_COMPILER} --man $<BOOL:${HELP2MAN}>)
+set_tests_properties(install_consumer_test PROPERTIES LABELS integration)
 add_test(NAME install_build_info_test
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/build_info_test.py
                  ${PROJECT_SOURCE_DIR})
