@@ -1,6 +1,6 @@
 # The installed tree: `cmake --install` into a scratch prefix, a consumer project built
-# against it (find_package(granpipe)), the man page and the completion; and the script
-# that stamps the build with its git commit.
+# against it (find_package(granpipe)), the man page and the completion; the script that
+# stamps the build with its git commit; the release files against the version.
 find_program(HELP2MAN help2man)
 add_test(NAME install_consumer_test
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_install.py
@@ -11,3 +11,7 @@ add_test(NAME install_build_info_test
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/build_info_test.py
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(install_build_info_test PROPERTIES LABELS unit)
+add_test(NAME install_release_files_test
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/release_files_test.py
+                 ${PROJECT_SOURCE_DIR} ${PROJECT_VERSION})
+set_tests_properties(install_release_files_test PROPERTIES LABELS unit)
