@@ -32,13 +32,15 @@ add_custom_target(granpipe_completion ALL DEPENDS ${completion})
 install(FILES ${completion} DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
         RENAME granpipe)
 
-# The man page, from `granpipe --help` and `--version`.
+# The man page, from `granpipe --help`; its version is the project's (the commit and build
+# type of `--version` are the binary's, not the manual's).
 find_program(HELP2MAN help2man)
 if(HELP2MAN)
   set(man_page ${PROJECT_BINARY_DIR}/granpipe.1)
   add_custom_command(OUTPUT ${man_page}
                      COMMAND ${HELP2MAN} --no-info --output=${man_page}
                              "--name=granular flow through narrow pipes (2D DEM)"
+                             "--version-string=granpipe ${PROJECT_VERSION}"
                              $<TARGET_FILE:granpipe>
                      DEPENDS granpipe VERBATIM)
   add_custom_target(granpipe_man ALL DEPENDS ${man_page})

@@ -82,8 +82,8 @@ complete -o default -F _granpipe granpipe
 }  // namespace
 
 void add_completion_command(CLI::App& app, Action& action) {
-    auto* completion = app.add_subcommand(
-        "completion", "Print a bash completion script (installed as bash-completion's)");
+    auto* completion =
+        app.add_subcommand("completion", "Print the bash completion script of granpipe");
     auto shell = std::make_shared<std::string>();
     completion->add_option("shell", *shell, "the shell")
         ->required()
