@@ -10,6 +10,8 @@
 
 #include "cli/commands.hpp"
 #include "core/error.hpp"
+#include "run/build_info.hpp"
+#include "run/provenance.hpp"
 
 namespace {
 
@@ -30,9 +32,10 @@ int report(const char* kind, const std::string& message, int status) {
 
 int main(int argc, char** argv) {
     using namespace granpipe;
+    record_command_line(argc, argv);
     CLI::App app{"granpipe: granular flow through narrow pipes (2D DEM, Poschel 1992 and beyond)",
                  "granpipe"};
-    app.set_version_flag("--version", std::string("granpipe ") + GRANPIPE_VERSION);
+    app.set_version_flag("--version", version_text(build_info()));
     app.require_subcommand(1);
     cli::Action action;
     cli::add_run_command(app, action);
@@ -43,6 +46,7 @@ int main(int argc, char** argv) {
     cli::add_twin_command(app, action);
     cli::add_ensemble_commands(app, action);
     cli::add_bench_command(app, action);
+    cli::add_completion_command(app, action);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
