@@ -76,6 +76,11 @@ if(GRANPIPE_BUILD_BENCH)
 endif()
 if(BUILD_TESTING)
   find_package(GTest REQUIRED)
+  # Debian's interpreter, which has the apt packages the Python tests import (yaml, numpy,
+  # vtk), ahead of any other python3 on PATH.
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
   find_package(Python3 REQUIRED COMPONENTS Interpreter)
 endif()
 
