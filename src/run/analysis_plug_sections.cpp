@@ -21,34 +21,39 @@ namespace ga = granpipe::analysis;
 
 // ---- 2. plugs ---------------------------------------------------------------------
 
-double dense_packing_phi(const RunData& run) {
-    const RadiusMoments r = grain_radius_moments(run);
-    return ga::dense_packing_fraction(free_width_m(run.config), r.mean_m, r.mean_square_m2);
+PlugChannel plug_channel(const RunData& run) {
+    return {free_width_m(run.config), grain_radius_moments(run)};
+}
+
+double dense_packing_phi(const PlugChannel& channel) {
+    const RadiusMoments& r = channel.radius;
+    return ga::dense_packing_fraction(channel.free_width_m, r.mean_m, r.mean_square_m2);
 }
 
 namespace {
 
 /// The plug criterion: ga::dense_plug_params of the run's channel with `dense_fraction`,
 /// unless a threshold was given.
-ga::PlugParams plug_params(const RunData& run, double bin_width_m, const AnalysisOptions& o,
+ga::PlugParams plug_params(const PlugChannel& channel, double bin_width_m, const AnalysisOptions& o,
                            double dense_fraction) {
-    const RadiusMoments r = grain_radius_moments(run);
-    ga::PlugParams p = ga::dense_plug_params(free_width_m(run.config), r.mean_m, r.mean_square_m2,
+    const RadiusMoments& r = channel.radius;
+    ga::PlugParams p = ga::dense_plug_params(channel.free_width_m, r.mean_m, r.mean_square_m2,
                                              bin_width_m, dense_fraction, o.min_plug_diameters);
     if (o.plug_threshold > 0.0) p.threshold = o.plug_threshold;
     return p;
 }
 
-ga::PlugParams plug_params(const RunData& run, double bin_width_m, const AnalysisOptions& o) {
-    return plug_params(run, bin_width_m, o, o.dense_fraction);
+ga::PlugParams plug_params(const PlugChannel& channel, double bin_width_m,
+                           const AnalysisOptions& o) {
+    return plug_params(channel, bin_width_m, o, o.dense_fraction);
 }
 
 }  // namespace
 
-PlugsSection plugs_section(const RunData& run, const DensitySeries& all, const DensitySeries& f,
-                           const AnalysisOptions& o) {
+PlugsSection plugs_section(const PlugChannel& channel, const DensitySeries& all,
+                           const DensitySeries& f, const AnalysisOptions& o) {
     if (f.n_samples() < 2) throw InputError("fewer than 2 density samples in the plug regime");
-    const ga::PlugParams pp = plug_params(run, f.bin_width_m, o);
+    const ga::PlugParams pp = plug_params(channel, f.bin_width_m, o);
     std::vector<double> counts, lengths, grains, phis;
     for (const auto& phi : f.phi) {
         const auto plugs = ga::find_plugs(phi, f.bin_width_m, pp);
@@ -61,7 +66,7 @@ PlugsSection plugs_section(const RunData& run, const DensitySeries& all, const D
     }
     const ga::PlugTracking tr = ga::track_plugs(f, pp);
     PlugsSection j;
-    const double phi_max = dense_packing_phi(run);
+    const double phi_max = dense_packing_phi(channel);
     j.criterion = {pp, phi_max,
                    fmt::format("a bin of width {:.4g} m is dense if phi >= {:.4g} ({}); runs of "
                                "dense bins with gaps of at most {} bin merged; plugs shorter "
@@ -176,14 +181,14 @@ Section<ScanFit> scan_fit(const Section<ga::PowerLawAnalysis>& fit) {
 }
 
 /// Claim 6 under other plug criteria: does the verdict depend on the threshold?
-ThresholdScan threshold_scan(const RunData& run, const DensitySeries& f, std::size_t stride,
+ThresholdScan threshold_scan(const PlugChannel& channel, const DensitySeries& f, std::size_t stride,
                              const AnalysisOptions& o) {
     ThresholdScan scan;
     scan.bootstrap = std::min(o.scan_bootstrap, o.n_bootstrap);
     for (double fraction : o.scan_dense_fractions) {
         AnalysisOptions derived = o;
         derived.plug_threshold = 0.0;
-        const ga::PlugParams pp = plug_params(run, f.bin_width_m, derived, fraction);
+        const ga::PlugParams pp = plug_params(channel, f.bin_width_m, derived, fraction);
         const Distances d = decorrelated_distances(f, stride, pp);
         scan.rows.push_back(
             {fraction, pp.threshold, d.plugs_per_sample, d.values_m.size(),
@@ -194,11 +199,11 @@ ThresholdScan threshold_scan(const RunData& run, const DensitySeries& f, std::si
 
 }  // namespace
 
-DistancesSection distances_section(const RunData& run, const DensitySeries& f,
+DistancesSection distances_section(const PlugChannel& channel, const DensitySeries& f,
                                    std::size_t lag_samples, bool decorrelated,
                                    const AnalysisOptions& o) {
     if (f.n_samples() < 2) throw InputError("fewer than 2 density samples in the plug regime");
-    const ga::PlugParams pp = plug_params(run, f.bin_width_m, o);
+    const ga::PlugParams pp = plug_params(channel, f.bin_width_m, o);
     const std::size_t stride = std::max<std::size_t>(1, lag_samples);
     const Distances dist = decorrelated_distances(f, stride, pp);
     const std::vector<double>& d = dist.values_m;
@@ -216,7 +221,7 @@ DistancesSection distances_section(const RunData& run, const DensitySeries& f,
     if (o.keep_distance_values) j.values_m = d;
     if (d.size() >= 2) j.log_histogram = ga::log_histogram(d);
     j.fit = distance_fit(d, f.pipe_length_m(), o, o.n_bootstrap);
-    j.threshold_scan = threshold_scan(run, f, stride, o);
+    j.threshold_scan = threshold_scan(channel, f, stride, o);
     return j;
 }
 

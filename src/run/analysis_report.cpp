@@ -158,7 +158,7 @@ SpatialSection spatial_section(const DensitySeries& f, const DensityDecorrelatio
 
 // ---- 5. spectrum in time -----------------------------------------------------------
 
-TimeSpectrumSection time_spectrum_section(const RunData& run, const WindowSeries& w,
+TimeSpectrumSection time_spectrum_section(double mean_radius_m, const WindowSeries& w,
                                           const Regime& regime, double com_velocity_m_s,
                                           const AnalysisOptions& o) {
     std::vector<std::vector<double>> counts(w.count.size());
@@ -195,8 +195,7 @@ TimeSpectrumSection time_spectrum_section(const RunData& run, const WindowSeries
                                      avg.frequency_hz.back(), lp.bins_per_decade, lp.window_bins);
     // Grains of diameter 2<r> passing the window at the flow velocity put a bump into the
     // spectrum around v / 2<r> (60 Hz in the default run), starting near half of it.
-    const double passage_hz =
-        std::fabs(com_velocity_m_s) / (2.0 * grain_radius_moments(run).mean_m);
+    const double passage_hz = std::fabs(com_velocity_m_s) / (2.0 * mean_radius_m);
     j.com_velocity_m_s = com_velocity_m_s;
     j.grain_passage_hz = passage_hz;
     ga::StraightRangeParams sp;
@@ -253,8 +252,8 @@ AnalysisReport analyze_run_directory(const fs::path& dir, const AnalysisOptions&
     const WindowSeries windows = read_windows(run);
     const ProfileSeries profile = read_profile(run);
     const std::int64_t final_step = e.step.empty() ? 0 : e.step.back();
-    const double rest_speed =
-        ga::rest_speed_m_s(c.integration.gravity_m_s2, grain_radius_moments(run).mean_m);
+    const PlugChannel channel = plug_channel(run);  // reads final.csv once
+    const double rest_speed = ga::rest_speed_m_s(c.integration.gravity_m_s2, channel.radius.mean_m);
     const RestingStates resting = read_resting_fractions(run, final_step, rest_speed);
 
     AnalysisReport out;
@@ -272,8 +271,8 @@ AnalysisReport analyze_run_directory(const fs::path& dir, const AnalysisOptions&
                free_width_m(c),
                run.total_grain_mass_kg};
     out.options = {
-        o.plug_threshold > 0.0 ? o.plug_threshold : o.dense_fraction * dense_packing_phi(run),
-        dense_packing_phi(run),
+        o.plug_threshold > 0.0 ? o.plug_threshold : o.dense_fraction * dense_packing_phi(channel),
+        dense_packing_phi(channel),
         o.plug_threshold > 0.0,
         o.dense_fraction,
         o.min_plug_diameters,
@@ -302,9 +301,9 @@ AnalysisReport analyze_run_directory(const fs::path& dir, const AnalysisOptions&
     };
     if (f.n_samples() >= 2 || !no_flow.empty()) {
         const DensityDecorrelation dec = density_decorrelation(f, o.decorrelation_level);
-        out.plugs = flow_statistic([&] { return plugs_section(run, d, f, o); });
+        out.plugs = flow_statistic([&] { return plugs_section(channel, d, f, o); });
         out.distances = flow_statistic(
-            [&] { return distances_section(run, f, dec.lag_samples, dec.reached, o); });
+            [&] { return distances_section(channel, f, dec.lag_samples, dec.reached, o); });
         out.spatial_spectrum = flow_statistic([&] { return spatial_section(f, dec); });
     } else {
         const std::string why =
@@ -317,8 +316,9 @@ AnalysisReport analyze_run_directory(const fs::path& dir, const AnalysisOptions&
     const double com_velocity = f.n_samples() >= 2
                                     ? ga::com_velocity(f.time_s, f.x_com_m, f.pipe_length_m())
                                     : std::numeric_limits<double>::quiet_NaN();
-    out.time_spectrum = flow_statistic(
-        [&] { return time_spectrum_section(run, windows, regime, com_velocity, o); });
+    out.time_spectrum = flow_statistic([&] {
+        return time_spectrum_section(channel.radius.mean_m, windows, regime, com_velocity, o);
+    });
     out.velocity_profile = flow_statistic([&] { return profile_section(profile, regime); });
     return out;
 }
