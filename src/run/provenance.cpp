@@ -1,10 +1,11 @@
 #include "run/provenance.hpp"
 
+#include <fmt/chrono.h>
+#include <fmt/format.h>
 #include <omp.h>
 #include <unistd.h>
 
 #include <array>
-#include <ctime>
 
 #include "run/build_info.hpp"
 
@@ -34,12 +35,8 @@ std::string host_name() {
 }
 
 std::string utc_iso8601(std::chrono::system_clock::time_point t) {
-    const std::time_t seconds = std::chrono::system_clock::to_time_t(t);
-    std::tm utc{};
-    gmtime_r(&seconds, &utc);
-    std::array<char, 32> text{};
-    std::strftime(text.data(), text.size(), "%Y-%m-%dT%H:%M:%SZ", &utc);
-    return text.data();
+    return fmt::format("{:%Y-%m-%dT%H:%M:%SZ}",
+                       fmt::gmtime(std::chrono::system_clock::to_time_t(t)));
 }
 
 RunProvenance provenance_of_run(std::chrono::system_clock::time_point started) {

@@ -1,15 +1,14 @@
 #include "run/run_identity.hpp"
 
-#include <fmt/chrono.h>
 #include <fmt/format.h>
 
-#include <ctime>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <random>
 
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
+#include "run/provenance.hpp"
 #include "run/run_files.hpp"
 
 namespace granpipe {
@@ -29,7 +28,7 @@ void write_run_identity(const std::filesystem::path& dir, const RunIdentity& ide
     j["scenario"] = identity.scenario;
     j["seed"] = identity.seed;
     j["granpipe_version"] = GRANPIPE_VERSION;
-    j["created_utc"] = fmt::format("{:%Y-%m-%dT%H:%M:%SZ}", fmt::gmtime(std::time(nullptr)));
+    j["created_utc"] = utc_iso8601(std::chrono::system_clock::now());
     write_file_atomically(dir / run_files::kRun, j.dump(2) + "\n");
 }
 
