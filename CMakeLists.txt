@@ -20,6 +20,30 @@ microbenchmarks of bench/" ON)
 include(CTest)  # BUILD_TESTING: the tests of tests/ (GoogleTest)
 include(GNUInstallDirs)
 option(GRANPIPE_FUZZ "Build the parser fuzz harnesses (clang++, libFuzzer; tests/fuzz)" OFF)
+# Debian's interpreter, which has the apt packages the Python tests and the Python module
+# import (yaml, numpy, pandas, vtk), ahead of any other python3 on PATH.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+# The Python module `granpipe` (python/, docs/python.md): on by default when pybind11 and
+# Python's headers are there. Not in a sanitizer or fuzz build: a module built with ASan
+# cannot be loaded into a python that was not (the ASan runtime must come first).
+find_package(Python3 COMPONENTS Interpreter Development.Module)
+find_package(pybind11 CONFIG QUIET)
+if(pybind11_FOUND AND Python3_Development.Module_FOUND AND NOT GRANPIPE_SANITIZE
+   AND NOT GRANPIPE_FUZZ)
+  set(python_default ON)
+else()
+  set(python_default OFF)
+endif()
+option(GRANPIPE_BUILD_PYTHON "The Python module granpipe (pybind11; python/)" ${python_default})
+if(GRANPIPE_BUILD_PYTHON AND (GRANPIPE_SANITIZE OR GRANPIPE_FUZZ))
+  message(FATAL_ERROR "GRANPIPE_BUILD_PYTHON: a module built with the sanitizers cannot be "
+                      "loaded into a plain python; build it without GRANPIPE_SANITIZE/FUZZ")
+endif()
+if(GRANPIPE_BUILD_PYTHON AND NOT pybind11_FOUND)
+  message(FATAL_ERROR "GRANPIPE_BUILD_PYTHON needs pybind11 (Debian: pybind11-dev)")
+endif()
 
 # Flags shared by every target of the project.
 add_library(granpipe_flags INTERFACE)
@@ -76,11 +100,6 @@ if(GRANPIPE_BUILD_BENCH)
 endif()
 if(BUILD_TESTING)
   find_package(GTest REQUIRED)
-  # Debian's interpreter, which has the apt packages the Python tests import (yaml, numpy,
-  # vtk), ahead of any other python3 on PATH.
-  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
-    set(Python3_EXECUTABLE /usr/bin/python3)
-  endif()
   find_package(Python3 REQUIRED COMPONENTS Interpreter)
 endif()
 
@@ -89,6 +108,9 @@ include(cmake/GranpipeLayers.cmake)
 add_subdirectory(src)
 if(GRANPIPE_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(GRANPIPE_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 # The CMake package, the man page and the bash completion (`make install`).
 include(cmake/GranpipeInstall.cmake)
