@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Installs a built granpipe into a scratch prefix and uses it as a user would.
 
-check_install.py --build BUILD --source SOURCE --cxx CXX [--man 0|1]
+check_install.py --build BUILD --source SOURCE --cxx CXX [--man 0|1] [--python DIR]
 
   - `cmake --install BUILD --prefix P` puts the binary, the libraries, the headers, the
     CMake package, the bash completion and (with --man 1) the man page under P;
@@ -9,7 +9,11 @@ check_install.py --build BUILD --source SOURCE --cxx CXX [--man 0|1]
     built, advances the paper's system 1000 steps through the installed libraries: its
     energies are those of the golden run (tests/perf/golden/default_energies.csv);
   - the installed completion completes the subcommands of `granpipe --help`, a
-    subcommand's flags and the built-in scenarios.
+    subcommand's flags and the built-in scenarios;
+  - with --python DIR (the module is built; DIR: where it installs under the prefix),
+    `PYTHONPATH=P/DIR python3 -c "import granpipe; ..."` imports the installed package
+    (not the build tree's) and advances the paper's system 1000 steps: the golden
+    energies again.
 Exits 1 with the problems listed, 0 when all is well.
 """
 import argparse
@@ -57,6 +61,40 @@ def help_subcommands(granpipe):
     return [m.group(1) for m in re.finditer(r"^  (\S+)", block, re.M)]
 
 
+PYTHON_CHECK = """
+import sys, granpipe
+sim = granpipe.Simulation(granpipe.scenario("poschel1992"))
+sim.advance(int(sys.argv[1]))
+e = sim.energies()
+print(granpipe.__file__)
+print(sim.n_grains, sim.step, repr(e["e_kin"]), repr(e["e_rot"]))
+"""
+
+
+def check_python(args, prefix, site, want, problems):
+    """The installed module, imported from the prefix alone, steps as the golden run."""
+    if not os.path.isfile(os.path.join(site, "granpipe", "__init__.py")):
+        problems.append(f"not installed: the Python package under {site}")
+        return
+    env = dict(os.environ, PYTHONPATH=site)
+    r = subprocess.run([sys.executable, "-c", PYTHON_CHECK, str(STEPS)], capture_output=True,
+                       text=True, env=env, cwd=prefix)
+    if r.returncode != 0:
+        problems.append(f"PYTHONPATH={site} python3 -c 'import granpipe ...' failed:\n"
+                        f"{r.stdout}{r.stderr}")
+        return
+    where, numbers = r.stdout.splitlines()
+    if not where.startswith(site):
+        problems.append(f"import granpipe found {where}, not the installed package in {site}")
+    grains, step, e_kin, e_rot = numbers.split()
+    if grains != "600" or step != str(STEPS):
+        problems.append(f"python: not 600 grains at step {STEPS}: {numbers}")
+    for got, key in [(e_kin, "kinetic_J"), (e_rot, "rotational_J")]:
+        if not math.isclose(float(got), float(want[key]), rel_tol=REL):
+            problems.append(f"python: {key} {got} at step {STEPS}, the golden run has "
+                            f"{want[key]}")
+
+
 def check(args, prefix, problems):
     run(["cmake", "--install", args.build, "--prefix", prefix])
     for rel in ["bin/granpipe", "lib/cmake/granpipe/granpipeConfig.cmake",
@@ -96,6 +134,9 @@ def check(args, prefix, problems):
         if not math.isclose(g, w, rel_tol=REL):
             problems.append(f"consumer: {key} {g!r} at step {STEPS}, the golden run has {w!r}")
 
+    if args.python:
+        check_python(args, prefix, os.path.join(prefix, args.python), want, problems)
+
     # The completion against the command line it completes.
     script = os.path.join(prefix, "share/bash-completion/completions/granpipe")
     subcommands = help_subcommands(granpipe)
@@ -117,6 +158,8 @@ def main():
     ap.add_argument("--source", required=True)
     ap.add_argument("--cxx", required=True)
     ap.add_argument("--man", type=int, default=1)
+    ap.add_argument("--python", default="",
+                    help="where the Python package installs under the prefix ('': not built)")
     args = ap.parse_args()
     prefix = tempfile.mkdtemp(prefix="granpipe-install-")
     problems = []
@@ -128,7 +171,8 @@ def main():
         print(f"check_install: {p}")
     if problems:
         return 1
-    print("check_install: the installed tree builds a consumer and completes the CLI")
+    print("check_install: the installed tree builds a consumer and completes the CLI" +
+          (", and imports as a Python module" if args.python else ""))
     return 0
 
 
