@@ -33,3 +33,12 @@ endforeach()
 
 install(TARGETS granpipe_python LIBRARY DESTINATION ${GRANPIPE_PYTHON_INSTALL_DIR}/granpipe)
 install(FILES ${package_files} DESTINATION ${GRANPIPE_PYTHON_INSTALL_DIR}/granpipe)
+
+# The C++ twin of bench/python/overhead.py (the paper's system, one advance(N), timed):
+# what stepping from Python is compared with.
+add_executable(granpipe_advance_bench ${PROJECT_SOURCE_DIR}/bench/python/advance.cpp)
+target_link_libraries(granpipe_advance_bench PRIVATE granpipe_setup granpipe_scenario
+                      granpipe_io granpipe_flags)
+target_include_directories(granpipe_advance_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
+set_target_properties(granpipe_advance_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+                      ${PROJECT_BINARY_DIR}/bench)

@@ -1,7 +1,8 @@
 # Tests are GoogleTest executables, one per concept, registered with ctest.
 # Labels: "unit" (fast), "integration" (runs the CLI or the engine for seconds), both also
 # run under ASan+UBSan by `make test` (the CLI tests with that build's granpipe), and
-# "validate" (long; `make validate` only, not CI).
+# "validate" (long; `make validate` only, not CI). tests/python/ holds pytest files for the
+# Python module instead (labels "python" and "integration"; none without the module).
 # Without figures (GRANPIPE_BUILD_RENDER=OFF) or the bench suite (GRANPIPE_BUILD_BENCH=OFF)
 # the folders of their tests are left out, and so are the CLI tests that draw; the tests
 # that run the CLI skip what it cannot do (GRANPIPE_HAS_RENDER, GRANPIPE_HAS_BENCH: 0 or 1).

@@ -79,3 +79,31 @@ def test_a_run_gives_ctrl_c_back_to_python(tmp_path):
             time.sleep(1)  # the handler runs at the next bytecode; never reached
     finally:
         signal.signal(signal.SIGINT, previous)
+
+
+def test_ctrl_c_in_a_run_leaves_it_resumable(tmp_path):
+    """A SIGINT at step 1000 of granpipe.run (raised by the run itself at that step:
+    run/test_signal.hpp, so no timing): KeyboardInterrupt in Python, the directory a
+    checkpoint without summary.json, and `granpipe run --resume` completes it with the
+    bits of the run never stopped."""
+    import subprocess
+    import sys
+    from conftest import cli
+    out = tmp_path / "stopped"
+    script = ("import granpipe\n"
+              "try:\n"
+              f"    granpipe.run('poschel1992', out={str(out)!r}, steps=3000, figures=False,\n"
+              "                 analysis=False)\n"
+              "except KeyboardInterrupt:\n"
+              "    print('KeyboardInterrupt')\n")
+    env = dict(os.environ, GRANPIPE_TEST_SIGNAL="INT@1000")
+    r = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, env=env)
+    assert r.returncode == 0 and r.stdout.strip() == "KeyboardInterrupt", r.stdout + r.stderr
+    assert (out / "checkpoint.bin").is_file() and not (out / "summary.json").exists()
+    assert granpipe.Simulation.restore(out / "checkpoint.bin").step == 1000
+    cli("run", "--resume", out, "--quiet", "--no-figures", "--no-analysis")
+    whole = tmp_path / "whole"
+    cli("run", "poschel1992", "--steps", 3000, "--out", whole, "--quiet", "--no-figures",
+        "--no-analysis")
+    for name in ["final.csv", "energies.csv", "density.csv"]:
+        assert (out / name).read_bytes() == (whole / name).read_bytes(), name
