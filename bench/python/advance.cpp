@@ -5,9 +5,9 @@
 // that Python stepped the same bits.
 //   granpipe_advance_bench STEPS
 #include <chrono>
-#include <ctime>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <string>
 
 #include "io/number_text.hpp"

@@ -14,10 +14,18 @@ import numpy as np
 
 from . import _granpipe
 
-try:
-    import pandas
-except ImportError:  # numpy structured arrays instead
-    pandas = None
+_PANDAS = []  # [module or None] once asked: pandas is imported on first use, not with granpipe
+
+
+def _pandas():
+    """pandas, or None when it does not import (numpy structured arrays instead)."""
+    if not _PANDAS:
+        try:
+            import pandas
+        except ImportError:
+            pandas = None
+        _PANDAS.append(pandas)
+    return _PANDAS[0]
 
 # Columns that hold integers; every other column is a float64.
 _INTEGER_COLUMNS = {"step", "fixed"}
@@ -28,6 +36,7 @@ def read_table(path, use_pandas=None):
 
     use_pandas: True, False, or None (pandas when it imports).
     """
+    pandas = _pandas() if use_pandas is not False else None
     if use_pandas is None:
         use_pandas = pandas is not None
     if use_pandas:
@@ -135,8 +144,7 @@ class Run:
         """(time (s), phi): density.csv's times and its phi columns as a 2D array (rows:
         samples, columns: bins along the pipe), for a space-time diagram."""
         d = self.density
-        names = list(d.columns) if pandas is not None and hasattr(d, "columns") \
-            else list(d.dtype.names)
+        names = list(d.columns) if hasattr(d, "columns") else list(d.dtype.names)
         phi = [n for n in names if n.startswith("phi_")]
         matrix = np.column_stack([np.asarray(d[n], dtype=np.float64) for n in phi])
         return np.asarray(d["time"], dtype=np.float64), matrix
