@@ -5,7 +5,7 @@
 // Ctrl-C: advance() asks Python for pending signals (PyErr_CheckSignals, with the GIL)
 // every kSignalCheckGrainSteps grain-steps from the stop callback of Simulation::advance;
 // a KeyboardInterrupt ends the call after the step it is in, so the store holds a whole
-// step's state. For the paper's system that is every 333 steps (about 2 ms).
+// step's state. For the paper's system that is every 333 steps (a few milliseconds).
 #include <fmt/format.h>
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
