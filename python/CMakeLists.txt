@@ -12,7 +12,10 @@ set(GRANPIPE_PYTHON_INSTALL_DIR "lib/python3.${Python3_VERSION_MINOR}/dist-packa
     CACHE STRING "Where `cmake --install` puts the package granpipe, under the prefix")
 
 file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-pybind11_add_module(granpipe_python MODULE ${sources})
+# NO_EXTRAS: without pybind11's link-time optimisation (and stripping) in Release: the
+# engine comes in as the layers' ordinary objects, the bindings gain nothing from it but a
+# slower link.
+pybind11_add_module(granpipe_python MODULE NO_EXTRAS ${sources})
 set(public ${GRANPIPE_LAYER_python_PUBLIC})
 set(private ${GRANPIPE_LAYER_python_PRIVATE})
 list(TRANSFORM public PREPEND granpipe_)
