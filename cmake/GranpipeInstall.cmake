@@ -3,6 +3,9 @@
 #   lib/cmake/granpipe/   the CMake package: find_package(granpipe) gives granpipe::<layer>
 #   share/man/man1/       granpipe.1, made by help2man from `granpipe --help` (if installed)
 #   share/bash-completion/completions/granpipe   from `granpipe completion bash`
+# and, with GRANPIPE_BUILD_PYTHON, the Python package under
+# lib/python3.X/dist-packages/granpipe (its rules are in python/CMakeLists.txt, beside the
+# module's target).
 include(CMakePackageConfigHelpers)
 
 set(GRANPIPE_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/granpipe)
