@@ -1,6 +1,7 @@
 // `granpipe analyze DIR [--bootstrap N] [--threshold PHI] [--no-figures]`: measures the
 // paper's claims on a finished run and writes DIR/analysis.json (and the analysis
-// figures). Runs automatically at the end of `granpipe run` unless --no-analysis.
+// figures), then DIR/index.html. Runs automatically at the end of `granpipe run` unless
+// --no-analysis.
 #include <fmt/format.h>
 
 #include <cstdio>
@@ -13,6 +14,7 @@
 #include "run/analysis_figures.hpp"
 #include "run/analysis_report.hpp"
 #include "run/figures.hpp"
+#include "run/report_html.hpp"
 #include "run/run_data.hpp"
 #include "run/run_files.hpp"
 
@@ -92,6 +94,7 @@ int analyze(const AnalyzeOptions& o) {
         request.analysis = &j;
         make_figures(dir, request);
     }
+    write_report(dir, ReportKind::Run);
     std::printf("granpipe: analysis in %s/%s\n", dir.c_str(), run_files::kAnalysis);
     return 0;
 }

@@ -1,6 +1,7 @@
 // `granpipe plot DIR [--format png|svg|pdf] [--movie]`: (re)draws all of a run's figures,
 // the analysis figures included: from analysis.json when it is as new as the run's data,
-// else after running the analysis (which writes analysis.json, as `granpipe analyze`).
+// else after running the analysis (which writes analysis.json, as `granpipe analyze`);
+// then the directory's index.html.
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -10,6 +11,7 @@
 #include "core/error.hpp"
 #include "run/analysis_report.hpp"
 #include "run/figures.hpp"
+#include "run/report_html.hpp"
 #include "run/run_data.hpp"
 #include "run/run_files.hpp"
 
@@ -79,6 +81,7 @@ void add_plot_command(CLI::App& app, Action& action) {
             FigureRequest request = opt->request;
             request.analysis = analysis ? &*analysis : nullptr;
             for (const auto& f : make_figures(opt->dir, request)) std::printf("%s\n", f.c_str());
+            std::printf("%s\n", write_report(opt->dir, ReportKind::Run).c_str());
             return 0;
         };
     });

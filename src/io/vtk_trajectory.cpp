@@ -16,6 +16,7 @@
 
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
+#include "io/markup_text.hpp"
 #include "io/number_text.hpp"
 #include "io/vtk_appended.hpp"
 
@@ -25,32 +26,6 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr std::string_view kFrameSuffix = ".vtp";
-
-std::string xml_escape(std::string_view text) {
-    std::string out;
-    for (const char c : text) {
-        switch (c) {
-            case '&':
-                out += "&amp;";
-                break;
-            case '<':
-                out += "&lt;";
-                break;
-            case '>':
-                out += "&gt;";
-                break;
-            case '"':
-                out += "&quot;";
-                break;
-            case '\'':
-                out += "&apos;";
-                break;
-            default:
-                out += c;
-        }
-    }
-    return out;
-}
 
 std::string xml_unescape(std::string_view text) {
     static const std::pair<std::string_view, char> kEntities[] = {
@@ -391,13 +366,13 @@ void VtkTrajectoryWriter::write_collection() const {
     text += "  <Collection>\n";
     // ParaView's reader takes the data sets whose timestep matches the time shown, so the
     // walls are listed at every time; it reads their file once and keeps it.
-    const std::string walls = xml_escape(static_file_name(basename_));
+    const std::string walls = escape_markup(static_file_name(basename_));
     for (const auto& frame : frames_) {
         const std::string time = format_double(frame.time_s);
         text += fmt::format(
             "    <DataSet timestep=\"{}\" group=\"\" part=\"0\" name=\"grains\" "
             "file=\"{}\"/>\n",
-            time, xml_escape(frame.file));
+            time, escape_markup(frame.file));
         if (has_static_part_)
             text += fmt::format(
                 "    <DataSet timestep=\"{}\" group=\"\" part=\"1\" name=\"walls\" "

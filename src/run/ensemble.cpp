@@ -18,6 +18,7 @@
 #include "core/error.hpp"
 #include "run/analysis_figures.hpp"
 #include "run/config_record.hpp"
+#include "run/report_html.hpp"
 #include "run/result_file.hpp"
 #include "run/run_driver.hpp"
 #include "run/run_files.hpp"
@@ -297,6 +298,11 @@ EnsembleResult run_ensemble(const EnsembleRequest& rq) {
     e.config = config;
     write_result_file(rq.directory / kEnsembleFile, e, 1);
     if (rq.figures) pooled_figures(rq.directory, e);
+    try {
+        write_report(rq.directory, ReportKind::Ensemble);
+    } catch (const std::exception& ex) {
+        std::fprintf(stderr, "granpipe: warning: no %s: %s\n", kReportFile, ex.what());
+    }
     return e;
 }
 

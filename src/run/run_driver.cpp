@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "run/report_html.hpp"
 #include "run/resume.hpp"
 #include "run/signals.hpp"
 #include "run/test_signal.hpp"
@@ -24,6 +25,13 @@ RunOutcome finish_run(RunInProgress& run, RunOutcome outcome, const RunRequest& 
                                 stop_requested, request.analysis_options);
     if (const int sig = pending_stop_signal(); sig != 0) outcome.exit_code = 128 + sig;
     run.write_summary(outcome);
+    // Last: the page shows the summary, the analysis and the figures just written. The run
+    // is complete without it (`granpipe plot` writes it again), so a failure only warns.
+    try {
+        write_report(request.directory, ReportKind::Run);
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "granpipe: warning: no %s: %s\n", kReportFile, e.what());
+    }
     return outcome;
 }
 
