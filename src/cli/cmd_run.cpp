@@ -40,7 +40,7 @@ void print_summary(const fs::path& dir, const RunOutcome& o, const Config& c) {
         static_cast<double>(o.last_step) * c.integration.dt_s, o.wall_s, rate,
         rate * c.grains.count);
     std::printf("granpipe: results in %s/ (energies.csv, density.csv, final.csv, %s)\n",
-                dir.c_str(), o.complete ? "figures/, summary.json" : "checkpoint.bin");
+                dir.c_str(), o.complete ? "figures/, summary.json, index.html" : "checkpoint.bin");
     if (!o.complete) {
         std::printf("granpipe: continue with: granpipe run --resume %s\n", dir.c_str());
     } else if (o.exit_code != 0) {
