@@ -263,7 +263,7 @@ EnsembleResult run_ensemble(const EnsembleRequest& rq) {
                 RunRequest r;
                 r.config = rq.config;
                 r.config.scenario.seed = seed;
-                r.directory = rq.directory / fmt::format("seed-{:04d}", seed);
+                r.directory = rq.directory / seed_directory_name(seed);
                 fs::create_directories(r.directory);
                 r.quiet = true;
                 r.figures = false;

@@ -108,4 +108,8 @@ EnsembleResult read_ensemble(const fs::path& dir) {
     return read_result_file<EnsembleResult>(file);
 }
 
+std::string seed_directory_name(std::uint64_t seed) {
+    return fmt::format("seed-{:04d}", seed);
+}
+
 }  // namespace granpipe

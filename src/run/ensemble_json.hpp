@@ -108,6 +108,9 @@ void from_json(const nlohmann::json& j, EnsembleResult& e);
 /// The file name of an ensemble's result in its directory.
 inline constexpr const char* kEnsembleFile = "ensemble.json";
 
+/// The run directory of a seed in its ensemble's directory: "seed-0007".
+std::string seed_directory_name(std::uint64_t seed);
+
 /// DIR/ensemble.json, or the file itself; InputError naming the file and the key when it
 /// is missing (saying what DIR holds instead), not JSON, or lacks a key.
 EnsembleResult read_ensemble(const std::filesystem::path& dir_or_file);

@@ -385,8 +385,7 @@ std::vector<ClaimRow> ensemble_claims(const EnsembleResult& ensemble) {
         rows.push_back(
             noted(with_error(measured(claim, statement, quantity, it->second.mean, key + "/mean"),
                              it->second.standard_error, key + "/standard_error"),
-                  fmt::format("mean over {} of {} seeds, standard error across them", it->second.n,
-                              ensemble.n_seeds)));
+                  fmt::format("mean of {} of {} seeds", it->second.n, ensemble.n_seeds)));
     };
     for (const ObservableLabel& label : kLabels)
         add_observable(label.name, label.claim, label.statement, label.quantity);

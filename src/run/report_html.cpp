@@ -12,7 +12,6 @@
 #include "io/markup_text.hpp"
 #include "run/analysis_json.hpp"
 #include "run/ensemble_json.hpp"
-#include "run/html_text.hpp"
 #include "run/report_claims.hpp"
 #include "run/report_page.hpp"
 #include "run/run_files.hpp"
@@ -79,8 +78,19 @@ std::string page_header(const std::string& heading, const std::string& what,
            facts(items) + "</header>\n" + navigation(parts);
 }
 
+/// What the directory lacks, in a box; a `command` in the text is shown as code.
 std::string missing(const std::string& text) {
-    return report_paragraph(text, "missing");
+    std::string html = "<p class=\"missing\">";
+    bool in_code = false;
+    for (const char c : escape_markup(text)) {
+        if (c == '`') {
+            html += in_code ? "</code>" : "<code>";
+            in_code = !in_code;
+        } else {
+            html += c;
+        }
+    }
+    return html + (in_code ? "</code>" : "") + "</p>\n";
 }
 
 std::string figures_part(const fs::path& dir, const std::string& absent,
@@ -177,8 +187,8 @@ std::string run_page(const fs::path& dir, std::uintmax_t embed_limit_bytes) {
             {"ended", s->provenance ? s->provenance->ended_utc : "(not recorded)"},
             {"steps run", fmt::format("{} to {}", s->started_from_step, s->steps)},
             {"wall time stepping", fmt::format("{} s", number(s->wall_time_s))},
-            {"steps per second", number(s->steps_per_s)},
-            {"grain steps per second", number(s->grain_steps_per_s)},
+            {"steps per second", fmt::format("{:.0f}", s->steps_per_s)},
+            {"grain steps per second", fmt::format("{:.3g}", s->grain_steps_per_s)},
             {"neighbour-list rebuilds", std::to_string(s->neighbor_rebuilds)}};
         timing_html = key_value_table(timing);
         version_html = s->provenance
@@ -243,7 +253,7 @@ std::string ensemble_page(const fs::path& dir, std::uintmax_t embed_limit_bytes)
     double wall = 0.0;
     if (e) {
         for (const std::uint64_t seed : e->seeds) {
-            const std::string name = fmt::format("seed-{:04d}", seed);
+            const std::string name = seed_directory_name(seed);
             const auto s = load<RunSummary>(dir / name / run_files::kSummary,
                                             [&] { return read_run_summary(dir / name); });
             const bool page = fs::exists(dir / name / kReportFile);
@@ -253,7 +263,7 @@ std::string ensemble_page(const fs::path& dir, std::uintmax_t embed_limit_bytes)
                 row.push_back({s.value->status, ""});
                 row.push_back({std::to_string(s.value->steps), ""});
                 row.push_back({number(s.value->wall_time_s), ""});
-                row.push_back({number(s.value->steps_per_s), ""});
+                row.push_back({fmt::format("{:.0f}", s.value->steps_per_s), ""});
                 wall += s.value->wall_time_s;
                 if (!first) first = s.value;
             } else {

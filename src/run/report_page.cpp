@@ -43,7 +43,8 @@ table{border-collapse:collapse;width:100%;font-size:.92em}
 .legend{color:var(--muted);font-size:.85em;margin:4px 2px}
 th,td{text-align:left;vertical-align:top;padding:6px 9px;border-bottom:1px solid var(--line)}
 th{background:var(--panel);white-space:nowrap;font-weight:600}
-tr:last-child td{border-bottom:0}
+tr:last-child td,tr:last-child th{border-bottom:0}
+table.kv th{width:1%;background:none}
 td.claim{font-weight:600;white-space:nowrap}
 td.statement{min-width:11em}
 td.statement .quantity{display:block;color:var(--muted);font-size:.88em}
@@ -67,7 +68,7 @@ table.claims tr:last-child{border-bottom:0}
 table.claims td{border:0;padding:0;min-width:0}
 table.claims td.claim{grid-row:1 / span 3}
 table.claims td.statement{grid-column:2 / span 2}
-table.claims td.value{grid-column:2}
+table.claims td.value{grid-column:2;white-space:normal}
 table.claims td.verdict{grid-column:3}
 table.claims td.note{grid-column:2 / span 2;min-width:0}
 }
@@ -226,7 +227,9 @@ std::string key_value_table(const std::vector<std::pair<std::string, std::string
 
 std::string plain_table(const std::vector<std::string>& header,
                         const std::vector<std::vector<TableCell>>& rows) {
-    std::string html = "<div class=\"scroll\"><table>\n";
+    // In a table without a header, the first column names the row (class kv).
+    std::string html = header.empty() ? "<div class=\"scroll\"><table class=\"kv\">\n"
+                                      : "<div class=\"scroll\"><table>\n";
     if (!header.empty()) {
         html += "<thead><tr>";
         for (const std::string& h : header) html += "<th>" + escape_markup(h) + "</th>";
@@ -241,7 +244,6 @@ std::string plain_table(const std::vector<std::string>& header,
                 cell.href.empty() ? escape_markup(cell.text)
                                   : fmt::format("<a href=\"{}\">{}</a>", escape_markup(cell.href),
                                                 escape_markup(cell.text));
-            // In a table without a header, the first column names the row.
             html += header.empty() && k == 0 ? "<th>" + text + "</th>" : "<td>" + text + "</td>";
         }
         html += "</tr>\n";

@@ -143,12 +143,15 @@ inline std::string checkpoint_state(const fs::path& file, const fs::path& scratc
 
 /// The same files in both run directories, each byte for byte: the tables, final.csv,
 /// config.toml, snapshots and trajectories; checkpoints in their state (run.json and
-/// summary.json hold the run's id and timings, so they differ).
+/// summary.json hold the run's id and timings, so they differ, and so does index.html,
+/// which shows the timings).
 inline void expect_same_run(const fs::path& a, const fs::path& b) {
     const std::set<std::string> names = files_under(a);
     EXPECT_EQ(names, files_under(b)) << a << " and " << b << " hold other files";
     for (const auto& name : names) {
-        if (name == "run.json" || name == "summary.json" || !fs::exists(b / name)) continue;
+        if (name == "run.json" || name == "summary.json" || name == "index.html" ||
+            !fs::exists(b / name))
+            continue;
         if (name == "checkpoint.bin") {
             EXPECT_EQ(checkpoint_state(a / name, a.parent_path() / "ckpt-a"),
                       checkpoint_state(b / name, b.parent_path() / "ckpt-b"))

@@ -2,7 +2,8 @@
 """index.html of a run and of an ensemble, opened in headless Chromium.
 
 Makes a short run, a run without figures or analysis, and a small ensemble with the
-granpipe given, then for each page checks in the DOM Chromium built: every <img>
+granpipe given (and resumes and analyses again, which must rewrite the pages), then for
+each page checks in the DOM Chromium built: every <img>
 decoded (the page's script marks <body data-images-loaded="N/M">) and one per figure
 file; every number and verdict of the claims table as the results file holds it (each
 cell names its JSON pointer: the rendered value and uncertainty must round from the
@@ -281,6 +282,18 @@ def main():
                no_figures_text="No figures")
     dom = (bare / "index.html").read_text()
     failures.check("No analysis" in dom, "bare: does not say it has no analysis")
+
+    # Rewritten by the commands that change a directory: a resume to completion, an analysis.
+    granpipe(args.granpipe, "run", "--resume", str(bare), "--steps", "3000", "--no-figures",
+             "--no-analysis", "-q")
+    failures.check("3000 of 3000 steps" in (bare / "index.html").read_text(),
+                   "bare: index.html not rewritten by the resume to 3000 steps")
+    granpipe(args.granpipe, "analyze", str(run), "--no-figures", "--bootstrap", "7")
+    page = Page()
+    page.feed((run / "index.html").read_text())
+    document = json.loads((run / "analysis.json").read_text())
+    failures.check(document["options"]["n_bootstrap"] == 7, "run: analyze --bootstrap 7 not used")
+    check_claims(page, document, "run analysed again", failures, SECTIONS)
 
     ensemble = out / "ensemble"
     granpipe(args.granpipe, "ensemble", "poschel1992", "--seeds", "2", "--jobs", "2", "--steps",
