@@ -17,6 +17,7 @@ void add_analyze_command(CLI::App& app, Action& action);
 void add_stats_command(CLI::App& app, Action& action);  // stats powerlaw
 void add_twin_command(CLI::App& app, Action& action);
 void add_ensemble_commands(CLI::App& app, Action& action);  // ensemble, compare
+void add_sweep_command(CLI::App& app, Action& action);
 void add_bench_command(CLI::App& app, Action& action);
 void add_completion_command(CLI::App& app, Action& action);  // bash completion script
 

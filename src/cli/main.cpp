@@ -45,6 +45,7 @@ int main(int argc, char** argv) {
     cli::add_stats_command(app, action);
     cli::add_twin_command(app, action);
     cli::add_ensemble_commands(app, action);
+    cli::add_sweep_command(app, action);
     cli::add_bench_command(app, action);
     cli::add_completion_command(app, action);
     try {

@@ -45,6 +45,9 @@ Config load_config_string(std::string_view toml, std::string_view source_name,
     Config config;
     config.sources.base = std::string(source_name);
     for (const auto& [key, node] : root) {
+        // A sweep's grid (scenario/sweep_grid.hpp): read by `granpipe sweep`; the rest of
+        // the file is the scenario its members start from.
+        if (key.str() == "sweep") continue;
         const std::string where = detail::location(source_name, key.source());
         if (!detail::is_config_table(key.str())) {
             throw InputError(fmt::format("{}: {}", where,

@@ -14,3 +14,5 @@ if(GRANPIPE_BUILD_RENDER)
   # leaks can be told from granpipe's (tests/sanitizer/lsan.supp).
   set_property(TEST cli_figures_test APPEND PROPERTY ENVIRONMENT "ASAN_OPTIONS=fast_unwind_on_malloc=0")
 endif()
+granpipe_test(cli_sweep_test SOURCES cli_sweep_test.cpp LIBS granpipe_run nlohmann_json::nlohmann_json
+              LABELS integration)

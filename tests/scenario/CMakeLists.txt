@@ -5,3 +5,5 @@ granpipe_test(scenario_validate_test SOURCES config_validate_test.cpp
               LIBS granpipe_scenario granpipe_setup LABELS unit)
 granpipe_test(scenario_writer_test SOURCES config_writer_test.cpp LIBS granpipe_scenario LABELS unit)
 granpipe_test(scenario_builtin_test SOURCES builtin_scenarios_test.cpp LIBS granpipe_scenario LABELS unit)
+granpipe_test(scenario_sweep_grid_test SOURCES sweep_grid_test.cpp LIBS granpipe_scenario
+              LABELS unit)

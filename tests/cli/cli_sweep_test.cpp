@@ -1,0 +1,157 @@
+// `granpipe sweep`: a 4-member sweep gives the same sweep.csv and sweep.json with any
+// --jobs, killed and run again it finishes to the same tables, another sweep into its
+// directory is refused, and a value out of range is refused before anything is written.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_run_util.hpp"
+#include "cli_test_util.hpp"
+
+namespace granpipe::testing {
+namespace {
+
+// Two grain counts times two seeds, 3,000 steps of the paper's pipe, outputs often enough
+// for the analysis to see the runs.
+const std::string kGrid = " --vary grains.count=100,200 --seeds 2";
+const std::string kTiny =
+    " --steps 3000 --set output.density_every=100 --set output.snapshot_every=500"
+    " --set output.checkpoint_every=1000 --bootstrap 5 -q";
+
+std::string sweep(const std::string& dir, const std::string& extra = "") {
+    return "sweep --out " + dir + kGrid + kTiny + extra;
+}
+
+/// The tables of an uninterrupted sweep with --jobs 1, made once for the suite.
+class CliSweep : public ::testing::Test {
+  protected:
+    static void SetUpTestSuite() {
+        scratch_ = new ScratchDir("CliSweep-reference");
+        const CliResult r = run_cli(sweep("ref", " --jobs 1"), scratch_->path());
+        ASSERT_EQ(r.status, 0) << r.output;
+        csv_ = new std::string(read_text(scratch_->path() / "ref" / "sweep.csv"));
+        json_ = new std::string(read_text(scratch_->path() / "ref" / "sweep.json"));
+    }
+    static void TearDownTestSuite() {
+        delete scratch_;
+        delete csv_;
+        delete json_;
+    }
+    static ScratchDir* scratch_;
+    static std::string* csv_;
+    static std::string* json_;
+};
+ScratchDir* CliSweep::scratch_ = nullptr;
+std::string* CliSweep::csv_ = nullptr;
+std::string* CliSweep::json_ = nullptr;
+
+TEST_F(CliSweep, TablesHaveOneRowPerMemberAndOnePointPerGridPoint) {
+    const fs::path ref = scratch_->path() / "ref";
+    std::istringstream lines(*csv_);
+    std::string header, line;
+    std::getline(lines, header);
+    EXPECT_EQ(
+        header.rfind("member,point,seed,grains.count,status,regime,margin,deciding,steps,", 0), 0u)
+        << header;
+    std::vector<std::string> rows;
+    while (std::getline(lines, line)) rows.push_back(line);
+    ASSERT_EQ(rows.size(), 4u) << *csv_;
+    EXPECT_EQ(rows[0].rfind("\"grains.count=100,seed=1\",0,1,100,complete,", 0), 0u) << rows[0];
+    EXPECT_EQ(rows[3].rfind("\"grains.count=200,seed=2\",1,2,200,complete,", 0), 0u) << rows[3];
+    for (const char* m : {"grains.count=100,seed=1", "grains.count=100,seed=2",
+                          "grains.count=200,seed=1", "grains.count=200,seed=2"}) {
+        EXPECT_TRUE(fs::exists(ref / m / "summary.json")) << m;
+        EXPECT_TRUE(fs::exists(ref / m / "analysis.json")) << m;
+    }
+    const auto j = nlohmann::json::parse(*json_);
+    ASSERT_EQ(j["points"].size(), 2u);
+    EXPECT_EQ(j["points"][1]["values"]["grains.count"], "200");
+    EXPECT_EQ(j["points"][1]["members"], 2);
+    EXPECT_EQ(j["points"][0]["measures"]["mean_area_fraction"]["n"], 2);
+    EXPECT_TRUE(j["points"][0]["measures"]["mean_area_fraction"]["standard_error"].is_number());
+    // The seeds' settings are recorded, as a scenario file that reproduces the sweep.
+    const std::string definition = read_text(ref / "sweep.toml");
+    EXPECT_NE(definition.find("vary = [\"grains.count=100,200\"]\nseeds = 2\n"), std::string::npos)
+        << definition;
+}
+
+TEST_F(CliSweep, AnyNumberOfJobsGivesTheSameTables) {
+    ScratchDir dir;
+    const CliResult r = run_cli(sweep("s", " --jobs 2"), dir.path());
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_EQ(read_text(dir / "s" / "sweep.csv"), *csv_);
+    EXPECT_EQ(read_text(dir / "s" / "sweep.json"), *json_);
+}
+
+TEST_F(CliSweep, RunAgainItCollectsTheSameTablesWithoutRunning) {
+    ScratchDir dir;
+    fs::copy(scratch_->path() / "ref", dir / "s", fs::copy_options::recursive);
+    fs::remove(dir / "s" / "sweep.csv");
+    const CliResult r = run_cli(sweep("s"), dir.path());
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("(0 run, 0 resumed, 0 analysed, 4 done before)"), std::string::npos)
+        << r.output;
+    EXPECT_EQ(read_text(dir / "s" / "sweep.csv"), *csv_);
+}
+
+TEST_F(CliSweep, StoppedOrKilledItFinishesToTheSameTables) {
+    // SIGTERM at step 2,000 of the first member: it checkpoints and the sweep stops;
+    // SIGKILL: the process dies with the member's checkpoint of step 2,000 on disk.
+    for (const std::string signal : {"TERM", "KILL"}) {
+        ScratchDir dir;
+        const CliResult stopped =
+            run_cli_signalled(signal + "@2000", sweep("s", " --jobs 1"), dir.path());
+        EXPECT_EQ(stopped.status, signal == "TERM" ? 143 : 137) << signal << stopped.output;
+        EXPECT_FALSE(fs::exists(dir / "s" / "sweep.csv")) << signal;
+        EXPECT_TRUE(fs::exists(dir / "s" / "grains.count=100,seed=1" / "checkpoint.bin")) << signal;
+        const CliResult again = run_cli(sweep("s", " --jobs 2"), dir.path());
+        ASSERT_EQ(again.status, 0) << signal << again.output;
+        EXPECT_NE(again.output.find("3 run, 1 resumed"), std::string::npos)
+            << signal << again.output;
+        EXPECT_EQ(read_text(dir / "s" / "sweep.csv"), *csv_) << signal;
+        EXPECT_EQ(read_text(dir / "s" / "sweep.json"), *json_) << signal;
+    }
+}
+
+TEST(CliSweepInput, AnotherSweepIntoTheDirectoryIsRefused) {
+    ScratchDir dir;
+    fs::create_directories(dir / "s");
+    const std::string definition =
+        "[sweep]\nvary = [\"grains.count=100,200\"]\nseeds = 2\nfirst_seed = 1\n";
+    std::ofstream(dir / "s" / "sweep.toml") << definition;
+    const CliResult r = run_cli(sweep("s"), dir.path());
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find("holds a different sweep"), std::string::npos) << r.output;
+    EXPECT_EQ(read_text(dir / "s" / "sweep.toml"), definition);
+    // A directory of something else.
+    fs::create_directories(dir / "other");
+    std::ofstream(dir / "other" / "notes.txt") << "mine\n";
+    const CliResult other = run_cli(sweep("other"), dir.path());
+    EXPECT_EQ(other.status, 2) << other.output;
+    EXPECT_NE(other.output.find("is not a sweep's directory"), std::string::npos) << other.output;
+}
+
+TEST(CliSweepInput, BadValuesAreRefusedBeforeAnythingIsWritten) {
+    ScratchDir dir;
+    // The last value is out of range: no member may run.
+    const CliResult r = run_cli("sweep --out s --vary contact.mu=0.5,-1" + kTiny, dir.path());
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find("--vary contact.mu=0.5,-1 (contact.mu=-1): 'contact.mu' must be"),
+              std::string::npos)
+        << r.output;
+    EXPECT_FALSE(fs::exists(dir / "s"));
+    const CliResult key = run_cli("sweep --out s --vary contact.muu=0:1:3" + kTiny, dir.path());
+    EXPECT_EQ(key.status, 2) << key.output;
+    EXPECT_NE(key.output.find("did you mean"), std::string::npos) << key.output;
+    EXPECT_FALSE(fs::exists(dir / "s"));
+    // The grid from a file's [sweep] table, refused at its line.
+    std::ofstream(dir / "scen.toml") << "[grains]\ncount = 100\n\n[sweep]\nvary = "
+                                        "[\"grains.count=100,0\"]\n";
+    const CliResult file = run_cli("sweep scen.toml --out s" + kTiny, dir.path());
+    EXPECT_EQ(file.status, 2) << file.output;
+    EXPECT_NE(file.output.find("scen.toml:5 (grains.count=0)"), std::string::npos) << file.output;
+    EXPECT_FALSE(fs::exists(dir / "s"));
+}
+
+}  // namespace
+}  // namespace granpipe::testing
