@@ -64,6 +64,13 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
+# MPI (OpenMPI of Debian) for `granpipe sweep` under mpirun: only src/run/sweep_ranks_mpi.cpp
+# uses it; without it a sweep runs in one process (sweep_ranks_serial.cpp).
+find_package(MPI COMPONENTS CXX QUIET)
+option(GRANPIPE_WITH_MPI "granpipe sweep spreads its members over mpirun's ranks" ${MPI_CXX_FOUND})
+if(GRANPIPE_WITH_MPI AND NOT MPI_CXX_FOUND)
+  message(FATAL_ERROR "GRANPIPE_WITH_MPI=ON, but no MPI found (apt-get install libopenmpi-dev)")
+endif()
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 pkg_check_modules(FFTW REQUIRED IMPORTED_TARGET fftw3)
 pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)

@@ -1,7 +1,8 @@
 // `granpipe sweep [NAME|FILE] --vary KEY=V1,V2,... [--vary KEY=lo:hi:n[:log]] --seeds N
 // --out DIR [--jobs J] [--steps S]`: a grid of config keys times seeds (run/sweep.hpp,
 // docs/sweeps.md). A scenario file's [sweep] table gives the grid and seeds when the
-// command line does not.
+// command line does not. Under mpirun (a build with MPI) the members are spread over the
+// ranks (run/sweep_ranks.hpp) and rank 0 writes the tables once all are done.
 #include <fmt/format.h>
 
 #include <cstdint>
@@ -18,6 +19,7 @@
 #include "run/signals.hpp"
 #include "run/sweep.hpp"
 #include "run/sweep_collect.hpp"
+#include "run/sweep_ranks.hpp"
 #include "scenario/sweep_grid.hpp"
 
 namespace granpipe::cli {
@@ -38,8 +40,8 @@ struct SweepOptions {
 };
 
 /// The grid and the settings: the command line's where given, else the file's [sweep].
-SweepPlan plan_of(const SweepOptions& o) {
-    const Config base = resolve(o.scenario, !o.quiet);
+SweepPlan plan_of(const SweepOptions& o, bool print_warnings) {
+    const Config base = resolve(o.scenario, print_warnings);
     const std::optional<SweepFileTable> file = read_sweep_table(o.scenario.scenario);
     std::vector<SweepAxis> axes;
     if (!o.vary.empty()) {
@@ -73,27 +75,61 @@ void print_regimes(const std::vector<SweepRow>& rows) {
                 text.c_str(), borderline);
 }
 
+/// Rank 0 makes the directory this sweep's; every rank learns whether it could. The
+/// status is the exit status of the error (core/error.hpp), 0 when claimed.
+void claim_on_rank0(const SweepPlan& plan, const SweepRanks& ranks) {
+    int status = 0;
+    if (ranks.rank() == 0) {
+        try {
+            claim_sweep_directory(plan);
+        } catch (const InputError&) {
+            ranks.from_rank0(kExitBadInput);
+            throw;
+        } catch (const std::exception&) {
+            ranks.from_rank0(kExitEnvironment);
+            throw;
+        }
+    }
+    status = ranks.from_rank0(status);
+    if (status == kExitBadInput)
+        throw InputError(
+            fmt::format("rank 0 refused {} (its message above)", plan.directory.string()));
+    if (status != 0)
+        throw EnvironmentError(fmt::format("rank 0 could not prepare {} (its message above)",
+                                           plan.directory.string()));
+}
+
 int sweep(const SweepOptions& o) {
     install_stop_handlers();
-    const SweepPlan plan = plan_of(o);  // every member validated before anything is written
-    claim_sweep_directory(plan);
+    const SweepRanks ranks;
+    const bool speaks = ranks.rank() == 0;
+    const SweepPlan plan = plan_of(o, speaks && !o.quiet);  // every member validated first
+    claim_on_rank0(plan, ranks);
     granpipe::SweepOptions run;
     run.jobs = o.jobs;
     run.quiet = o.quiet;
     run.analysis.n_bootstrap = plan.settings.bootstrap;
+    run.rank = ranks.rank();
+    run.ranks = ranks.size();
     const SweepProgress p = run_sweep_members(plan, run);
-    if (p.exit_code != 0) {
-        std::fprintf(stderr,
-                     "granpipe sweep: interrupted; the same command again finishes it (%s)\n",
-                     plan.directory.c_str());
-        return p.exit_code;
+    // Every rank's members are done (or stopped) before rank 0 reads their directories.
+    const int exit_code = ranks.largest(p.exit_code);
+    if (exit_code != 0) {
+        if (speaks)
+            std::fprintf(stderr,
+                         "granpipe sweep: interrupted; the same command again finishes it (%s)\n",
+                         plan.directory.c_str());
+        return exit_code;
     }
+    if (!speaks) return 0;
     const std::vector<SweepRow> rows = collect_sweep(plan);
     if (!o.quiet) print_regimes(rows);
+    const std::string where =
+        ranks.size() > 1 ? fmt::format(" on rank 0 of {}", ranks.size()) : std::string();
     std::printf(
-        "granpipe sweep: %zu members (%zu run, %zu resumed, %zu analysed, %zu done "
+        "granpipe sweep: %zu members%s (%zu run, %zu resumed, %zu analysed, %zu done "
         "before); results in %s/sweep.csv and sweep.json\n",
-        p.mine, p.ran, p.resumed, p.analysed, p.done_before, plan.directory.c_str());
+        p.mine, where.c_str(), p.ran, p.resumed, p.analysed, p.done_before, plan.directory.c_str());
     return 0;
 }
 

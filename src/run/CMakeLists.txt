@@ -1,13 +1,23 @@
 # One run from scenario to run directory (samplers, checkpoints, progress, signals,
 # figures, post-run analysis). Without figures (GRANPIPE_BUILD_RENDER=OFF) the files that
 # draw give way to figures_unavailable.cpp, whose functions say so (exit 3).
+# A sweep's ranks: with MPI (GRANPIPE_WITH_MPI) sweep_ranks_mpi.cpp, the one file that
+# uses it, else sweep_ranks_serial.cpp.
 set(drawing figures.cpp analysis_figures.cpp twin_figures.cpp)
-if(GRANPIPE_BUILD_RENDER)
-  granpipe_layer(run EXCLUDE figures_unavailable.cpp)
+if(GRANPIPE_WITH_MPI)
+  set(ranks_excluded sweep_ranks_serial.cpp)
 else()
-  granpipe_layer(run EXCLUDE ${drawing})
+  set(ranks_excluded sweep_ranks_mpi.cpp)
+endif()
+if(GRANPIPE_BUILD_RENDER)
+  granpipe_layer(run EXCLUDE figures_unavailable.cpp ${ranks_excluded})
+else()
+  granpipe_layer(run EXCLUDE ${drawing} ${ranks_excluded})
 endif()
 target_link_libraries(granpipe_run PUBLIC nlohmann_json::nlohmann_json PRIVATE fmt::fmt)
+if(GRANPIPE_WITH_MPI)
+  target_link_libraries(granpipe_run PRIVATE MPI::MPI_CXX)
+endif()
 
 # The build's identity (run/build_info.*): a header generated at configure time and again
 # at every build, included by build_info.cpp only (cmake/GranpipeBuildInfo.cmake).

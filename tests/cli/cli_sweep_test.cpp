@@ -1,9 +1,12 @@
 // `granpipe sweep`: a 4-member sweep gives the same sweep.csv and sweep.json with any
 // --jobs, killed and run again it finishes to the same tables, another sweep into its
 // directory is refused, and a value out of range is refused before anything is written.
+// Under `mpirun -np 2` (a build with MPI, mpirun installed) the tables are the same too,
+// and a sweep killed under mpirun finishes without it to the same tables.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "cli_run_util.hpp"
 #include "cli_test_util.hpp"
@@ -111,6 +114,58 @@ TEST_F(CliSweep, StoppedOrKilledItFinishesToTheSameTables) {
         EXPECT_EQ(read_text(dir / "s" / "sweep.csv"), *csv_) << signal;
         EXPECT_EQ(read_text(dir / "s" / "sweep.json"), *json_) << signal;
     }
+}
+
+/// `mpirun -np 2 granpipe ARGS` in `cwd`, or a reason to skip.
+std::optional<std::string> mpirun_unavailable() {
+#if defined(__SANITIZE_ADDRESS__)
+    // OpenMPI 4.1 keeps allocations for the life of the process (libopen-pal, PMIx);
+    // LeakSanitizer suppressions for them have not been checked, so the ASan build leaves
+    // the mpirun cases to the release build's run of this test.
+    return "the sanitizer build does not run OpenMPI (its leaks at exit are not suppressed)";
+#else
+    if (!GRANPIPE_TEST_WITH_MPI) return "granpipe was built without MPI (GRANPIPE_WITH_MPI=OFF)";
+    if (std::system("command -v mpirun > /dev/null 2>&1") != 0) return "mpirun is not installed";
+    return std::nullopt;
+#endif
+}
+
+CliResult run_mpirun(const std::string& args, const fs::path& cwd) {
+    const fs::path log = cwd / ".mpirun-output";
+    const std::string cmd =
+        "cd '" + cwd.string() + "' && mpirun --allow-run-as-root --oversubscribe -np 2 '" +
+        granpipe_bin() + "' " + args + " > '" + log.string() + "' 2>&1 < /dev/null";
+    const int raw = std::system(cmd.c_str());
+    CliResult r;
+    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
+    r.output = read_text(log);
+    return r;
+}
+
+TEST_F(CliSweep, UnderMpirunTheRanksGiveTheSameTables) {
+    if (const auto why = mpirun_unavailable()) GTEST_SKIP() << *why;
+    ScratchDir dir;
+    const CliResult r = run_mpirun(sweep("s", " --jobs 1"), dir.path());
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("2 members on rank 0 of 2"), std::string::npos) << r.output;
+    EXPECT_EQ(read_text(dir / "s" / "sweep.csv"), *csv_);
+    EXPECT_EQ(read_text(dir / "s" / "sweep.json"), *json_);
+}
+
+TEST_F(CliSweep, KilledUnderMpirunItFinishesToTheSameTablesWithoutIt) {
+    if (const auto why = mpirun_unavailable()) GTEST_SKIP() << *why;
+    ScratchDir dir;
+    // Each rank kills itself at step 2,000 of its first member (mpirun then ends the
+    // job); where the other rank was by then does not matter to what follows.
+    ::setenv("GRANPIPE_TEST_SIGNAL", "KILL@2000", 1);
+    const CliResult killed = run_mpirun(sweep("s", " --jobs 1"), dir.path());
+    ::unsetenv("GRANPIPE_TEST_SIGNAL");
+    EXPECT_NE(killed.status, 0) << killed.output;
+    EXPECT_FALSE(fs::exists(dir / "s" / "sweep.csv"));
+    const CliResult again = run_cli(sweep("s", " --jobs 2"), dir.path());
+    ASSERT_EQ(again.status, 0) << again.output;
+    EXPECT_EQ(read_text(dir / "s" / "sweep.csv"), *csv_);
+    EXPECT_EQ(read_text(dir / "s" / "sweep.json"), *json_);
 }
 
 TEST(CliSweepInput, AnotherSweepIntoTheDirectoryIsRefused) {
