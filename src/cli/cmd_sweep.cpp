@@ -21,6 +21,7 @@
 #include "run/sweep_collect.hpp"
 #include "run/sweep_ranks.hpp"
 #include "scenario/sweep_grid.hpp"
+#include "scenario/sweep_presets.hpp"
 
 namespace granpipe::cli {
 
@@ -31,6 +32,7 @@ namespace {
 struct SweepOptions {
     ScenarioOptions scenario;
     std::vector<std::string> vary;
+    std::string preset;
     std::optional<std::size_t> seeds;
     std::optional<std::uint64_t> first_seed;
     std::optional<std::size_t> bootstrap;
@@ -44,13 +46,19 @@ SweepPlan plan_of(const SweepOptions& o, bool print_warnings) {
     const Config base = resolve(o.scenario, print_warnings);
     const std::optional<SweepFileTable> file = read_sweep_table(o.scenario.scenario);
     std::vector<SweepAxis> axes;
-    if (!o.vary.empty()) {
+    std::size_t default_seeds = file && file->seeds ? *file->seeds : 1;
+    if (!o.preset.empty()) {
+        const SweepPreset& preset = sweep_preset(o.preset);
+        for (const std::string& spec : preset.vary)
+            axes.push_back(parse_vary(spec, fmt::format("--preset {} ({})", preset.name, spec)));
+        default_seeds = preset.seeds;
+    } else if (!o.vary.empty()) {
         for (const std::string& spec : o.vary) axes.push_back(parse_vary(spec, "--vary " + spec));
     } else if (file) {
         axes = file->axes;
     }
     granpipe::SweepSettings settings;
-    settings.seeds = o.seeds.value_or(file && file->seeds ? *file->seeds : 1);
+    settings.seeds = o.seeds.value_or(default_seeds);
     settings.first_seed = o.first_seed.value_or(file && file->first_seed ? *file->first_seed : 1);
     settings.bootstrap = o.bootstrap.value_or(file && file->bootstrap ? *file->bootstrap : 200);
     constexpr auto kLargest = static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max());
@@ -146,6 +154,10 @@ void add_sweep_command(CLI::App& app, Action& action) {
                     "a varied key: KEY=V1,V2,... or KEY=lo:hi:n or KEY=lo:hi:n:log (repeatable; "
                     "replaces the scenario file's [sweep] vary)")
         ->type_name("KEY=VALUES");
+    std::string presets;
+    for (const SweepPreset& p : sweep_presets())
+        presets += fmt::format("{}{}: {}", presets.empty() ? "" : "; ", p.name, p.description);
+    cmd->add_option("--preset", opt->preset, "a built-in grid: " + presets)->excludes("--vary");
     cmd->add_option("--seeds", opt->seeds, "seeds per grid point (default: [sweep] seeds, or 1)")
         ->check(integer_in(1, static_cast<std::int64_t>(kMaxSweepMembers)));
     cmd->add_option("--first-seed", opt->first_seed,

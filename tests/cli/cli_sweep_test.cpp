@@ -202,6 +202,11 @@ TEST(CliSweepInput, BadValuesAreRefusedBeforeAnythingIsWritten) {
     // The grid from a file's [sweep] table, refused at its line.
     std::ofstream(dir / "scen.toml") << "[grains]\ncount = 100\n\n[sweep]\nvary = "
                                         "[\"grains.count=100,0\"]\n";
+    const CliResult preset = run_cli("sweep --out s --preset widht" + kTiny, dir.path());
+    EXPECT_EQ(preset.status, 2) << preset.output;
+    EXPECT_NE(preset.output.find("--preset widht: no such preset"), std::string::npos)
+        << preset.output;
+    EXPECT_FALSE(fs::exists(dir / "s"));
     const CliResult file = run_cli("sweep scen.toml --out s" + kTiny, dir.path());
     EXPECT_EQ(file.status, 2) << file.output;
     EXPECT_NE(file.output.find("scen.toml:5 (grains.count=0)"), std::string::npos) << file.output;

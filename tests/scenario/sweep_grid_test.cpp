@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "scenario/config_loader.hpp"
+#include "scenario/sweep_presets.hpp"
 #include "support/input_error_util.hpp"
 
 namespace granpipe {
@@ -171,6 +172,28 @@ TEST_F(SweepFile, TheDefinitionReadsBackAsTheSameSweep) {
     EXPECT_NE(text.find("vary = [\"contact.mu=0,0.5,1\", \"pipe.width_m=0.05\"]"),
               std::string::npos)
         << text;
+}
+
+TEST(SweepPresets, GridsOfTheIssueThatEveryMemberAccepts) {
+    const SweepGrid filling({parse_vary(sweep_preset("filling").vary.at(0), "filling")});
+    ASSERT_EQ(filling.points(), 6u);
+    EXPECT_EQ(filling.values_at(0), std::vector<std::string>{"100"});
+    EXPECT_EQ(filling.values_at(1), std::vector<std::string>{"200"});
+    EXPECT_EQ(filling.values_at(5), std::vector<std::string>{"600"});
+    const SweepGrid friction({parse_vary(sweep_preset("friction").vary.at(0), "friction")});
+    ASSERT_EQ(friction.points(), 11u);
+    EXPECT_EQ(friction.values_at(3), std::vector<std::string>{"0.3"});
+    EXPECT_EQ(friction.values_at(10), std::vector<std::string>{"1"});
+    for (const SweepPreset& p : sweep_presets()) {
+        std::vector<SweepAxis> axes;
+        for (const std::string& spec : p.vary) axes.push_back(parse_vary(spec, p.name));
+        const SweepGrid g(axes);
+        for (std::size_t i = 0; i < g.points(); ++i)
+            EXPECT_NO_THROW(sweep_member_config(Config{}, g, i, 1)) << p.name << " " << i;
+        EXPECT_GE(p.seeds, 2u) << p.name;  // a standard error per point
+    }
+    EXPECT_NE(input_error([] { sweep_preset("widht"); }).find("(the presets: filling, friction)"),
+              std::string::npos);
 }
 
 }  // namespace
