@@ -16,9 +16,11 @@
 #include "cli/number_flags.hpp"
 #include "cli/scenario_options.hpp"
 #include "core/error.hpp"
+#include "run/figures.hpp"
 #include "run/signals.hpp"
 #include "run/sweep.hpp"
 #include "run/sweep_collect.hpp"
+#include "run/sweep_figures.hpp"
 #include "run/sweep_ranks.hpp"
 #include "scenario/sweep_grid.hpp"
 #include "scenario/sweep_presets.hpp"
@@ -39,6 +41,7 @@ struct SweepOptions {
     std::string out;
     std::size_t jobs = 1;
     bool quiet = false;
+    bool no_figures = false;
 };
 
 /// The grid and the settings: the command line's where given, else the file's [sweep].
@@ -132,6 +135,13 @@ int sweep(const SweepOptions& o) {
     if (!speaks) return 0;
     const std::vector<SweepRow> rows = collect_sweep(plan);
     if (!o.quiet) print_regimes(rows);
+    if (!o.no_figures && figures_built()) {
+        try {
+            draw_sweep_figures(plan, rows);
+        } catch (const std::exception& e) {  // the tables are written: figures are extra
+            std::fprintf(stderr, "granpipe: warning: sweep figures: %s\n", e.what());
+        }
+    }
     const std::string where =
         ranks.size() > 1 ? fmt::format(" on rank 0 of {}", ranks.size()) : std::string();
     std::printf(
@@ -172,6 +182,8 @@ void add_sweep_command(CLI::App& app, Action& action) {
         ->capture_default_str()
         ->check(integer_in(1, 1024));
     cmd->add_flag("--quiet,-q", opt->quiet, "no progress output");
+    cmd->add_flag("--no-figures", opt->no_figures,
+                  "no figures in DIR/figures (regime map, fundamental diagram, measures)");
     cmd->footer(
         "Every member is a run directory DIR/<key=value,...>,seed=<S>; DIR/sweep.toml holds "
         "the sweep's definition, DIR/sweep.csv one row per member, DIR/sweep.json the mean and "

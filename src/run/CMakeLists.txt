@@ -3,7 +3,7 @@
 # draw give way to figures_unavailable.cpp, whose functions say so (exit 3).
 # A sweep's ranks: with MPI (GRANPIPE_WITH_MPI) sweep_ranks_mpi.cpp, the one file that
 # uses it, else sweep_ranks_serial.cpp.
-set(drawing figures.cpp analysis_figures.cpp twin_figures.cpp)
+set(drawing figures.cpp analysis_figures.cpp twin_figures.cpp sweep_figures.cpp)
 if(GRANPIPE_WITH_MPI)
   set(ranks_excluded sweep_ranks_serial.cpp)
 else()

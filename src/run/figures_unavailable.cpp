@@ -4,6 +4,7 @@
 #include "core/error.hpp"
 #include "run/analysis_figures.hpp"
 #include "run/figures.hpp"
+#include "run/sweep_figures.hpp"
 #include "run/twin_figures.hpp"
 
 namespace granpipe {
@@ -17,6 +18,10 @@ namespace {
 }
 
 }  // namespace
+
+std::vector<fs::path> draw_sweep_figures(const SweepPlan&, const std::vector<SweepRow>&) {
+    no_figures();
+}
 
 bool figures_built() {
     return false;

@@ -16,6 +16,8 @@ if(GRANPIPE_BUILD_RENDER)
 endif()
 granpipe_test(cli_sweep_test SOURCES cli_sweep_test.cpp LIBS granpipe_run nlohmann_json::nlohmann_json
               LABELS integration)
-# Whether the mpirun cases can run: granpipe spreads a sweep over ranks only with MPI.
+# Whether the mpirun cases can run (granpipe spreads a sweep over ranks only with MPI), and
+# whether the sweep draws its figures.
 target_compile_definitions(cli_sweep_test PRIVATE
-                           GRANPIPE_TEST_WITH_MPI=$<BOOL:${GRANPIPE_WITH_MPI}>)
+                           GRANPIPE_TEST_WITH_MPI=$<BOOL:${GRANPIPE_WITH_MPI}>
+                           GRANPIPE_TEST_WITH_RENDER=$<BOOL:${GRANPIPE_BUILD_RENDER}>)

@@ -72,6 +72,15 @@ TEST_F(CliSweep, TablesHaveOneRowPerMemberAndOnePointPerGridPoint) {
     EXPECT_EQ(j["points"][1]["members"], 2);
     EXPECT_EQ(j["points"][0]["measures"]["mean_area_fraction"]["n"], 2);
     EXPECT_TRUE(j["points"][0]["measures"]["mean_area_fraction"]["standard_error"].is_number());
+    // The figures: the regime map of the one varied key, the fundamental diagram, and the
+    // measures against the grain count.
+    if (GRANPIPE_TEST_WITH_RENDER) {
+        for (const char* f :
+             {"regime_map.png", "fundamental_diagram.png", "mass_flux_kg_s_vs_grains.count.png",
+              "plugs_per_sample_vs_grains.count.png"}) {
+            EXPECT_TRUE(fs::exists(ref / "figures" / f)) << f;
+        }
+    }
     // The seeds' settings are recorded, as a scenario file that reproduces the sweep.
     const std::string definition = read_text(ref / "sweep.toml");
     EXPECT_NE(definition.find("vary = [\"grains.count=100,200\"]\nseeds = 2\n"), std::string::npos)
