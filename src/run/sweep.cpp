@@ -59,8 +59,10 @@ MemberState member_state(const fs::path& dir) {
     if (fs::exists(dir / run_files::kSummary)) {
         const RunSummary s = read_run_summary(dir);
         if (s.status == "blew_up") return MemberState::Complete;
-        const bool analysed = s.analysis == "done" && fs::exists(dir / run_files::kAnalysis);
-        return analysed ? MemberState::Complete : MemberState::Unanalysed;
+        // analysis.json is written whole (atomically) or not at all; the sweep writes it
+        // for a run whose own analysis was interrupted, whose summary.json still says so.
+        return fs::exists(dir / run_files::kAnalysis) ? MemberState::Complete
+                                                      : MemberState::Unanalysed;
     }
     // Every run writes a checkpoint at step 0 before it steps (run/run_in_progress.hpp);
     // without one the run died while it was being made, and starts again.

@@ -108,20 +108,27 @@ TEST_F(CliSweep, RunAgainItCollectsTheSameTablesWithoutRunning) {
 
 TEST_F(CliSweep, StoppedOrKilledItFinishesToTheSameTables) {
     // SIGTERM at step 2,000 of the first member: it checkpoints and the sweep stops;
-    // SIGKILL: the process dies with the member's checkpoint of step 2,000 on disk.
-    for (const std::string signal : {"TERM", "KILL"}) {
+    // SIGKILL: the process dies with the member's checkpoint of step 2,000 on disk; SIGTERM
+    // as the first member's analysis begins: the run is complete, its analysis is not.
+    const struct {
+        std::string hook;
+        int status;
+        std::string again;  // what the same command then does
+    } cases[] = {{"TERM@2000", 143, "(3 run, 1 resumed, 0 analysed"},
+                 {"KILL@2000", 137, "(3 run, 1 resumed, 0 analysed"},
+                 {"TERM@post-run", 143, "(3 run, 0 resumed, 1 analysed"}};
+    for (const auto& c : cases) {
         ScratchDir dir;
-        const CliResult stopped =
-            run_cli_signalled(signal + "@2000", sweep("s", " --jobs 1"), dir.path());
-        EXPECT_EQ(stopped.status, signal == "TERM" ? 143 : 137) << signal << stopped.output;
-        EXPECT_FALSE(fs::exists(dir / "s" / "sweep.csv")) << signal;
-        EXPECT_TRUE(fs::exists(dir / "s" / "grains.count=100,seed=1" / "checkpoint.bin")) << signal;
+        const CliResult stopped = run_cli_signalled(c.hook, sweep("s", " --jobs 1"), dir.path());
+        EXPECT_EQ(stopped.status, c.status) << c.hook << stopped.output;
+        EXPECT_FALSE(fs::exists(dir / "s" / "sweep.csv")) << c.hook;
+        EXPECT_TRUE(fs::exists(dir / "s" / "grains.count=100,seed=1" / "checkpoint.bin")) << c.hook;
+        EXPECT_FALSE(fs::exists(dir / "s" / "grains.count=100,seed=2")) << c.hook;
         const CliResult again = run_cli(sweep("s", " --jobs 2"), dir.path());
-        ASSERT_EQ(again.status, 0) << signal << again.output;
-        EXPECT_NE(again.output.find("3 run, 1 resumed"), std::string::npos)
-            << signal << again.output;
-        EXPECT_EQ(read_text(dir / "s" / "sweep.csv"), *csv_) << signal;
-        EXPECT_EQ(read_text(dir / "s" / "sweep.json"), *json_) << signal;
+        ASSERT_EQ(again.status, 0) << c.hook << again.output;
+        EXPECT_NE(again.output.find(c.again), std::string::npos) << c.hook << again.output;
+        EXPECT_EQ(read_text(dir / "s" / "sweep.csv"), *csv_) << c.hook;
+        EXPECT_EQ(read_text(dir / "s" / "sweep.json"), *json_) << c.hook;
     }
 }
 
