@@ -265,7 +265,19 @@ Config sweep_member_config(const Config& base, const SweepGrid& grid, std::size_
     }
     c.scenario.seed = seed;
     c.sources.keys["scenario.seed"] = fmt::format("the sweep's seed {}", seed);
-    validate(c);
+    try {
+        validate(c);
+    } catch (const InputError& e) {
+        // A check of several keys may name a key of the base (the grain count that no
+        // longer fits a varied width): the message then also names the grid point.
+        const std::string what = e.what();
+        for (const SweepAxis& a : grid.axes())
+            if (what.starts_with(a.origin)) throw;
+        std::string where;
+        for (std::size_t k = 0; k < values.size(); ++k)
+            where += fmt::format("{}{}={}", k ? ", " : "", grid.axes()[k].key, values[k]);
+        throw InputError(fmt::format("the sweep's point {}: {}", where, what));
+    }
     return c;
 }
 

@@ -33,8 +33,8 @@ inline constexpr std::size_t kMaxRangePoints = 10000;
 /// evenly spaced from lo to hi, both included) or "KEY=lo:hi:n:log" (evenly spaced in
 /// log, 0 < lo, hi). A range's values are rounded to 12 significant digits and written
 /// as integers where they are integral (so an integer key takes a range of integers),
-/// else in the shortest form that reads back to the same double. Throws InputError "<origin>: ..." for a malformed spec or
-/// two equal values. The key itself is checked when a member is made.
+/// else in the shortest form that reads back to the same double. Throws InputError "<origin>: ..."
+/// for a malformed spec or two equal values. The key itself is checked when a member is made.
 SweepAxis parse_vary(std::string_view spec, std::string origin);
 
 class SweepGrid {
@@ -88,7 +88,8 @@ std::optional<SweepFileTable> read_sweep_table(const std::filesystem::path& path
 /// The Config of a member: `base` with the values of grid point `point` applied as --set
 /// applies them (the origin of each becomes its axis's, so that messages name it), the
 /// seed, then validate(). Throws InputError "<axis origin> (KEY=VALUE): ..." when a value
-/// does not apply or the result is not a valid scenario.
+/// does not apply or the result is not a valid scenario, or "the sweep's point KEY=VALUE,
+/// ...: <origin>: ..." when validation names a key the grid does not vary.
 Config sweep_member_config(const Config& base, const SweepGrid& grid, std::size_t point,
                            std::uint64_t seed);
 

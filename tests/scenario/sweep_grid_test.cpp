@@ -115,6 +115,16 @@ TEST(SweepGrid, RefusedValuesNameTheVaryArgumentAndTheRange) {
         << range;
 }
 
+TEST(SweepGrid, AMemberRefusedForABaseKeyNamesItsGridPoint) {
+    Config base;
+    apply_override(base, "grains.count=600");  // fits the paper's pipe, not a narrower one
+    const SweepGrid g({parse_vary("pipe.width_m=0.05,0.04", "--vary pipe.width_m=0.05,0.04")});
+    EXPECT_NO_THROW(sweep_member_config(base, g, 0, 1));
+    const std::string m = input_error([&] { sweep_member_config(base, g, 1, 1); });
+    EXPECT_EQ(m.rfind("the sweep's point pipe.width_m=0.04: --set grains.count=600: ", 0), 0u) << m;
+    EXPECT_NE(m.find("fit"), std::string::npos) << m;
+}
+
 class SweepFile : public ::testing::Test {
   protected:
     std::filesystem::path write(const std::string& text) {
