@@ -135,10 +135,12 @@ TEST_F(CliSweep, StoppedOrKilledItFinishesToTheSameTables) {
 /// `mpirun -np 2 granpipe ARGS` in `cwd`, or a reason to skip.
 std::optional<std::string> mpirun_unavailable() {
 #if defined(__SANITIZE_ADDRESS__)
-    // OpenMPI 4.1 keeps allocations for the life of the process (libopen-pal, PMIx);
-    // LeakSanitizer suppressions for them have not been checked, so the ASan build leaves
-    // the mpirun cases to the release build's run of this test.
-    return "the sanitizer build does not run OpenMPI (its leaks at exit are not suppressed)";
+    // Under mpirun, LeakSanitizer reports OpenMPI 4.1.4's allocations at exit (121 kB in
+    // about 3,350 objects on this machine, 2026-12-25), nearly all with frames in MCA
+    // components that MPI_Finalize has unloaded ("<unknown module>"), so no suppression by
+    // library name matches them; the release build runs these cases. (The sweep itself is
+    // checked here: the other cases run this build's granpipe.)
+    return "the sanitizer build does not run OpenMPI: its leaks at exit cannot be suppressed";
 #else
     if (!GRANPIPE_TEST_WITH_MPI) return "granpipe was built without MPI (GRANPIPE_WITH_MPI=OFF)";
     if (std::system("command -v mpirun > /dev/null 2>&1") != 0) return "mpirun is not installed";
