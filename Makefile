@@ -15,7 +15,8 @@ DEB_PACKAGES := g++ cmake make pkg-config libtomlplusplus-dev libcli11-dev libfm
   nlohmann-json3-dev libcairo2-dev libplplot-dev plplot-driver-cairo libfftw3-dev \
   libgsl-dev libgtest-dev libgmock-dev libbenchmark-dev ffmpeg zlib1g-dev python3-vtk9 \
   help2man bash-completion python3-yaml pybind11-dev python3-dev python3-numpy python3-pandas \
-  python3-pytest python3-matplotlib chromium
+  python3-pytest python3-matplotlib chromium \
+  libopenmpi-dev openmpi-bin
 
 .PHONY: all deps build install run test asan validate bench bench-lammps fuzz reproduce format clean
 

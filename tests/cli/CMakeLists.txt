@@ -14,3 +14,10 @@ if(GRANPIPE_BUILD_RENDER)
   # leaks can be told from granpipe's (tests/sanitizer/lsan.supp).
   set_property(TEST cli_figures_test APPEND PROPERTY ENVIRONMENT "ASAN_OPTIONS=fast_unwind_on_malloc=0")
 endif()
+granpipe_test(cli_sweep_test SOURCES cli_sweep_test.cpp LIBS granpipe_run nlohmann_json::nlohmann_json
+              LABELS integration)
+# Whether the mpirun cases can run (granpipe spreads a sweep over ranks only with MPI), and
+# whether the sweep draws its figures.
+target_compile_definitions(cli_sweep_test PRIVATE
+                           GRANPIPE_TEST_WITH_MPI=$<BOOL:${GRANPIPE_WITH_MPI}>
+                           GRANPIPE_TEST_WITH_RENDER=$<BOOL:${GRANPIPE_BUILD_RENDER}>)
