@@ -17,6 +17,7 @@
 #include "cli/scenario_options.hpp"
 #include "core/error.hpp"
 #include "run/figures.hpp"
+#include "run/report_html.hpp"
 #include "run/signals.hpp"
 #include "run/sweep.hpp"
 #include "run/sweep_collect.hpp"
@@ -142,11 +143,16 @@ int sweep(const SweepOptions& o) {
             std::fprintf(stderr, "granpipe: warning: sweep figures: %s\n", e.what());
         }
     }
+    try {  // last, from the tables and figures just written (docs/report.md)
+        write_report(plan.directory, ReportKind::Sweep);
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "granpipe: warning: index.html: %s\n", e.what());
+    }
     const std::string where =
         ranks.size() > 1 ? fmt::format(" on rank 0 of {}", ranks.size()) : std::string();
     std::printf(
         "granpipe sweep: %zu members%s (%zu run, %zu resumed, %zu analysed, %zu done "
-        "before); results in %s/sweep.csv and sweep.json\n",
+        "before); results in %s/sweep.csv, sweep.json and index.html\n",
         p.mine, where.c_str(), p.ran, p.resumed, p.analysed, p.done_before, plan.directory.c_str());
     return 0;
 }

@@ -14,6 +14,8 @@
 #include "run/ensemble_json.hpp"
 #include "run/report_claims.hpp"
 #include "run/report_page.hpp"
+#include "run/report_sections.hpp"
+#include "run/report_sweep.hpp"
 #include "run/run_files.hpp"
 #include "run/summary_json.hpp"
 
@@ -22,104 +24,6 @@ namespace granpipe {
 namespace fs = std::filesystem;
 
 namespace {
-
-/// A results file read strictly, or why it could not be.
-template <typename T>
-struct Loaded {
-    std::optional<T> value;
-    std::string problem;  ///< empty when read, or when the file is absent
-    bool present = false;
-};
-
-template <typename T, typename Read>
-Loaded<T> load(const fs::path& file, Read read) {
-    Loaded<T> loaded;
-    std::error_code ec;
-    loaded.present = fs::exists(file, ec);
-    if (!loaded.present) return loaded;
-    try {
-        loaded.value = read();
-    } catch (const std::exception& e) {
-        loaded.problem = e.what();
-    }
-    return loaded;
-}
-
-std::optional<std::string> read_text(const fs::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    if (!in) return std::nullopt;
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
-
-std::string number(double x) {
-    return fmt::format("{:.4g}", x);
-}
-
-std::string facts(const std::vector<std::string>& items) {
-    std::string html = "<ul class=\"facts\">";
-    for (const std::string& item : items) html += "<li>" + escape_markup(item) + "</li>";
-    return html + "</ul>\n";
-}
-
-std::string navigation(const std::vector<std::pair<std::string, std::string>>& parts) {
-    std::string html = "<nav>";
-    for (const auto& [id, text] : parts)
-        html += fmt::format("<a href=\"#{}\">{}</a>", escape_markup(id), escape_markup(text));
-    return html + "</nav>\n";
-}
-
-/// The title, what the directory is, its facts as badges, and links to the parts below.
-std::string page_header(const std::string& heading, const std::string& what,
-                        const std::vector<std::string>& items,
-                        const std::vector<std::pair<std::string, std::string>>& parts) {
-    return "<header>\n<h1>" + escape_markup(heading) + "</h1>\n" + report_paragraph(what, "sub") +
-           facts(items) + "</header>\n" + navigation(parts);
-}
-
-/// What the directory lacks, in a box; a `command` in the text is shown as code.
-std::string missing(const std::string& text) {
-    std::string html = "<p class=\"missing\">";
-    bool in_code = false;
-    for (const char c : escape_markup(text)) {
-        if (c == '`') {
-            html += in_code ? "</code>" : "<code>";
-            in_code = !in_code;
-        } else {
-            html += c;
-        }
-    }
-    return html + (in_code ? "</code>" : "") + "</p>\n";
-}
-
-std::string figures_part(const fs::path& dir, const std::string& absent,
-                         std::uintmax_t embed_limit_bytes) {
-    std::string html = report_heading("figures", "Figures");
-    const FigureGallery gallery =
-        figure_gallery(dir / run_files::kFigures, run_files::kFigures, embed_limit_bytes);
-    if (gallery.html.empty()) return html + missing(absent);
-    if (!gallery.embedded) {
-        html += report_paragraph(fmt::format(
-            "The {} images total {:.1f} MB, more than a page should carry: they are linked "
-            "from figures/, so keep this page beside that directory.",
-            gallery.images, static_cast<double>(gallery.image_bytes) / 1e6));
-    }
-    return html + gallery.html;
-}
-
-std::vector<std::pair<std::string, std::string>> provenance_rows(const std::string& version,
-                                                                 const RunProvenance& p) {
-    std::string command;
-    for (const std::string& arg : p.command_line) command += (command.empty() ? "" : " ") + arg;
-    return {{"granpipe", version},
-            {"git commit", p.git_commit + (p.git_dirty ? " (modified tree)" : "")},
-            {"build type", p.build_type},
-            {"compiler", p.compiler},
-            {"host", p.host},
-            {"threads", std::to_string(p.threads)},
-            {"command line", command.empty() ? "(not recorded)" : command}};
-}
 
 std::string run_page(const fs::path& dir, std::uintmax_t embed_limit_bytes) {
     const fs::path summary_file = dir / run_files::kSummary;
@@ -137,9 +41,9 @@ std::string run_page(const fs::path& dir, std::uintmax_t embed_limit_bytes) {
         heading = fmt::format("{} \u00b7 seed {}", s->scenario, s->seed);
         items = {s->status == "complete" ? "complete" : "blew up",
                  fmt::format("{} of {} steps", s->steps, s->planned_steps),
-                 fmt::format("{} s simulated", number(s->time_s)),
+                 fmt::format("{} s simulated", report_number(s->time_s)),
                  fmt::format("{} grains, {} wall grains", s->grains, s->wall_grains),
-                 fmt::format("{} integrator, dt = {} s", s->integrator, number(s->dt_s)),
+                 fmt::format("{} integrator, dt = {} s", s->integrator, report_number(s->dt_s)),
                  fmt::format("{:.3g} s of stepping", s->wall_time_s)};
     } else if (const AnalysisReport* a = analysis.value ? &*analysis.value : nullptr) {
         heading = fmt::format("{} \u00b7 seed {}", a->run.scenario, a->run.seed);
@@ -158,18 +62,18 @@ std::string run_page(const fs::path& dir, std::uintmax_t embed_limit_bytes) {
         body += claims_table(run_claims(*analysis.value), run_files::kAnalysis);
     } else if (analysis.present) {
         body +=
-            missing(fmt::format("analysis.json could not be read ({}); `granpipe analyze {}` "
-                                "measures the claims again.",
-                                analysis.problem, dir.string()));
+            missing_note(fmt::format("analysis.json could not be read ({}); `granpipe analyze {}` "
+                                     "measures the claims again.",
+                                     analysis.problem, dir.string()));
     } else {
         const std::string why =
             summary.value && summary.value->analysis
                 ? fmt::format(" (summary.json: analysis {})", *summary.value->analysis)
                 : "";
         body +=
-            missing(fmt::format("No analysis: this run has no analysis.json{}; "
-                                "`granpipe analyze {}` measures the claims.",
-                                why, dir.string()));
+            missing_note(fmt::format("No analysis: this run has no analysis.json{}; "
+                                     "`granpipe analyze {}` measures the claims.",
+                                     why, dir.string()));
     }
 
     const std::string no_figures =
@@ -177,7 +81,7 @@ std::string run_page(const fs::path& dir, std::uintmax_t embed_limit_bytes) {
             ? fmt::format("No figures (summary.json: figures {}); `granpipe plot {}` draws them.",
                           *summary.value->figures, dir.string())
             : fmt::format("No figures; `granpipe plot {}` draws them.", dir.string());
-    body += figures_part(dir, no_figures, embed_limit_bytes);
+    body += figures_section(dir, no_figures, embed_limit_bytes);
 
     std::string timing_html;
     std::string version_html;
@@ -186,7 +90,7 @@ std::string run_page(const fs::path& dir, std::uintmax_t embed_limit_bytes) {
             {"started", s->provenance ? s->provenance->started_utc : "(not recorded)"},
             {"ended", s->provenance ? s->provenance->ended_utc : "(not recorded)"},
             {"steps run", fmt::format("{} to {}", s->started_from_step, s->steps)},
-            {"wall time stepping", fmt::format("{} s", number(s->wall_time_s))},
+            {"wall time stepping", fmt::format("{} s", report_number(s->wall_time_s))},
             {"steps per second", fmt::format("{:.0f}", s->steps_per_s)},
             {"grain steps per second", fmt::format("{:.3g}", s->grain_steps_per_s)},
             {"neighbour-list rebuilds", std::to_string(s->neighbor_rebuilds)}};
@@ -195,12 +99,12 @@ std::string run_page(const fs::path& dir, std::uintmax_t embed_limit_bytes) {
                            ? key_value_table(provenance_rows(s->granpipe_version, *s->provenance))
                            : key_value_table({{"granpipe", s->granpipe_version},
                                               {"provenance", "not recorded in summary.json"}});
-        if (s->blow_up) timing_html += missing("The run blew up: " + *s->blow_up);
+        if (s->blow_up) timing_html += missing_note("The run blew up: " + *s->blow_up);
     } else {
         const std::string why =
             summary.present ? fmt::format("summary.json could not be read ({})", summary.problem)
                             : "No summary.json: the run is incomplete, or still running";
-        timing_html = missing(why + ".");
+        timing_html = missing_note(why + ".");
         version_html = timing_html;
     }
     body += report_heading("timing", "Timing") + timing_html;
@@ -209,7 +113,7 @@ std::string run_page(const fs::path& dir, std::uintmax_t embed_limit_bytes) {
     body += report_heading("config", "Configuration");
     body += config ? "<details open><summary>config.toml</summary>\n" + preformatted(*config) +
                          "</details>\n"
-                   : missing("No config.toml.");
+                   : missing_note("No config.toml.");
     body += "<footer>" +
             escape_markup(fmt::format("index.html of {}, written by granpipe from "
                                       "the files of this directory.",
@@ -241,11 +145,12 @@ std::string ensemble_page(const fs::path& dir, std::uintmax_t embed_limit_bytes)
     if (e) {
         body += claims_table(ensemble_claims(*e), kEnsembleFile);
     } else {
-        body += missing(ensemble.present
-                            ? fmt::format("ensemble.json could not be read ({}).", ensemble.problem)
-                            : "No ensemble.json: the ensemble is incomplete, or still running.");
+        body += missing_note(
+            ensemble.present
+                ? fmt::format("ensemble.json could not be read ({}).", ensemble.problem)
+                : "No ensemble.json: the ensemble is incomplete, or still running.");
     }
-    body += figures_part(dir, "No figures of the pooled results.", embed_limit_bytes);
+    body += figures_section(dir, "No figures of the pooled results.", embed_limit_bytes);
 
     body += report_heading("seeds", "Seeds and timing");
     std::vector<std::vector<TableCell>> seeds;
@@ -262,7 +167,7 @@ std::string ensemble_page(const fs::path& dir, std::uintmax_t embed_limit_bytes)
             if (s.value) {
                 row.push_back({s.value->status, ""});
                 row.push_back({std::to_string(s.value->steps), ""});
-                row.push_back({number(s.value->wall_time_s), ""});
+                row.push_back({report_number(s.value->wall_time_s), ""});
                 row.push_back({fmt::format("{:.0f}", s.value->steps_per_s), ""});
                 wall += s.value->wall_time_s;
                 if (!first) first = s.value;
@@ -273,7 +178,8 @@ std::string ensemble_page(const fs::path& dir, std::uintmax_t embed_limit_bytes)
         }
         body += plain_table({"seed", "directory", "status", "steps", "wall time (s)", "steps/s"},
                             seeds);
-        body += report_paragraph(fmt::format("{} s of stepping over all seeds.", number(wall)));
+        body +=
+            report_paragraph(fmt::format("{} s of stepping over all seeds.", report_number(wall)));
     }
 
     body += report_heading("version", "Version and provenance");
@@ -294,7 +200,7 @@ std::string ensemble_page(const fs::path& dir, std::uintmax_t embed_limit_bytes)
         body += "<details open><summary>every key but scenario.seed (ensemble.json)</summary>\n" +
                 key_value_table(rows, {"key", "value"}) + "</details>\n";
     } else {
-        body += missing("The configuration is not recorded in ensemble.json.");
+        body += missing_note("The configuration is not recorded in ensemble.json.");
     }
     return report_page(heading, body);
 }
@@ -307,6 +213,8 @@ std::string report_html(const fs::path& dir, ReportKind kind, std::uintmax_t emb
             return run_page(dir, embed_limit_bytes);
         case ReportKind::Ensemble:
             return ensemble_page(dir, embed_limit_bytes);
+        case ReportKind::Sweep:
+            return sweep_page(dir, embed_limit_bytes);
     }
     throw std::logic_error("report_html: unknown ReportKind");
 }

@@ -1,7 +1,8 @@
 // index.html of a result directory: the page a person opens (docs/report.md). One page per
 // kind of directory, made from the files the directory holds (a run: config.toml,
 // summary.json, analysis.json, figures/; an ensemble: ensemble.json, figures/, the seeds'
-// summary.json) and nothing else, so writing it again gives the same page. What a
+// summary.json; a sweep: sweep.toml, sweep.json, figures/, the members' summary.json)
+// and nothing else, so writing it again gives the same page. What a
 // directory lacks (no analysis, no figures, no summary yet), the page says. Written last,
 // after the figures and the analysis, by the commands that change them.
 #pragma once
@@ -15,6 +16,7 @@ namespace granpipe {
 enum class ReportKind {
     Run,       ///< a run directory (granpipe run, resumed, analysed or plotted again)
     Ensemble,  ///< an ensemble directory (granpipe ensemble): ensemble.json, seed-*/
+    Sweep,     ///< a sweep directory (granpipe sweep): sweep.toml, sweep.json, members/
 };
 
 /// The file name of the report in its directory.

@@ -233,8 +233,8 @@ std::vector<SweepRow> collect_sweep(const SweepPlan& plan) {
             throw InputError(fmt::format("sweep member {} is not complete", dir.string()));
         rows.push_back(collect_member(plan, i));
     }
-    write_file_atomically(plan.directory / "sweep.csv", sweep_csv(plan, rows));
-    write_result_file(plan.directory / "sweep.json", sweep_json(plan, rows), 2);
+    write_file_atomically(plan.directory / kSweepCsvFile, sweep_csv(plan, rows));
+    write_result_file(plan.directory / kSweepJsonFile, sweep_json(plan, rows), 2);
     return rows;
 }
 

@@ -17,6 +17,10 @@
 
 namespace granpipe {
 
+/// The tables' file names in the sweep's directory.
+inline constexpr const char* kSweepCsvFile = "sweep.csv";
+inline constexpr const char* kSweepJsonFile = "sweep.json";
+
 /// The measured numbers of a member, in sweep.csv's column order (absent: not measured,
 /// an empty field).
 struct SweepMeasures {

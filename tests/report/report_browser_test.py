@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """index.html of a run and of an ensemble, opened in headless Chromium.
 
-Makes a short run, a run without figures or analysis, and a small ensemble with the
+Makes a short run, a run without figures or analysis, a small ensemble and a small sweep with the
 granpipe given (and resumes and analyses again, which must rewrite the pages), then for
 each page checks in the DOM Chromium built: every <img>
 decoded (the page's script marks <body data-images-loaded="N/M">) and one per figure
@@ -117,6 +117,36 @@ class Page(html.parser.HTMLParser):
             self._cell[1] += data
 
 
+class TableRows(html.parser.HTMLParser):
+    """The text of every cell, row by row, of every table of a page."""
+
+    def __init__(self):
+        super().__init__()
+        self.rows = []
+        self._cell = None
+
+    def handle_starttag(self, tag, attrs):
+        if tag == "tr":
+            self.rows.append([])
+        elif tag in ("td", "th") and self.rows:
+            self._cell = ""
+
+    def handle_endtag(self, tag):
+        if tag in ("td", "th") and self._cell is not None:
+            self.rows[-1].append(" ".join(self._cell.split()))
+            self._cell = None
+
+    def handle_data(self, data):
+        if self._cell is not None:
+            self._cell += data
+
+
+def rows_of(text):
+    parser = TableRows()
+    parser.feed(text)
+    return parser.rows
+
+
 def at(document, pointer):
     node = document
     for token in pointer.split("/")[1:]:
@@ -211,7 +241,7 @@ def check_claims(page, document, name, failures, sections=()):
 
 
 def check_page(browser, directory, name, out, failures, results_file=None, sections=(),
-               expect_figures=True, no_figures_text=None):
+               expect_figures=True, no_figures_text=None, local_links=("seed-",)):
     index = directory / "index.html"
     if not failures.check(index.is_file(), f"{name}: no index.html in {directory}"):
         return
@@ -234,7 +264,7 @@ def check_page(browser, directory, name, out, failures, results_file=None, secti
     elif no_figures_text:
         failures.check(no_figures_text in dom, f"{name}: does not say {no_figures_text!r}")
     for url in page.urls:
-        failures.check(url.startswith(("data:", "#", "seed-", "figures/")),
+        failures.check(url.startswith(("data:", "#", "figures/") + tuple(local_links)),
                        f"{name}: a link or source that leaves the page: {url[:80]!r}")
     for src in page.images:
         failures.check(src.startswith("data:image/"), f"{name}: an image not embedded")
@@ -304,6 +334,29 @@ def main():
     for seed in ("seed-0001", "seed-0002"):
         failures.check(f'href="{seed}/index.html"' in (ensemble / "index.html").read_text(),
                        f"ensemble: no link to {seed}/index.html")
+
+    # A sweep's page: per grid point the numbers of sweep.json, every member linked.
+    sweep = out / "sweep"
+    granpipe(args.granpipe, "sweep", "poschel1992", "--vary", "contact.mu=0.2,0.6", "--seeds",
+             "2", "--steps", "3000", "--bootstrap", "1", "--out", str(sweep), "--quiet")
+    members = sorted(p.name for p in sweep.iterdir() if (p / "run.json").is_file())
+    check_page(browser, sweep, "sweep", out, failures, local_links=("contact.mu=",))
+    html = (sweep / "index.html").read_text()
+    failures.check(len(members) == 4, f"sweep: {len(members)} member directories, not 4")
+    for member in members:
+        failures.check(f'href="{member}/index.html"' in html, f"sweep: no link to {member}")
+    document = json.loads((sweep / "sweep.json").read_text())
+    rows = rows_of(html)
+    for point in document["points"]:
+        mu = point["values"]["contact.mu"]
+        row = next((r for r in rows if r and r[0] == mu), None)
+        if not failures.check(row is not None, f"sweep: no row for contact.mu = {mu}"):
+            continue
+        flux = point["measures"]["mass_flux_kg_s"]
+        failures.check(any(float(c.split(" ")[0]) == float(f"{flux['mean']:.4g}")
+                           for c in row if c[:1].isdigit()),
+                       f"sweep: contact.mu = {mu}: mean flux {flux['mean']} not in {row}")
+        failures.check(f"{point['members']}" in row, f"sweep: members of {mu} not shown")
 
     for message in failures.messages:
         print("FAIL:", message)
