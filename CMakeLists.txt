@@ -67,6 +67,9 @@ find_package(CLI11 CONFIG REQUIRED)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 pkg_check_modules(FFTW REQUIRED IMPORTED_TARGET fftw3)
 pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)
+# HDF5's C library (io/h5md_trajectory), through pkg-config as the other C libraries:
+# FindHDF5's C component would need the C language enabled here and in every consumer.
+pkg_check_modules(HDF5C REQUIRED IMPORTED_TARGET hdf5)
 if(GRANPIPE_BUILD_RENDER)
   pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
   pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++)

@@ -14,7 +14,7 @@ EXTRA_PACKAGES ?=
 DEB_PACKAGES := g++ cmake make pkg-config libtomlplusplus-dev libcli11-dev libfmt-dev \
   nlohmann-json3-dev libcairo2-dev libplplot-dev plplot-driver-cairo libfftw3-dev \
   libgsl-dev libgtest-dev libgmock-dev libbenchmark-dev ffmpeg zlib1g-dev python3-vtk9 \
-  help2man bash-completion python3-yaml
+  help2man bash-completion python3-yaml libhdf5-dev python3-h5py
 
 .PHONY: all deps build install run test asan validate bench bench-lammps fuzz reproduce format clean
 

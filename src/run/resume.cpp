@@ -85,6 +85,7 @@ ResumePlan prepare_resume(const fs::path& dir, std::optional<std::int64_t> total
                                      ckpt_path.string(), e.what()));
     }
     plan.tables = Samplers::prepare_resume(dir, plan.config, plan.checkpoint.step);
+    plan.trajectories = Trajectories::prepare_resume(dir, plan.config, plan.checkpoint.step);
     return plan;
 }
 

@@ -11,6 +11,7 @@
 #include "run/checkpoint.hpp"
 #include "run/run_identity.hpp"
 #include "run/samplers.hpp"
+#include "run/trajectories.hpp"
 #include "scenario/config.hpp"
 
 namespace granpipe {
@@ -21,6 +22,7 @@ struct ResumePlan {
     RunIdentity identity;
     std::optional<Simulation> simulation;  ///< the saved state, restored
     SamplerResume tables;
+    TrajectoriesResume trajectories;  ///< the H5MD file's frames up to the checkpoint
 };
 
 /// Reads and checks, in this order, refusing with InputError (exit 2) at the first
@@ -29,7 +31,7 @@ struct ResumePlan {
 /// steps: `total_steps` (default: the scenario's) must exceed the steps done, or equal
 /// them in a run that has not finished (no summary.json), which is then only completed;
 /// the saved state's health (run/health_check.hpp); the tables' rows up to the
-/// checkpoint's step. Writes nothing.
+/// checkpoint's step; the H5MD trajectory's frames up to it. Writes nothing.
 ResumePlan prepare_resume(const std::filesystem::path& dir,
                           std::optional<std::int64_t> total_steps);
 

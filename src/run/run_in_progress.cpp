@@ -119,7 +119,7 @@ RunInProgress::RunInProgress(const fs::path& dir, ResumePlan plan)
     sim_.emplace(std::move(*plan.simulation));
     health_.emplace(config_, plan.checkpoint.reference);
     checkpoint_step_ = plan.checkpoint.step;
-    trajectories_.emplace(dir_, config_, plan.checkpoint.step);
+    trajectories_.emplace(dir_, config_, plan.checkpoint.step, std::move(plan.trajectories));
     fs::remove(dir_ / run_files::kSummary);
     write_config();
     samplers_.emplace(config_, std::move(plan.tables));

@@ -91,7 +91,7 @@ struct OutputConfig {
     std::int64_t checkpoint_every = 50000;  ///< steps between checkpoints (0: only at exit)
     std::int64_t snapshot_every = 20000;    ///< steps between particle snapshots (0: off)
     int trajectory_every = 0;               ///< steps between trajectory frames (0: off)
-    std::string trajectory_format = "vtk";  ///< "vtk", "lammps" or "both"
+    std::string trajectory_format = "vtk";  ///< "vtk", "lammps", "both", "h5md" or "all"
     bool figures = true;                    ///< draw figures at the end of the run
     std::string figure_format = "png";      ///< "png", "svg" or "pdf"
 

@@ -54,7 +54,9 @@ inline constexpr std::array<EnumName<RollingModel>, 2> kRollingModelNames{{
     {RollingModel::None, "none"},
     {RollingModel::SpringCoulomb, "spring_coulomb"},
 }};
-inline constexpr std::array<std::string_view, 3> kTrajectoryFormats{"vtk", "lammps", "both"};
+/// "both": vtk and lammps (as before h5md came); "all": every format.
+inline constexpr std::array<std::string_view, 5> kTrajectoryFormats{"vtk", "lammps", "both", "h5md",
+                                                                    "all"};
 inline constexpr std::array<std::string_view, 3> kFigureFormats{"png", "svg", "pdf"};
 
 /// An enum field with its file spellings; `Ref` is `E&` or `const E&`.
@@ -196,7 +198,8 @@ void visit_fields(C& c, Visitor&& visit) {
           o.snapshot_every);
     visit(FieldInfo{"output", "trajectory_every", "steps between trajectory frames (0: off)"},
           o.trajectory_every);
-    visit(FieldInfo{"output", "trajectory_format", "\"vtk\", \"lammps\" or \"both\""},
+    visit(FieldInfo{"output", "trajectory_format",
+                    "\"vtk\", \"lammps\", \"both\" (vtk + lammps), \"h5md\" or \"all\""},
           ChoiceField{o.trajectory_format, kTrajectoryFormats});
     visit(FieldInfo{"output", "figures", "draw figures at the end of the run"}, o.figures);
     visit(FieldInfo{"output", "figure_format", "\"png\", \"svg\" or \"pdf\""},

@@ -313,7 +313,7 @@ void check_output(const Checker& check, const Config& c) {
     check.require(o.snapshot_every >= 0, "output.snapshot_every", ">= 0", o.snapshot_every);
     check.require(o.trajectory_every >= 0, "output.trajectory_every", ">= 0", o.trajectory_every);
     check.require(is_choice(o.trajectory_format, kTrajectoryFormats), "output.trajectory_format",
-                  "one of \"vtk\", \"lammps\", \"both\"",
+                  "one of \"vtk\", \"lammps\", \"both\", \"h5md\", \"all\"",
                   fmt::format("\"{}\"", o.trajectory_format));
     check.require(is_choice(o.figure_format, kFigureFormats), "output.figure_format",
                   "one of \"png\", \"svg\", \"pdf\"", fmt::format("\"{}\"", o.figure_format));

@@ -14,3 +14,10 @@ if(GRANPIPE_BUILD_RENDER)
   # leaks can be told from granpipe's (tests/sanitizer/lsan.supp).
   set_property(TEST cli_figures_test APPEND PROPERTY ENVIRONMENT "ASAN_OPTIONS=fast_unwind_on_malloc=0")
 endif()
+# The H5MD trajectory of real runs, read with h5py: its layout and last frame, and resumes.
+foreach(mode layout resume)
+  add_test(NAME cli_h5md_${mode}_test
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/h5md_trajectory_test.py ${mode})
+  set_tests_properties(cli_h5md_${mode}_test PROPERTIES LABELS integration
+    ENVIRONMENT "GRANPIPE_BIN=${PROJECT_BINARY_DIR}/granpipe")
+endforeach()

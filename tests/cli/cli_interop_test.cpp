@@ -18,7 +18,7 @@ namespace {
 
 const std::string kQuick = " -q --no-figures --no-analysis";
 
-/// One short run of the paper's scenario with trajectories in both formats, shared by
+/// One short run of the paper's scenario with trajectories in every format, shared by
 /// the tests of this file.
 class Interop : public ::testing::Test {
   protected:
@@ -26,7 +26,7 @@ class Interop : public ::testing::Test {
         scratch_ = new ScratchDir("interop");
         const CliResult r = run_cli(
             "run --steps 2000 --out r --set output.trajectory_every=1000"
-            " --set output.trajectory_format=both --set output.snapshot_every=1000" +
+            " --set output.trajectory_format=all --set output.snapshot_every=1000" +
                 kQuick,
             scratch_->path());
         ASSERT_EQ(r.status, 0) << r.output;

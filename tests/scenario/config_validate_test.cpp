@@ -180,7 +180,7 @@ TEST(Validate, ProgrammaticBadChoiceStrings) {
     c.output.trajectory_format = "xyz";
     EXPECT_EQ(input_error([&] { validate(c); }),
               "built-in defaults: 'output.trajectory_format' must be one of \"vtk\", \"lammps\", "
-              "\"both\" (got \"xyz\")");
+              "\"both\", \"h5md\", \"all\" (got \"xyz\")");
 }
 
 TEST(Validate, PipeTooNarrowForAGrain) {
