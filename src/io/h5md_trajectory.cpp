@@ -108,6 +108,17 @@ void string_attribute(hid_t object, const char* name, const std::string& value) 
     check(H5Awrite(attr.get(), type.get(), value.c_str()), name);
 }
 
+/// A variable-length ASCII string, as H5MD's units module has its `unit` and `system`.
+void vlen_string_attribute(hid_t object, const char* name, const char* value) {
+    const Handle type(H5Tcopy(H5T_C_S1), H5Tclose, "string type");
+    check(H5Tset_size(type.get(), H5T_VARIABLE), "string type");
+    check(H5Tset_cset(type.get(), H5T_CSET_ASCII), "string type");
+    const Handle space(H5Screate(H5S_SCALAR), H5Sclose, "dataspace");
+    const Handle attr(H5Acreate2(object, name, type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT),
+                      H5Aclose, name);
+    check(H5Awrite(attr.get(), type.get(), &value), name);
+}
+
 /// Fixed-length strings of one length (the longest), as H5MD's box/boundary is.
 void strings_attribute(hid_t object, const char* name, std::span<const std::string> values) {
     std::size_t length = 0;
@@ -155,7 +166,7 @@ void write_fixed(hid_t group, const char* name, hid_t file_type, hid_t mem_type,
         H5Dclose, name);
     if (!values.empty())
         check(H5Dwrite(set.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), name);
-    if (unit) string_attribute(set.get(), "unit", unit);
+    if (unit) vlen_string_attribute(set.get(), "unit", unit);
 }
 
 template <typename T>
@@ -237,7 +248,7 @@ void H5mdTrajectoryWriter::File::write_header() {
     const Handle units = make_group(modules.get(), "units");
     const std::array<int, 2> units_version{1, 0};
     ints_attribute(units.get(), "version", units_version, false);
-    string_attribute(units.get(), "system", "SI");
+    vlen_string_attribute(units.get(), "system", "SI");
     const Handle particles = make_group(file.get(), "particles");
 }
 
@@ -279,7 +290,7 @@ void H5mdTrajectoryWriter::File::create_grains(std::span<const std::int64_t> ids
             time = Handle(H5Dcreate2(g.get(), "time", H5T_IEEE_F64LE, series_space.get(),
                                      H5P_DEFAULT, series_plist.get(), H5P_DEFAULT),
                           H5Dclose, "time");
-            string_attribute(time.get(), "unit", "s");
+            vlen_string_attribute(time.get(), "unit", "s");
         } else {
             // One time grid for every element: the same datasets, hard-linked.
             check(H5Lcreate_hard(grains.get(), "position/step", g.get(), "step", H5P_DEFAULT,
@@ -307,7 +318,7 @@ void H5mdTrajectoryWriter::File::create_grains(std::span<const std::int64_t> ids
         values[e] = Handle(H5Dcreate2(g.get(), "value", H5T_IEEE_F64LE, space.get(), H5P_DEFAULT,
                                       plist.get(), H5P_DEFAULT),
                            H5Dclose, spec.name);
-        string_attribute(values[e].get(), "unit", spec.unit);
+        vlen_string_attribute(values[e].get(), "unit", spec.unit);
     }
     has_grains = true;
 }

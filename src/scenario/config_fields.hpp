@@ -199,7 +199,7 @@ void visit_fields(C& c, Visitor&& visit) {
     visit(FieldInfo{"output", "trajectory_every", "steps between trajectory frames (0: off)"},
           o.trajectory_every);
     visit(FieldInfo{"output", "trajectory_format",
-                    "\"vtk\", \"lammps\", \"both\" (vtk + lammps), \"h5md\" or \"all\""},
+                    "\"vtk\", \"lammps\", \"both\", \"h5md\" or \"all\""},
           ChoiceField{o.trajectory_format, kTrajectoryFormats});
     visit(FieldInfo{"output", "figures", "draw figures at the end of the run"}, o.figures);
     visit(FieldInfo{"output", "figure_format", "\"png\", \"svg\" or \"pdf\""},

@@ -102,14 +102,31 @@ class Reader {
         const hid_t space = H5Aget_space(attr);
         const std::size_t size = H5Tget_size(type);
         const auto n = static_cast<std::size_t>(H5Sget_simple_extent_npoints(space));
-        std::vector<char> raw(size * n);
-        H5Aread(attr, type, raw.data());
         std::vector<std::string> out;
-        for (std::size_t i = 0; i < n; ++i) out.emplace_back(raw.data() + i * size);  // to the NUL
+        if (H5Tis_variable_str(type) > 0) {
+            std::vector<char*> text(n);
+            H5Aread(attr, type, text.data());
+            for (char* t : text) {
+                out.emplace_back(t);
+                H5free_memory(t);
+            }
+        } else {
+            std::vector<char> raw(size * n);
+            H5Aread(attr, type, raw.data());
+            for (std::size_t i = 0; i < n; ++i) out.emplace_back(raw.data() + i * size);  // to NUL
+        }
         H5Sclose(space);
         H5Tclose(type);
         H5Aclose(attr);
         return out;
+    }
+    bool variable_string(const char* path, const char* name) const {
+        const hid_t attr = H5Aopen_by_name(file_, path, name, H5P_DEFAULT, H5P_DEFAULT);
+        const hid_t type = H5Aget_type(attr);
+        const bool variable = H5Tis_variable_str(type) > 0;
+        H5Tclose(type);
+        H5Aclose(attr);
+        return variable;
     }
     std::vector<int> int_attribute(const char* path, const char* name) const {
         const hid_t attr = H5Aopen_by_name(file_, path, name, H5P_DEFAULT, H5P_DEFAULT);
@@ -193,6 +210,10 @@ TEST(H5mdTrajectory, LayoutIsH5md11WithTheWallsOnce) {
     EXPECT_EQ(r.strings("/h5md/creator", "name"), std::vector<std::string>{"granpipe"});
     EXPECT_EQ(r.strings("/h5md/creator", "version"), std::vector<std::string>{"9.8.7"});
     EXPECT_EQ(r.int_attribute("/h5md/modules/units", "version"), (std::vector<int>{1, 0}));
+    EXPECT_EQ(r.strings("/h5md/modules/units", "system"), std::vector<std::string>{"SI"});
+    EXPECT_TRUE(r.variable_string("/h5md/modules/units", "system"));
+    EXPECT_TRUE(r.variable_string("/particles/grains/position/value", "unit"));
+    EXPECT_FALSE(r.variable_string("/particles/grains/box", "boundary"));
     for (const char* group : {"/particles/grains/box", "/particles/walls/box"}) {
         EXPECT_EQ(r.int_attribute(group, "dimension"), std::vector<int>{2}) << group;
         EXPECT_TRUE(r.scalar_attribute(group, "dimension")) << group;
