@@ -79,8 +79,17 @@ void check(herr_t status, const char* what) {
     if (status < 0) throw H5Failure(what);
 }
 
+/// Creation properties of `plist_class` without the objects' modification times, which
+/// HDF5 records by default: one run, one file, byte for byte.
+Handle untimed(hid_t plist_class) {
+    Handle plist(H5Pcreate(plist_class), H5Pclose, "property list");
+    check(H5Pset_obj_track_times(plist.get(), false), "property list");
+    return plist;
+}
+
 Handle make_group(hid_t parent, const char* name) {
-    return {H5Gcreate2(parent, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose, name};
+    const Handle plist = untimed(H5P_GROUP_CREATE);
+    return {H5Gcreate2(parent, name, H5P_DEFAULT, plist.get(), H5P_DEFAULT), H5Gclose, name};
 }
 Handle open_group(hid_t parent, const char* name) {
     return {H5Gopen2(parent, name, H5P_DEFAULT), H5Gclose, name};
@@ -161,9 +170,9 @@ void write_fixed(hid_t group, const char* name, hid_t file_type, hid_t mem_type,
     std::vector<hsize_t> dims{values.size() / std::max<std::size_t>(width, 1)};
     if (width > 0) dims.push_back(width);
     const Handle space = simple_space(dims);
-    const Handle set(
-        H5Dcreate2(group, name, file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-        H5Dclose, name);
+    const Handle set(H5Dcreate2(group, name, file_type, space.get(), H5P_DEFAULT,
+                                untimed(H5P_DATASET_CREATE).get(), H5P_DEFAULT),
+                     H5Dclose, name);
     if (!values.empty())
         check(H5Dwrite(set.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), name);
     if (unit) vlen_string_attribute(set.get(), "unit", unit);
@@ -278,7 +287,7 @@ void H5mdTrajectoryWriter::File::create_grains(std::span<const std::int64_t> ids
 
     const std::array<hsize_t, 1> no_steps{0}, unlimited{H5S_UNLIMITED}, step_chunk{kStepChunk};
     const Handle series_space = simple_space(no_steps, unlimited);
-    const Handle series_plist(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "property list");
+    const Handle series_plist = untimed(H5P_DATASET_CREATE);
     check(H5Pset_chunk(series_plist.get(), 1, step_chunk.data()), "chunks");
     for (std::size_t e = 0; e < kElements.size(); ++e) {
         const ElementSpec& spec = kElements[e];
@@ -308,7 +317,7 @@ void H5mdTrajectoryWriter::File::create_grains(std::span<const std::int64_t> ids
             chunk.push_back(spec.width);
         }
         const Handle space = simple_space(dims, max);
-        const Handle plist(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "property list");
+        const Handle plist = untimed(H5P_DATASET_CREATE);
         check(H5Pset_chunk(plist.get(), static_cast<int>(chunk.size()), chunk.data()), "chunks");
         if (options.deflate_level > 0) {
             check(H5Pset_shuffle(plist.get()), "shuffle filter");
@@ -414,7 +423,8 @@ H5mdTrajectoryWriter::H5mdTrajectoryWriter(fs::path path, H5mdBox box, H5mdOptio
         // make the file unreadable after a crash until h5clear cleared them.
         const Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "property list");
         check(H5Pset_libver_bounds(fapl.get(), H5F_LIBVER_V18, H5F_LIBVER_V18), "file format");
-        file_->file = Handle(H5Fcreate(file_->path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()),
+        const Handle fcpl = untimed(H5P_FILE_CREATE);  // the root group's times
+        file_->file = Handle(H5Fcreate(file_->path.c_str(), H5F_ACC_TRUNC, fcpl.get(), fapl.get()),
                              H5Fclose, "create the file");
         file_->write_header();
         check(H5Fflush(file_->file.get(), H5F_SCOPE_LOCAL), "flush");

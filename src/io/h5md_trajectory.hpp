@@ -46,8 +46,9 @@ struct H5mdResume {
 /// angle [T][N]: time-dependent, velocity's, omega's and angle's step and time hard links
 /// to position's) and /particles/walls (box; id, species 2, radius, position [Nw][2]: all
 /// time-independent, written with the first frame). SI units, each `value` and `time`
-/// dataset with a `unit` attribute. The writer is move-only; its file stays open until
-/// finish() or destruction.
+/// dataset with a `unit` attribute. No object records a modification time, so the same
+/// frames give the same file, byte for byte. The writer is move-only; its file stays open
+/// until finish() or destruction.
 class H5mdTrajectoryWriter {
   public:
     /// Creates `file` (truncating one left by an earlier run); the directory must exist.

@@ -5,7 +5,7 @@ h5md_trajectory_test.py layout   the layout of H5MD 1.1; the last frame equals f
                                  the LAMMPS dump's frame of the same step, bit for bit
 h5md_trajectory_test.py resume   a run killed (SIGKILL) after a checkpoint, resumed, stopped
                                  (SIGINT), resumed again has the uninterrupted run's file,
-                                 dataset by dataset; a resume without the file, or with a
+                                 dataset by dataset and byte for byte; a resume without the file, or with a
                                  damaged one, is refused (exit 2) and changes nothing
 
 GRANPIPE_BIN names the granpipe to run (ctest sets it: the sanitizer build's in make asan).
@@ -162,6 +162,10 @@ def test_resume(tmp):
     expect(sorted(full) == sorted(chain), f"the same objects: {sorted(full)} vs {sorted(chain)}")
     for name in full:
         expect(full[name] == chain.get(name), f"{name} differs from the uninterrupted run's")
+    h5 = ["trajectory", "trajectory.h5"]
+    expect(open(os.path.join(tmp, "full", *h5), "rb").read() ==
+           open(os.path.join(tmp, "chain", *h5), "rb").read(),
+           "the resumed file is not the uninterrupted run's byte for byte")
 
     # Refused: no file, a damaged file. Nothing in the directory changes.
     checked(new_run("killed", tmp, "h5md", "KILL@750"), -9, "the killed run")

@@ -14,6 +14,7 @@
 #include <cmath>
 #include <csignal>
 #include <fstream>
+#include <iterator>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -266,6 +267,23 @@ TEST(H5mdTrajectory, ValuesRoundTripBitForBitWithAndWithoutDeflate) {
             EXPECT_EQ(r.filters(path.c_str()), deflate > 0 ? 2 : 0) << e;  // shuffle + deflate
         }
     }
+}
+
+TEST(H5mdTrajectory, TheSameFramesGiveTheSameBytes) {
+    // No modification times in the objects' headers: one run, one file, byte for byte.
+    test::ScratchDir dir;
+    std::string bytes[2];
+    for (int k = 0; k < 2; ++k) {
+        const fs::path file = dir.path() / ("t" + std::to_string(k) + ".h5");
+        H5mdTrajectoryWriter w(file, {kLength, kWidth}, options());
+        write_frames(w, {0, 10, 20}, {0.0, 0.5, 1.0});
+        w.finish();
+        std::ifstream in(file, std::ios::binary);
+        bytes[k].assign(std::istreambuf_iterator<char>(in), {});
+        if (k == 0) ::sleep(1);  // HDF5's times have a resolution of one second
+    }
+    EXPECT_FALSE(bytes[0].empty());
+    EXPECT_TRUE(bytes[0] == bytes[1]);
 }
 
 TEST(H5mdTrajectory, FramesAreReadableAfterEachWriteAndAfterSigkill) {
