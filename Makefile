@@ -16,7 +16,8 @@ DEB_PACKAGES := g++ cmake make pkg-config libtomlplusplus-dev libcli11-dev libfm
   libgsl-dev libgtest-dev libgmock-dev libbenchmark-dev ffmpeg zlib1g-dev python3-vtk9 \
   help2man bash-completion python3-yaml pybind11-dev python3-dev python3-numpy python3-pandas \
   python3-pytest python3-matplotlib chromium \
-  libopenmpi-dev openmpi-bin
+  libopenmpi-dev openmpi-bin \
+  libhdf5-dev python3-h5py
 
 .PHONY: all deps build install run test asan validate bench bench-lammps fuzz reproduce format clean
 

@@ -21,3 +21,10 @@ granpipe_test(cli_sweep_test SOURCES cli_sweep_test.cpp LIBS granpipe_run nlohma
 target_compile_definitions(cli_sweep_test PRIVATE
                            GRANPIPE_TEST_WITH_MPI=$<BOOL:${GRANPIPE_WITH_MPI}>
                            GRANPIPE_TEST_WITH_RENDER=$<BOOL:${GRANPIPE_BUILD_RENDER}>)
+# The H5MD trajectory of real runs, read with h5py: its layout and last frame, and resumes.
+foreach(mode layout resume)
+  add_test(NAME cli_h5md_${mode}_test
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/h5md_trajectory_test.py ${mode})
+  set_tests_properties(cli_h5md_${mode}_test PROPERTIES LABELS integration
+    ENVIRONMENT "GRANPIPE_BIN=${PROJECT_BINARY_DIR}/granpipe")
+endforeach()
