@@ -13,6 +13,7 @@
 
 #include "core/error.hpp"
 #include "python/bindings.hpp"
+#include "run/new_run_directory.hpp"
 #include "run/provenance.hpp"
 #include "run/run_driver.hpp"
 #include "run/signals.hpp"
@@ -45,17 +46,6 @@ class SavedHandlers {
     struct sigaction term_ {};
 };
 
-/// Makes the directory of a new run: `out` must not exist or be empty (as --out).
-void create_out_directory(const fs::path& out) {
-    if (fs::exists(out) && !(fs::is_directory(out) && fs::is_empty(out))) {
-        throw InputError(fmt::format(
-            "out={}: exists and is not an empty directory (granpipe never overwrites a run; "
-            "`granpipe run --resume {}` continues it)",
-            out.string(), out.string()));
-    }
-    fs::create_directories(out);
-}
-
 py::dict run(const Scenario& scenario, const std::string& out, std::optional<std::int64_t> steps,
              bool figures, bool analysis, bool progress,
              const std::vector<std::string>& command_line) {
@@ -75,7 +65,7 @@ py::dict run(const Scenario& scenario, const std::string& out, std::optional<std
     for (const std::string& a : command_line) argv.push_back(a.c_str());
     record_command_line(static_cast<int>(argv.size()), argv.data());
 
-    create_out_directory(request.directory);
+    create_new_run_directory(request.directory, "out=" + out);
     RunOutcome outcome;
     int signal = 0;
     {

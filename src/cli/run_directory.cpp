@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "run/new_run_directory.hpp"
 #include "run/run_files.hpp"
 #include "scenario/config_loader.hpp"
 
@@ -18,15 +19,8 @@ namespace fs = std::filesystem;
 
 fs::path create_run_directory(const std::string& requested, const std::string& scenario_name) {
     if (!requested.empty()) {
-        const fs::path dir(requested);
-        if (fs::exists(dir) && !(fs::is_directory(dir) && fs::is_empty(dir))) {
-            throw InputError(fmt::format(
-                "--out {}: exists and is not an empty directory (granpipe never overwrites a run; "
-                "use --resume {} to continue it)",
-                requested, requested));
-        }
-        fs::create_directories(dir);
-        return dir;
+        create_new_run_directory(requested, "--out " + requested);
+        return requested;
     }
     const std::time_t now = std::time(nullptr);
     const std::string stamp = fmt::format("{:%Y%m%d-%H%M%S}", fmt::gmtime(now));
