@@ -153,33 +153,19 @@ std::string ensemble_page(const fs::path& dir, std::uintmax_t embed_limit_bytes)
     body += figures_section(dir, "No figures of the pooled results.", embed_limit_bytes);
 
     body += report_heading("seeds", "Seeds and timing");
-    std::vector<std::vector<TableCell>> seeds;
     std::optional<RunSummary> first;
-    double wall = 0.0;
     if (e) {
-        for (const std::uint64_t seed : e->seeds) {
-            const std::string name = seed_directory_name(seed);
-            const auto s = load<RunSummary>(dir / name / run_files::kSummary,
-                                            [&] { return read_run_summary(dir / name); });
-            const bool page = fs::exists(dir / name / kReportFile);
-            std::vector<TableCell> row = {{std::to_string(seed), ""},
-                                          {name, page ? name + "/" + kReportFile : ""}};
-            if (s.value) {
-                row.push_back({s.value->status, ""});
-                row.push_back({std::to_string(s.value->steps), ""});
-                row.push_back({report_number(s.value->wall_time_s), ""});
-                row.push_back({fmt::format("{:.0f}", s.value->steps_per_s), ""});
-                wall += s.value->wall_time_s;
-                if (!first) first = s.value;
-            } else {
-                row.push_back({s.present ? "unreadable summary.json" : "no summary.json", ""});
-            }
-            seeds.push_back(std::move(row));
-        }
-        body += plain_table({"seed", "directory", "status", "steps", "wall time (s)", "steps/s"},
-                            seeds);
-        body +=
-            report_paragraph(fmt::format("{} s of stepping over all seeds.", report_number(wall)));
+        std::vector<std::string> names;
+        for (const std::uint64_t seed : e->seeds) names.push_back(seed_directory_name(seed));
+        MemberRuns runs = member_runs(dir, names);
+        for (std::size_t k = 0; k < runs.rows.size(); ++k)
+            runs.rows[k].insert(runs.rows[k].begin(), TableCell{std::to_string(e->seeds[k]), ""});
+        std::vector<std::string> header = kMemberRunColumns;
+        header.insert(header.begin(), "seed");
+        body += plain_table(header, runs.rows);
+        body += report_paragraph(
+            fmt::format("{} s of stepping over all seeds.", report_number(runs.wall_time_s)));
+        first = std::move(runs.first);
     }
 
     body += report_heading("version", "Version and provenance");

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "io/markup_text.hpp"
+#include "run/report_html.hpp"
 #include "run/report_page.hpp"
 #include "run/run_files.hpp"
 
@@ -91,6 +92,29 @@ std::vector<std::pair<std::string, std::string>> provenance_rows(const std::stri
             {"host", p.host},
             {"threads", std::to_string(p.threads)},
             {"command line", command.empty() ? "(not recorded)" : command}};
+}
+
+MemberRuns member_runs(const fs::path& dir, const std::vector<std::string>& names) {
+    MemberRuns runs;
+    for (const std::string& name : names) {
+        const fs::path member = dir / name;
+        const bool page = fs::exists(member / kReportFile);
+        std::vector<TableCell> row = {{name, page ? name + "/" + kReportFile : ""}};
+        const auto s = load<RunSummary>(member / run_files::kSummary,
+                                        [&] { return read_run_summary(member); });
+        if (s.value) {
+            row.push_back({s.value->status, ""});
+            row.push_back({std::to_string(s.value->steps), ""});
+            row.push_back({report_number(s.value->wall_time_s), ""});
+            row.push_back({fmt::format("{:.0f}", s.value->steps_per_s), ""});
+            runs.wall_time_s += s.value->wall_time_s;
+            if (!runs.first) runs.first = s.value;
+        } else {
+            row.push_back({s.present ? "unreadable summary.json" : "no summary.json", ""});
+        }
+        runs.rows.push_back(std::move(row));
+    }
+    return runs;
 }
 
 }  // namespace granpipe

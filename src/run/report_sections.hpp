@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "run/report_page.hpp"
 #include "run/summary_json.hpp"
 
 namespace granpipe {
@@ -55,6 +56,20 @@ std::string missing_note(const std::string& text);
 /// The "Figures" section: the gallery of DIR/figures, or `absent` in a box.
 std::string figures_section(const std::filesystem::path& dir, const std::string& absent,
                             std::uintmax_t embed_limit_bytes);
+
+/// The runs inside an ensemble or sweep directory, a table row each: the directory
+/// (linked to its index.html when it has one), status, steps, wall time, steps/s from its
+/// summary.json (or why there is none); the wall time summed, the first summary read.
+struct MemberRuns {
+    std::vector<std::vector<TableCell>> rows;
+    double wall_time_s = 0.0;
+    std::optional<RunSummary> first;
+};
+MemberRuns member_runs(const std::filesystem::path& dir, const std::vector<std::string>& names);
+
+/// The header of member_runs' rows.
+inline const std::vector<std::string> kMemberRunColumns = {"directory", "status", "steps",
+                                                           "wall time (s)", "steps/s"};
 
 /// The rows of the "Version and provenance" table.
 std::vector<std::pair<std::string, std::string>> provenance_rows(const std::string& version,

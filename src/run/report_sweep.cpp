@@ -70,13 +70,13 @@ std::string points_table(const nlohmann::json& sweep) {
     return plain_table(header, rows);
 }
 
-/// The member directories (those holding a run.json), in name order.
-std::vector<fs::path> member_directories(const fs::path& dir) {
-    std::vector<fs::path> members;
+/// The names of the member directories (those holding a run.json), in order.
+std::vector<std::string> member_directories(const fs::path& dir) {
+    std::vector<std::string> members;
     std::error_code ec;
     for (const auto& entry : fs::directory_iterator(dir, ec))
         if (entry.is_directory() && fs::exists(entry.path() / run_files::kRun))
-            members.push_back(entry.path());
+            members.push_back(entry.path().filename().string());
     std::sort(members.begin(), members.end());
     return members;
 }
@@ -90,7 +90,7 @@ std::string sweep_page(const fs::path& dir, std::uintmax_t embed_limit_bytes) {
         (void)j.at("keys"), (void)j.at("points");
         return j;
     });
-    const std::vector<fs::path> members = member_directories(dir);
+    const std::vector<std::string> members = member_directories(dir);
     std::vector<std::string> items = {fmt::format("{} member directories", members.size())};
     std::string heading = "granpipe sweep";
     if (sweep.value) {
@@ -124,29 +124,11 @@ std::string sweep_page(const fs::path& dir, std::uintmax_t embed_limit_bytes) {
     body += figures_section(dir, "No figures of the sweep.", embed_limit_bytes);
 
     body += report_heading("members", "Members and timing");
-    std::vector<std::vector<TableCell>> rows;
-    std::optional<RunSummary> first;
-    double wall = 0.0;
-    for (const fs::path& m : members) {
-        const std::string name = m.filename().string();
-        const bool page = fs::exists(m / kReportFile);
-        std::vector<TableCell> row = {{name, page ? name + "/" + kReportFile : ""}};
-        const auto s =
-            load<RunSummary>(m / run_files::kSummary, [&] { return read_run_summary(m); });
-        if (s.value) {
-            row.push_back({s.value->status, ""});
-            row.push_back({std::to_string(s.value->steps), ""});
-            row.push_back({report_number(s.value->wall_time_s), ""});
-            wall += s.value->wall_time_s;
-            if (!first) first = s.value;
-        } else {
-            row.push_back({s.present ? "unreadable summary.json" : "no summary.json", ""});
-        }
-        rows.push_back(std::move(row));
-    }
-    body += plain_table({"member", "status", "steps", "wall time (s)"}, rows);
-    body +=
-        report_paragraph(fmt::format("{} s of stepping over all members.", report_number(wall)));
+    const MemberRuns runs = member_runs(dir, members);
+    body += plain_table(kMemberRunColumns, runs.rows);
+    body += report_paragraph(
+        fmt::format("{} s of stepping over all members.", report_number(runs.wall_time_s)));
+    const std::optional<RunSummary>& first = runs.first;
 
     body += report_heading("version", "Version and provenance");
     if (first && first->provenance) {
